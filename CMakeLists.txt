@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(pdrbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PDR_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(PDR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PDR_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(PDR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(PdrWarnings)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the real walks live unless a user says otherwise (never copied into the tree).
+set(PDR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder with spec and datasets")
+
+add_subdirectory(engine)
+add_subdirectory(stats)
+add_subdirectory(datasets)
+add_subdirectory(reports)
+add_subdirectory(experiments)
+
+if(PDR_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+pdr_library(datasets DEPS pdr::engine)

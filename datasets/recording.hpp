@@ -1,0 +1,32 @@
+#pragma once
+// One IMU's recording of one walk, as every loader and dataset source delivers it.
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/mpu6050.hpp"
+#include "engine/types.hpp"
+
+namespace pdr::datasets {
+
+/// Saturated readings: per axis, and samples with any axis saturated.
+struct ClipCounts {
+  std::array<std::size_t, 3> accel_axis{};
+  std::array<std::size_t, 3> gyro_axis{};
+  std::size_t accel_samples = 0;
+  std::size_t gyro_samples = 0;
+};
+
+struct Recording {
+  std::string id;      ///< e.g. "conf-3333-coleta04-02-06-21-5ds_03.csv#imu2"
+  std::string source;  ///< file path or generator description
+  int imu = 1;
+  std::optional<engine::RangeConfig> config;  ///< known for the prototype's files
+  engine::ImuSeries samples;                  ///< SI, timestamps kept [s]
+  ClipCounts clipped;
+  double true_length_m = 22.1;  ///< D_T of eq. (30)-(31)
+};
+
+}  // namespace pdr::datasets

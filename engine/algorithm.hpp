@@ -1,0 +1,95 @@
+#pragma once
+// The one algorithm interface every entry of the registry implements.
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/types.hpp"
+
+namespace pdr::engine {
+
+/// What a run reports beside the trajectory.
+struct RunDiagnostics {
+  std::vector<std::uint8_t> stance;  ///< detector output per sample (1 = at rest)
+  std::size_t stance_samples = 0;
+  std::size_t updates = 0;           ///< measurement updates applied
+  std::vector<Vec3> b_gyro;          ///< gyro-bias estimate per sample [rad/s]
+  std::vector<Vec3> b_accel;         ///< accelerometer-bias estimate per sample [m/s^2]
+  std::vector<double> P_trace;       ///< trace of the error covariance per sample
+  std::string failure;               ///< empty when the run succeeded
+};
+
+struct RunResult {
+  std::vector<Vec3> n_pos;           ///< position per sample, navigation frame [m], p_0 = 0
+  Mat3 C_nb_final = Mat3::Identity();
+  RunDiagnostics diag;
+  bool ok() const { return diag.failure.empty(); }
+};
+
+/// A tunable parameter as the config layer sees it. Values inside the engine are SI; the
+/// config files use `unit` and multiply by `to_si` in their one loader.
+struct ParameterInfo {
+  std::string key;    ///< e.g. "stance.gyro_threshold"
+  std::string unit;   ///< field unit written in configs, e.g. "deg/s"
+  double to_si = 1.0; ///< SI value = field value * to_si
+  std::string doc;
+  double si_value = 0.0;  ///< current value [SI]
+};
+
+class Algorithm {
+ public:
+  virtual ~Algorithm() = default;
+  virtual std::string id() const = 0;
+  virtual std::string description() const = 0;
+  virtual std::vector<ParameterInfo> parameters() const = 0;
+  /// Sets one parameter by key in SI units; returns false when the key is unknown.
+  virtual bool set_parameter(std::string_view key, double si_value) = 0;
+  /// Runs over one recording. Data problems (too short, never at rest, divergence) come back
+  /// as diag.failure, never as an exception or a crash.
+  virtual RunResult run(const ImuSeries& imu) const = 0;
+  virtual std::unique_ptr<Algorithm> clone() const = 0;
+};
+
+/// Implements the parameter plumbing for an algorithm whose settings struct has a
+/// `visit_parameters(Settings&, F)` overload calling F(ParameterInfo, field&) for each tunable
+/// field (double, int or bool); Derived only writes id, description and run.
+template <class Derived, class Settings>
+class AlgorithmWith : public Algorithm {
+ public:
+  explicit AlgorithmWith(const Settings& s) : settings_(s) {}
+  std::vector<ParameterInfo> parameters() const override {
+    std::vector<ParameterInfo> out;
+    Settings copy = settings_;
+    visit_parameters(copy, [&](ParameterInfo info, auto& value) {
+      info.si_value = static_cast<double>(value);
+      out.push_back(std::move(info));
+    });
+    return out;
+  }
+  bool set_parameter(std::string_view key, double si_value) override {
+    bool found = false;
+    visit_parameters(settings_, [&](const ParameterInfo& info, auto& value) {
+      if (info.key == key) {
+        using T = std::decay_t<decltype(value)>;
+        if constexpr (std::is_same_v<T, bool>) value = si_value != 0.0;
+        else if constexpr (std::is_integral_v<T>) value = static_cast<T>(std::lround(si_value));
+        else value = si_value;
+        found = true;
+      }
+    });
+    return found;
+  }
+  std::unique_ptr<Algorithm> clone() const override {
+    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+  }
+  const Settings& settings() const { return settings_; }
+
+ protected:
+  Settings settings_;
+};
+
+}  // namespace pdr::engine

@@ -1,0 +1,45 @@
+#pragma once
+// Error-state layouts with named indices. Attitude, position and velocity errors are
+// estimate minus truth (the reference subtracts them); bias errors are truth minus estimate
+// (so the ZARU residual w - b_w equals +db_w and biases are corrected by +=), as eq. (19)
+// needs for its "+dt C" blocks (algorithms.md section 6).
+#include "engine/ekf.hpp"
+#include "engine/types.hpp"
+
+namespace pdr::engine {
+
+/// 9IEZ: dx = [dphi, dp, dv] (algorithms.md section 5).
+struct ErrorState9 {
+  static constexpr int kSize = 9;
+  static constexpr int kAtt = 0;
+  static constexpr int kPos = 3;
+  static constexpr int kVel = 6;
+  static constexpr bool kHasBiases = false;
+};
+
+/// 15IEZ: dx = [dphi, db_w, dp, dv, db_a], the order of eq. (19) (Jimenez et al. 2010).
+struct ErrorState15 {
+  static constexpr int kSize = 15;
+  static constexpr int kAtt = 0;
+  static constexpr int kGyroBias = 3;
+  static constexpr int kPos = 6;
+  static constexpr int kVel = 9;
+  static constexpr int kAccelBias = 12;
+  static constexpr bool kHasBiases = true;
+};
+
+/// Eqs. (11)-(12) for 9 states, eq. (19) for 15: S = skew(f^n) with gravity still in f^n
+/// (as the reference), C = C_nb of this step.
+template <class L>
+MatN<L::kSize> transition_matrix(const Vec3& n_f, const Mat3& C_nb, double dt) {
+  MatN<L::kSize> F = MatN<L::kSize>::Identity();
+  F.template block<3, 3>(L::kPos, L::kVel) = dt * Mat3::Identity();
+  F.template block<3, 3>(L::kVel, L::kAtt) = -dt * skew(n_f);
+  if constexpr (L::kHasBiases) {
+    F.template block<3, 3>(L::kAtt, L::kGyroBias) = dt * C_nb;
+    F.template block<3, 3>(L::kVel, L::kAccelBias) = dt * C_nb;
+  }
+  return F;
+}
+
+}  // namespace pdr::engine

@@ -1,0 +1,79 @@
+#pragma once
+// The IEZ family of the paper (Table I): strapdown INS + error-state EKF + zero-velocity
+// updates, with 9 or 15 error states and eq. (5) or Madgwick orientation. The four registered
+// algorithms are this filter with different layouts and settings.
+#include "engine/algorithm.hpp"
+#include "engine/alignment.hpp"
+#include "engine/madgwick.hpp"
+#include "engine/mpu6050.hpp"
+#include "engine/stance_detector.hpp"
+
+namespace pdr::engine {
+
+enum class Orientation { kIntegration, kMadgwick };  ///< eq. (5) or eq. (26)
+
+struct IezSettings {
+  AlignmentSettings alignment = kDefaultAlignment;
+  StanceDetectorSettings stance = kDefaultStanceDetector;
+  double dt = 0.01;               ///< fixed integration step [s] (reference semantics)
+  double gravity = kReferenceGravity;  ///< [m/s^2]
+  double sigma_gyro = 0.01;       ///< attitude process noise, Q = (sigma dt)^2 [rad/s]
+  double sigma_accel = 0.1;       ///< velocity process noise, Q = (sigma dt)^2 [m/s^2]
+  double sigma_zupt = 0.01;       ///< ZUPT measurement noise [m/s]
+  // 15-state only (algorithms.md section 6; values chosen on the real walks, see
+  // configs/algorithms.yaml).
+  double sigma_zaru = 0.1;              ///< ZARU measurement noise [rad/s]
+  double sigma_gyro_bias_rw = 1e-6;     ///< gyro-bias random walk [rad/s/sqrt(s)]
+  double sigma_accel_bias_rw = 1e-5;    ///< accel-bias random walk [m/s^2/sqrt(s)]
+  double prior_gyro_bias = 1e-4;        ///< gyro-bias prior sd [rad/s]
+  double prior_accel_bias = 1e-3;       ///< accel-bias prior sd [m/s^2]
+  MadgwickSettings madgwick = kDefaultMadgwick;
+};
+inline constexpr IezSettings kDefaultIez{};
+
+/// Lists every tunable field of IezSettings with its config unit and SI factor.
+template <class F>
+void visit_parameters(IezSettings& s, F&& f) {
+  constexpr double deg = kPi / 180.0;
+  constexpr double mg = kReferenceGravity * 1e-3;
+  f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
+  f(ParameterInfo{"alignment.gyro_bias_from_rest", "bool", 1.0, "initial gyro bias = mean rate at rest"}, s.alignment.gyro_bias_from_rest);
+  f(ParameterInfo{"stance.gyro_threshold", "rad/s", 1.0, "stance if |w| is below"}, s.stance.gyro_threshold);
+  f(ParameterInfo{"stance.accel_low", "m/s^2", 1.0, "stance if |f| is above"}, s.stance.accel_low);
+  f(ParameterInfo{"stance.accel_high", "m/s^2", 1.0, "stance if |f| is below"}, s.stance.accel_high);
+  f(ParameterInfo{"stance.window", "samples", 1.0, "window W of the two in-place passes"}, s.stance.window);
+  f(ParameterInfo{"dt", "s", 1.0, "fixed integration step"}, s.dt);
+  f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed in the navigation frame"}, s.gravity);
+  f(ParameterInfo{"ekf.sigma_gyro", "rad/s", 1.0, "attitude process noise"}, s.sigma_gyro);
+  f(ParameterInfo{"ekf.sigma_accel", "m/s^2", 1.0, "velocity process noise"}, s.sigma_accel);
+  f(ParameterInfo{"ekf.sigma_zupt", "m/s", 1.0, "ZUPT measurement noise"}, s.sigma_zupt);
+  f(ParameterInfo{"ekf.sigma_zaru", "deg/s", deg, "ZARU measurement noise (15 states)"}, s.sigma_zaru);
+  f(ParameterInfo{"ekf.sigma_gyro_bias_rw", "deg/s/sqrt(s)", deg, "gyro-bias random walk (15 states)"}, s.sigma_gyro_bias_rw);
+  f(ParameterInfo{"ekf.sigma_accel_bias_rw", "mg/sqrt(s)", mg, "accel-bias random walk (15 states)"}, s.sigma_accel_bias_rw);
+  f(ParameterInfo{"ekf.prior_gyro_bias", "deg/s", deg, "gyro-bias prior sd (15 states)"}, s.prior_gyro_bias);
+  f(ParameterInfo{"ekf.prior_accel_bias", "mg", mg, "accel-bias prior sd (15 states)"}, s.prior_accel_bias);
+  f(ParameterInfo{"madgwick.beta", "rad/s", 1.0, "Madgwick gradient gain"}, s.madgwick.beta);
+  f(ParameterInfo{"madgwick.feedback", "bool", 1.0, "feed EKF attitude corrections into Madgwick"}, s.madgwick.feedback);
+}
+
+/// Runs the filter with the 9-state (ZUPT) or 15-state (ZUPT+ZARU) layout.
+RunResult run_iez(const ImuSeries& imu, const IezSettings& s, int states, Orientation orientation);
+
+/// One IEZ variant as a registry entry.
+class IezAlgorithm : public AlgorithmWith<IezAlgorithm, IezSettings> {
+ public:
+  IezAlgorithm(std::string id, std::string description, int states, Orientation orientation,
+               const IezSettings& s = kDefaultIez)
+      : AlgorithmWith(s), id_(std::move(id)), description_(std::move(description)),
+        states_(states), orientation_(orientation) {}
+  std::string id() const override { return id_; }
+  std::string description() const override { return description_; }
+  RunResult run(const ImuSeries& imu) const override { return run_iez(imu, settings_, states_, orientation_); }
+
+ private:
+  std::string id_, description_;
+  int states_;
+  Orientation orientation_;
+};
+
+}  // namespace pdr::engine

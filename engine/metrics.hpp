@@ -1,0 +1,20 @@
+#pragma once
+// Walk metrics, paper eqs. (30)-(31) (algorithms.md section 8): horizontal positions only.
+#include <vector>
+
+#include "engine/types.hpp"
+
+namespace pdr::engine {
+
+struct WalkMetrics {
+  Vec3 final_position = Vec3::Zero();  ///< p_{N-1} - p_0 [m]
+  double D_if = 0.0;             ///< horizontal start-to-end distance [m]
+  double D_E = 0.0;              ///< horizontal distance travelled, sum |p_k - p_{k-1}| [m]
+  double EP = 0.0;               ///< D_if / D_T, eq. (30)
+  double ED = 0.0;               ///< (D_T - D_E) / D_T, eq. (31), signed
+  double displacement_3d = 0.0;  ///< |p_{N-1} - p_0| in 3D [m]
+};
+
+WalkMetrics compute_metrics(const std::vector<Vec3>& n_pos, double true_length_m);
+
+}  // namespace pdr::engine

@@ -1,0 +1,17 @@
+# The runner library (everything but main) and the pdrbench executable.
+file(GLOB_RECURSE runner_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER runner_srcs EXCLUDE REGEX ".*/main\\.cpp$")
+list(FILTER runner_srcs EXCLUDE REGEX ".*/bench/.*")
+list(FILTER runner_srcs EXCLUDE REGEX ".*/fuzz/.*")
+add_library(pdr_experiments STATIC ${runner_srcs})
+add_library(pdr::experiments ALIAS pdr_experiments)
+target_include_directories(pdr_experiments PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(pdr_experiments
+  PUBLIC pdr::engine pdr::datasets pdr::stats pdr::reports
+         nlohmann_json::nlohmann_json yaml-cpp CLI11::CLI11 TBB::tbb Threads::Threads
+  PRIVATE pdr::options)
+target_compile_definitions(pdr_experiments PRIVATE PDR_VERSION="${PROJECT_VERSION}")
+
+add_executable(pdrbench cli/main.cpp)
+target_link_libraries(pdrbench PRIVATE pdr::experiments pdr::options)
+set_target_properties(pdrbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

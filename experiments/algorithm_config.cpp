@@ -1,0 +1,49 @@
+#include "experiments/algorithm_config.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/registry.hpp"
+
+namespace pdr::experiments {
+
+std::unique_ptr<engine::Algorithm> make_algorithm_or_throw(std::string_view id) {
+  if (auto a = engine::make_algorithm(id)) return a;
+  std::string known;
+  for (auto make : engine::algorithm_factories()) known += (known.empty() ? "" : ", ") + make()->id();
+  throw std::invalid_argument("unknown algorithm '" + std::string(id) + "' (registered: " + known + ")");
+}
+
+void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value) {
+  for (const auto& p : a.parameters()) {
+    if (p.key != key) continue;
+    double v = 0.0;
+    if (p.unit == "bool") {
+      if (value == "true" || value == "1") v = 1.0;
+      else if (value == "false" || value == "0") v = 0.0;
+      else throw std::invalid_argument("parameter " + p.key + " takes true or false, got '" + std::string(value) + "'");
+    } else {
+      const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+      if (ec != std::errc() || ptr != value.data() + value.size() || !std::isfinite(v))
+        throw std::invalid_argument("parameter " + p.key + " needs a number in " + p.unit + ", got '" + std::string(value) + "'");
+      if (v < 0.0) throw std::invalid_argument("parameter " + p.key + " must not be negative, got " + std::string(value));
+      if (p.unit == "samples" && (v < 1.0 || v != std::floor(v)))
+        throw std::invalid_argument("parameter " + p.key + " needs a whole number of samples >= 1, got " + std::string(value));
+    }
+    a.set_parameter(p.key, v * p.to_si);
+    return;
+  }
+  std::string keys;
+  for (const auto& p : a.parameters()) keys += (keys.empty() ? "" : ", ") + p.key;
+  throw std::invalid_argument("unknown parameter '" + std::string(key) + "' for " + a.id() + " (known: " + keys + ")");
+}
+
+void apply_assignment(engine::Algorithm& a, std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw std::invalid_argument("--set needs key=value, got '" + std::string(assignment) + "'");
+  set_field_parameter(a, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+}  // namespace pdr::experiments

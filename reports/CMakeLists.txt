@@ -1,0 +1,1 @@
+pdr_library(reports DEPS pdr::stats nlohmann_json::nlohmann_json)
