@@ -8,5 +8,6 @@ namespace pdr::cli {
 
 void add_walk_command(CLI::App& app, int& exit_code);
 void add_algorithms_command(CLI::App& app, int& exit_code);
+void add_stats_command(CLI::App& app, int& exit_code);
 
 }  // namespace pdr::cli
