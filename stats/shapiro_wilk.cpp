@@ -143,9 +143,10 @@ ShapiroWilkResult shapiro_wilk(std::span<const double> x) {
   std::vector<double> sorted(x.begin(), x.end());
   std::sort(sorted.begin(), sorted.end());
   const double range = sorted.back() - sorted.front();
-  // R's shapiro.test(): absolute threshold, then rescale small ranges (PR#1768).
-  if (range < 1e-10) throw std::invalid_argument("Shapiro-Wilk: all values are identical");
-  if (range < 1.0)
+  // R 4.2's shapiro.test(): error only for a zero range; rescale tiny ranges so that swilk.c's
+  // own range check (1e-19) cannot fail.
+  if (range == 0.0) throw std::invalid_argument("Shapiro-Wilk: all values are identical");
+  if (range < 1e-10)
     for (double& v : sorted) v /= range;
   const double w1 = one_minus_w(sorted, coefficients(n));
   ShapiroWilkResult r;
