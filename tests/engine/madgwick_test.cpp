@@ -1,0 +1,42 @@
+#include "engine/madgwick.hpp"
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include "engine/alignment.hpp"
+
+using namespace pdr::engine;
+
+TEST_CASE("quaternion and C_nb conversions are inverse and match eq. (25)", "[engine][madgwick]") {
+  const Mat3 C = euler_to_C_nb(0.3, -1.1, 2.5);
+  const Vec4 q = C_nb_to_quat(C);
+  CHECK((quat_to_C_nb(q) - C).cwiseAbs().maxCoeff() < 1e-14);
+  const Eigen::Quaterniond e(q[0], q[1], q[2], q[3]);  // Eigen: v' = q v q*
+  CHECK((e.toRotationMatrix() - C).cwiseAbs().maxCoeff() < 1e-14);
+}
+
+TEST_CASE("Madgwick at rest converges to the gravity-aligned attitude", "[engine][madgwick]") {
+  const Mat3 C_true = euler_to_C_nb(0.4, -0.6, 0.0);
+  const Vec3 b_f = C_true.transpose() * Vec3(0, 0, 9.81);
+  Vec4 q(1, 0, 0, 0);  // start level: 0.7 rad off
+  for (int k = 0; k < 3000; ++k) q = madgwick_update(q, Vec3::Zero(), b_f, 0.1, 0.01);
+  const Vec3 up = quat_to_C_nb(q) * b_f.normalized();
+  CHECK(std::acos(std::min(1.0, up.z())) < 1e-3);  // rad
+}
+
+TEST_CASE("with beta = 0 Madgwick is plain quaternion integration of the gyro", "[engine][madgwick]") {
+  const Vec3 w(0.3, -0.5, 1.2);  // rad/s, constant
+  Vec4 q(1, 0, 0, 0);
+  for (int k = 0; k < 1000; ++k) q = madgwick_update(q, w, Vec3(0, 0, 9.81), 0.0, 0.001);
+  // Exact rotation after 1 s: exp(w t / 2).
+  const Eigen::Quaterniond exact(Eigen::AngleAxisd(w.norm() * 1.0, w.normalized()));
+  const Eigen::Quaterniond got(q[0], q[1], q[2], q[3]);
+  CHECK(got.angularDistance(exact) < 1e-5);  // rad: first-order step, 1 kHz
+}
+
+TEST_CASE("Madgwick skips the gradient step when the accelerometer reads zero", "[engine][madgwick]") {
+  const Vec4 q = C_nb_to_quat(euler_to_C_nb(0.2, 0.1, 0.0));
+  const Vec4 a = madgwick_update(q, Vec3(0.1, 0, 0), Vec3::Zero(), 0.5, 0.01);
+  const Vec4 b = madgwick_update(q, Vec3(0.1, 0, 0), Vec3(0, 0, 9.81), 0.0, 0.01);
+  CHECK((a - b).norm() < 1e-15);
+}

@@ -1,0 +1,96 @@
+// The shared battery: every registered algorithm must pass these.
+#include "engine/registry.hpp"
+
+#include <catch2/catch.hpp>
+#include <set>
+
+#include "engine/metrics.hpp"
+#include "support/synthetic_walk.hpp"
+
+using namespace pdr::engine;
+
+namespace {
+void for_each_algorithm(const std::function<void(const Algorithm&)>& f) {
+  for (auto make : algorithm_factories()) {
+    const auto a = make();
+    INFO("algorithm " << a->id());
+    f(*a);
+  }
+}
+}  // namespace
+
+TEST_CASE("registry ids are unique and resolvable", "[engine][registry]") {
+  std::set<std::string> ids;
+  for (auto make : algorithm_factories()) {
+    const auto a = make();
+    CHECK(ids.insert(a->id()).second);
+    CHECK_FALSE(a->description().empty());
+    REQUIRE(make_algorithm(a->id()));
+    CHECK(make_algorithm(a->id())->id() == a->id());
+  }
+  CHECK(ids.count("9IEZ"));
+  CHECK(ids.count("9IEZ+MAD"));
+  CHECK(ids.count("15IEZ+ZARU"));
+  CHECK(ids.count("15IEZ+ZARU+MAD"));
+  CHECK_FALSE(make_algorithm("no-such-algorithm"));
+}
+
+TEST_CASE("battery: a foot at rest stays put", "[engine][battery]") {
+  const auto imu = pdr::test::make_rest(20.0, 0.4, 0.03, 0.0017);
+  for_each_algorithm([&](const Algorithm& a) {
+    const auto r = a.run(imu);
+    REQUIRE(r.ok());
+    CHECK(r.diag.stance_samples == imu.size());
+    double worst = 0.0;
+    for (const auto& p : r.n_pos) worst = std::max(worst, p.norm());
+    CHECK(worst < 1e-3);  // m, over 20 s of noisy rest
+  });
+}
+
+TEST_CASE("battery: outputs are finite and runs are deterministic", "[engine][battery]") {
+  pdr::test::WalkSpec spec;
+  spec.noise_accel = 0.03;
+  spec.noise_gyro = 0.0017;
+  const auto imu = pdr::test::make_straight_walk(spec);
+  for_each_algorithm([&](const Algorithm& a) {
+    const auto r1 = a.run(imu);
+    const auto r2 = a.clone()->run(imu);
+    REQUIRE(r1.ok());
+    REQUIRE(r1.n_pos.size() == imu.size());
+    for (const auto& p : r1.n_pos) REQUIRE(p.allFinite());
+    for (double tr : r1.diag.P_trace) REQUIRE(std::isfinite(tr));
+    CHECK(r1.diag.updates > 0);
+    for (std::size_t k = 0; k < r1.n_pos.size(); ++k) REQUIRE(r1.n_pos[k] == r2.n_pos[k]);
+  });
+}
+
+TEST_CASE("battery: a short straight walk comes out straight and of the right length", "[engine][battery]") {
+  pdr::test::WalkSpec spec;
+  spec.noise_accel = 0.03;
+  spec.noise_gyro = 0.0017;
+  const auto imu = pdr::test::make_straight_walk(spec);
+  const double length = spec.strides * spec.stride_m;  // 9.6 m along +x
+  for_each_algorithm([&](const Algorithm& a) {
+    const auto r = a.run(imu);
+    REQUIRE(r.ok());
+    const Vec3 end = r.n_pos.back();
+    CHECK(end.x() == Approx(length).epsilon(0.03));
+    CHECK(std::abs(end.y()) < 0.02 * length);
+    CHECK(std::abs(end.z()) < 0.05);
+    const auto m = compute_metrics(r.n_pos, length);
+    CHECK(std::abs(m.ED) < 0.03);
+  });
+}
+
+TEST_CASE("parameters are listed with units and can be set by key", "[engine][registry]") {
+  auto a = make_algorithm("15IEZ+ZARU");
+  REQUIRE(a);
+  bool found = false;
+  for (const auto& p : a->parameters())
+    if (p.key == "madgwick.beta") found = true;
+  CHECK(found);
+  CHECK(a->set_parameter("stance.gyro_threshold", 0.3));
+  for (const auto& p : a->parameters())
+    if (p.key == "stance.gyro_threshold") CHECK(p.si_value == 0.3);
+  CHECK_FALSE(a->set_parameter("stance.no_such_key", 1.0));
+}
