@@ -1,0 +1,26 @@
+#pragma once
+// R 4.2 reference values of shared/spec/stats_reference.json, loaded once for the stats tests.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace pdr::stats::testing {
+
+inline const nlohmann::json& stats_reference() {
+  static const nlohmann::json doc = [] {
+    const std::string path = std::string(PDR_SHARED_DIR) + "/spec/stats_reference.json";
+    std::ifstream in(path);
+    if (!in) FAIL("missing reference file " << path);
+    return nlohmann::json::parse(in);
+  }();
+  return doc;
+}
+
+/// The tolerance for p-values: 1e-9 absolute or 1e-7 relative.
+inline bool p_agrees(double actual, double expected) {
+  return std::abs(actual - expected) <= 1e-9 || std::abs(actual - expected) <= 1e-7 * std::abs(expected);
+}
+
+}  // namespace pdr::stats::testing
