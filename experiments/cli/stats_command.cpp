@@ -25,7 +25,8 @@ std::vector<double> read_column(const std::string& path, std::size_t min_count, 
   auto values = datasets::read_number_list(path);
   if (values.size() < min_count)
     throw datasets::InputError(path, 0, std::string(test) + " needs at least " + std::to_string(min_count) +
-                                            " values, found " + std::to_string(values.size()));
+                                            (min_count == 1 ? " value" : " values") + ", found " +
+                                            std::to_string(values.size()));
   return values;
 }
 

@@ -6,13 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/shared_data.hpp"
+
 namespace pdr::stats::testing {
 
 inline const nlohmann::json& stats_reference() {
   static const nlohmann::json doc = [] {
-    const std::string path = std::string(PDR_SHARED_DIR) + "/spec/stats_reference.json";
+    const std::string path = pdr::test::shared_file("spec/stats_reference.json");
     std::ifstream in(path);
-    if (!in) FAIL("missing reference file " << path);
+    if (!in) FAIL("cannot read reference file " << path);
     return nlohmann::json::parse(in);
   }();
   return doc;
