@@ -9,5 +9,7 @@ namespace pdr::cli {
 void add_walk_command(CLI::App& app, int& exit_code);
 void add_algorithms_command(CLI::App& app, int& exit_code);
 void add_stats_command(CLI::App& app, int& exit_code);
+void add_simulate_command(CLI::App& app, int& exit_code);
+void add_signature_command(CLI::App& app, int& exit_code);
 
 }  // namespace pdr::cli

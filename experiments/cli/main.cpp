@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   pdr::cli::add_walk_command(app, exit_code);
   pdr::cli::add_algorithms_command(app, exit_code);
   pdr::cli::add_stats_command(app, exit_code);
+  pdr::cli::add_simulate_command(app, exit_code);
+  pdr::cli::add_signature_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,176 @@
+#include "datasets/sim/mpu6050_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+namespace pdr::datasets::sim {
+
+namespace {
+using engine::Mat3;
+using engine::Vec3;
+constexpr double kDeg = engine::kPi / 180.0;
+constexpr double kMg = 9.81e-3;  // m/s^2 per mg, with the g of the counts->SI conversion
+
+Mat3 rpy(const Triple& deg) {
+  return (Eigen::AngleAxisd(deg[2] * kDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(deg[1] * kDeg, Vec3::UnitY()) *
+          Eigen::AngleAxisd(deg[0] * kDeg, Vec3::UnitX())).toRotationMatrix();
+}
+
+/// I + diag(scale) + off-diagonal cross-axis terms.
+Mat3 scale_cross(double scale_sd, double cross_sd, Rng& rng) {
+  Mat3 m = Mat3::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) += rng.normal(0.0, i == j ? scale_sd : cross_sd);
+  return m;
+}
+
+// Register map rev 4.2, register 26: accelerometer / gyroscope bandwidth [Hz] and delay [ms].
+constexpr std::array<double, 7> kAccelBandwidth{260, 184, 94, 44, 21, 10, 5};
+constexpr std::array<double, 7> kGyroBandwidth{256, 188, 98, 42, 20, 10, 5};
+constexpr std::array<double, 7> kGyroDelayMs{0.98, 1.9, 2.8, 4.8, 8.3, 13.4, 18.6};
+
+/// Two equal first-order poles with -3 dB at `bandwidth`, stepped at 1 kHz (DLPF_CFG 1..6).
+struct TwoPole {
+  double alpha;
+  Vec3 y1 = Vec3::Zero(), y2 = Vec3::Zero();
+  bool started = false;
+  explicit TwoPole(double bandwidth) {
+    const double pole_hz = bandwidth / std::sqrt(std::sqrt(2.0) - 1.0);
+    alpha = 1.0 - std::exp(-2.0 * engine::kPi * pole_hz * 1e-3);
+  }
+  Vec3 operator()(const Vec3& x) {
+    if (!started) y1 = y2 = x, started = true;
+    y1 += alpha * (x - y1);
+    y2 += alpha * (y1 - y2);
+    return y2;
+  }
+};
+}  // namespace
+
+Mat3 draw_box(const SensorSettings& s, Rng& rng) {
+  Triple a{};
+  for (std::size_t i = 0; i < 3; ++i) a[i] = rng.normal(s.box_rpy_deg[i], s.box_rpy_sd_deg[i]);
+  return rpy(a);
+}
+
+ImuErrors draw_errors(const SensorSettings& s, const Mat3& C_f_box, int imu, Rng& rng) {
+  if (imu != 1 && imu != 2) throw std::invalid_argument("IMU must be 1 or 2");
+  const auto idx = static_cast<std::size_t>(imu - 1);
+  const DeviceSettings& d = s.device[idx];
+  ImuErrors e;
+  e.C_fb = C_f_box * rpy(d.tilt_deg);
+  // Draw everything even for an ideal sensor, so switching errors off changes nothing else.
+  const Mat3 am = scale_cross(s.accel_scale_sd, s.cross_axis_sd, rng);
+  const Mat3 gm = scale_cross(s.gyro_scale_sd, s.cross_axis_sd, rng);
+  Vec3 off, bias, gsens;
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    off[i] = rng.normal(d.accel_offset_mg[k], s.accel_offset_sd_mg[idx]) * kMg;
+    bias[i] = rng.normal(d.gyro_bias_dps[k], s.gyro_bias_sd_dps) * kDeg;
+    gsens[i] = rng.normal(0.0, s.gyro_g_sensitivity_sd_dps_per_g) * kDeg / 9.81;
+  }
+  if (!s.errors) return e;
+  e.accel_matrix = am;
+  e.gyro_matrix = gm;
+  e.accel_offset = off;
+  e.gyro_bias = bias;
+  e.gyro_g_sensitivity = gsens.asDiagonal();
+  e.gyro_drift_rw = s.gyro_drift_rw_dps_per_sqrt_s * kDeg;
+  const auto cfg = static_cast<std::size_t>(std::clamp(s.dlpf_cfg, 0, 6));
+  const double accel_bw = std::sqrt(kAccelBandwidth[cfg] / kAccelBandwidth[0]);
+  const double gyro_bw = std::sqrt(kGyroBandwidth[cfg] / kGyroBandwidth[0]);
+  for (int i = 0; i < 3; ++i) e.accel_noise[i] = s.accel_noise_mg[static_cast<std::size_t>(i)] * kMg * accel_bw;
+  e.gyro_noise = s.gyro_noise_dps * kDeg * gyro_bw;
+  return e;
+}
+
+std::vector<std::int64_t> draw_timestamps(const SensorSettings& s, double duration_s, Rng& rng) {
+  std::vector<std::int64_t> t;
+  const auto span = static_cast<double>(s.first_timestamp_max_ms - s.first_timestamp_min_ms);
+  const std::int64_t t0 = s.first_timestamp_min_ms + static_cast<std::int64_t>(std::floor(rng.uniform() * span));
+  const auto step = static_cast<std::int64_t>(std::lround(s.sample_period_ms));
+  const double late_span = s.late_step_max_ms - s.late_step_min_ms + 1;
+  for (std::int64_t x = t0; static_cast<double>(x - t0) * 1e-3 <= duration_s;) {
+    t.push_back(x);
+    x += rng.uniform() < s.late_step_probability
+             ? s.late_step_min_ms + static_cast<std::int64_t>(std::floor(rng.uniform() * late_span))
+             : step;
+  }
+  return t;
+}
+
+engine::ImuSeries sense(const FootPath& path, const std::vector<double>& t_s, const ImuErrors& e,
+                        const SensorSettings& s, Rng& rng) {
+  if (s.dlpf_cfg < 0 || s.dlpf_cfg > 6) throw std::invalid_argument("DLPF_CFG must be 0..6");
+  const auto cfg = static_cast<std::size_t>(s.dlpf_cfg);
+  const Mat3 C_bf = e.C_fb.transpose();
+  auto body = [&](double t, Vec3& f, Vec3& w) {
+    const FootKinematics k = evaluate(path, t);
+    f = C_bf * k.f_force;
+    w = C_bf * k.f_omega;
+  };
+  // DLPF_CFG 0 (the prototype's): 260/256 Hz is flat over the foot's band; the gyro's 0.98 ms
+  // delay remains, so the readings are point samples of the motion (gyro 0.98 ms earlier).
+  // Higher settings: the filter on a 1 kHz grid of the motion.
+  std::vector<Vec3> f_true(t_s.size()), w_true(t_s.size());
+  if (cfg == 0) {
+    const double gyro_delay = s.errors ? kGyroDelayMs[0] * 1e-3 : 0.0;
+    for (std::size_t k = 0; k < t_s.size(); ++k) {
+      Vec3 unused;
+      body(t_s[k], f_true[k], unused);
+      body(t_s[k] - gyro_delay, unused, w_true[k]);
+    }
+  } else {
+    TwoPole fa(kAccelBandwidth[cfg]), fg(kGyroBandwidth[cfg]);
+    Vec3 fy = Vec3::Zero(), wy = Vec3::Zero();
+    long ms = -1;
+    for (std::size_t k = 0; k < t_s.size(); ++k) {
+      const long target = std::lround(t_s[k] * 1e3);
+      for (; ms < target; ++ms) {
+        Vec3 f, w;
+        body(static_cast<double>(ms + 1) * 1e-3, f, w);
+        fy = fa(f);
+        wy = fg(w);
+      }
+      f_true[k] = fy;
+      w_true[k] = wy;
+    }
+  }
+  engine::ImuSeries out(t_s.size());
+  Vec3 drift = Vec3::Zero();
+  for (std::size_t k = 0; k < t_s.size(); ++k) {
+    if (k > 0) {
+      const double sd = e.gyro_drift_rw * std::sqrt(std::max(0.0, t_s[k] - t_s[k - 1]));
+      for (int i = 0; i < 3; ++i) drift[i] += sd * rng.normal();
+    }
+    Vec3 na, ng;
+    for (int i = 0; i < 3; ++i) {
+      na[i] = e.accel_noise[i] * rng.normal();
+      ng[i] = e.gyro_noise * rng.normal();
+    }
+    out[k].t_s = t_s[k];
+    out[k].b_f = e.accel_matrix * f_true[k] + e.accel_offset + na;
+    out[k].b_omega = e.gyro_matrix * w_true[k] + e.gyro_bias + drift + e.gyro_g_sensitivity * f_true[k] + ng;
+  }
+  return out;
+}
+
+std::array<std::int32_t, 6> to_counts(const engine::ImuSample& x, engine::RangeConfig config) {
+  const double a_scale = engine::kAccelLsbPerG[static_cast<std::size_t>(config.accel)] / engine::kReferenceGravity;
+  const double g_scale = engine::kGyroLsbPerDps[static_cast<std::size_t>(config.gyro)] * 180.0 / engine::kPi;
+  auto count = [](double v) {  // round half away from zero, then clip (last)
+    const double r = std::clamp(std::round(v), static_cast<double>(engine::kCountMin), static_cast<double>(engine::kCountMax));
+    return static_cast<std::int32_t>(r);
+  };
+  std::array<std::int32_t, 6> c{};
+  for (int i = 0; i < 3; ++i) {
+    c[static_cast<std::size_t>(i)] = count(x.b_f[i] * a_scale);
+    c[static_cast<std::size_t>(i + 3)] = count(x.b_omega[i] * g_scale);
+  }
+  return c;
+}
+
+}  // namespace pdr::datasets::sim
