@@ -15,3 +15,7 @@ target_compile_definitions(pdr_experiments PRIVATE PDR_VERSION="${PROJECT_VERSIO
 add_executable(pdrbench cli/main.cpp)
 target_link_libraries(pdrbench PRIVATE pdr::experiments pdr::options)
 set_target_properties(pdrbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+
+if(PDR_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
