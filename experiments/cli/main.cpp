@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   pdr::cli::add_walk_command(app, exit_code);
   pdr::cli::add_algorithms_command(app, exit_code);
   pdr::cli::add_stats_command(app, exit_code);
+  pdr::cli::add_run_command(app, exit_code);
+  pdr::cli::add_check_command(app, exit_code);
+  pdr::cli::add_merge_command(app, exit_code);
   pdr::cli::add_simulate_command(app, exit_code);
   pdr::cli::add_signature_command(app, exit_code);
   try {

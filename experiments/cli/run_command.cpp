@@ -1,0 +1,72 @@
+// pdrbench run CONFIG: the sweep of a YAML config, its outputs, Tables III and IV on stdout.
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "experiments/cli/commands.hpp"
+#include "experiments/config.hpp"
+#include "experiments/interrupt.hpp"
+#include "experiments/results.hpp"
+#include "experiments/runner.hpp"
+#include "reports/atomic_file.hpp"
+#include "reports/outputs.hpp"
+#include "reports/tables.hpp"
+
+namespace pdr::cli {
+
+namespace {
+struct RunCli {
+  std::string config;
+  std::string out;
+  std::size_t threads = 0;
+  std::string data;
+  std::string shard;
+  bool strict_time = false;
+};
+
+int run(const RunCli& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto config = experiments::load_sweep_config(o.config, o.data.empty() ? std::nullopt : std::optional(o.data));
+  for (auto& d : config.datasets) d.strict_timestamps = o.strict_time;
+  experiments::RunOptions ro;
+  ro.threads = o.threads;
+  if (!o.shard.empty()) ro.shard = experiments::parse_shard(o.shard);
+  const std::string out = o.out.empty() ? config.outputs.dir : o.out;
+  reports::ensure_writable_dir(out);  // before any work
+  ro.progress = ::isatty(STDERR_FILENO) != 0;
+  ro.command_line = "pdrbench run " + o.config + (o.out.empty() ? "" : " --out " + o.out) +
+                    (o.threads ? " --threads " + std::to_string(o.threads) : "") +
+                    (o.data.empty() ? "" : " --data " + o.data) + (o.shard.empty() ? "" : " --shard " + o.shard) +
+                    (o.strict_time ? " --strict-time" : "");
+  auto results = experiments::run_sweep(config, ro);
+  const auto t1 = std::chrono::steady_clock::now();
+  experiments::compute_statistics(results);
+  results.provenance.seconds_stats = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  {
+    experiments::DeferInterrupts hold;  // Ctrl-C now waits until every output file is complete
+    reports::write_outputs(out, results, {config.outputs.figures, ro.shard.active()});
+  }
+  std::cout << reports::main_tables_markdown(results);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cerr << "pdrbench: " << results.walks.size() << " walk runs"
+            << (ro.shard.active() ? " (shard " + ro.shard.text() + " of " + std::to_string(results.provenance.total_jobs) + " jobs)" : "")
+            << ", " << results.failed() << " failed (excluded from statistics); wrote " << out << " in "
+            << reports::fixed(s, 2) << " s\n";
+  return 0;
+}
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunCli>();
+  auto* sub = app.add_subcommand("run", "Run the sweep of a YAML config; write results.json, tables.md, walks.csv, figures, index.html");
+  sub->add_option("CONFIG", o->config, "Sweep config (YAML), e.g. configs/paper.yaml")->required();
+  sub->add_option("--out,-o", o->out, "Output folder (default: outputs.dir of the config)");
+  sub->add_option("--threads,-j", o->threads, "Worker threads (default: all cores)");
+  sub->add_option("--data", o->data, "Folder of real walks, replacing the path of every real and emulated dataset");
+  sub->add_option("--shard", o->shard, "Run only slice K of N of the job list (K/N, 1-based); combine with `pdrbench merge`");
+  sub->add_flag("--strict-time", o->strict_time, "Timestamps going back or jumping in a real walk are an error, not a warning");
+  sub->callback([o, &exit_code] { exit_code = run(*o); });
+}
+
+}  // namespace pdr::cli

@@ -1,0 +1,337 @@
+#include "experiments/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "datasets/input_error.hpp"
+#include "experiments/algorithm_config.hpp"
+#include "reports/atomic_file.hpp"
+
+namespace pdr::experiments {
+
+namespace fs = std::filesystem;
+
+const char* dataset_kind_name(DatasetKind k) {
+  switch (k) {
+    case DatasetKind::kSimulated: return "simulated";
+    case DatasetKind::kReal: return "real";
+    case DatasetKind::kEmulated: return "emulated";
+  }
+  return "?";
+}
+
+std::string fnv1a_hex(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64 offset basis
+  for (char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+namespace {
+
+/// Everything a validation message needs: the file and its lines (for unit comments).
+class Reader {
+ public:
+  Reader(std::string file, const std::string& text) : file_(std::move(file)) {
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) lines_.push_back(l);
+  }
+  static std::size_t line_of(const YAML::Node& n) {
+    return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0;
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& problem) const {
+    throw datasets::InputError(file_, line_of(n), problem);
+  }
+  [[noreturn]] void fail_line(std::size_t line, const std::string& problem) const {
+    throw datasets::InputError(file_, line, problem);
+  }
+  /// Rejects keys outside `allowed`; requires a map.
+  void keys(const YAML::Node& n, const std::string& what, std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) fail(n, what + " must be a map of key: value");
+    for (const auto& kv : n) {
+      const auto key = kv.first.as<std::string>();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, "unknown key '" + key + "' in " + what + " (allowed: " + list + ")");
+      }
+    }
+  }
+  template <class T>
+  T as(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be a single value");
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(n, what + ": cannot read '" + n.Scalar() + "'");
+    }
+  }
+  double positive(const YAML::Node& n, const std::string& what) const {
+    const auto v = as<double>(n, what);
+    if (!(v > 0.0) || !std::isfinite(v)) fail(n, what + " must be a positive number, got " + n.Scalar());
+    return v;
+  }
+  /// The unit written in the comment of the value's line ("0.6 # rad/s" -> "rad/s"), if any.
+  std::string unit_comment(const YAML::Node& n) const {
+    const auto line = line_of(n);
+    if (line == 0 || line > lines_.size()) return {};
+    const auto& l = lines_[line - 1];
+    const auto hash = l.find(" #");
+    if (hash == std::string::npos) return {};
+    std::istringstream rest(l.substr(hash + 2));
+    std::string unit;
+    rest >> unit;
+    return unit;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::vector<std::string> lines_;
+};
+
+std::vector<int> read_imus(const Reader& r, const YAML::Node& n) {
+  if (!n) return {1};
+  if (!n.IsSequence() || n.size() == 0) r.fail(n, "imus must be a list such as [1] or [1, 2]");
+  std::vector<int> imus;
+  for (const auto& x : n) {
+    const int imu = r.as<int>(x, "imus");
+    if (imu != 1 && imu != 2) r.fail(x, "imus: an IMU is 1 or 2, got " + x.Scalar());
+    if (std::find(imus.begin(), imus.end(), imu) != imus.end()) r.fail(x, "imus: IMU " + x.Scalar() + " listed twice");
+    imus.push_back(imu);
+  }
+  return imus;
+}
+
+fs::path project_root(const fs::path& config_file) {
+  std::error_code ec;
+  auto dir = fs::absolute(config_file, ec).parent_path();
+  for (auto d = dir; !d.empty(); d = d.parent_path()) {
+    if (fs::exists(d / ".git", ec)) return d;
+    if (d == d.parent_path()) break;
+  }
+  return dir;
+}
+
+DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& root,
+                         const std::optional<std::string>& data_dir) {
+  DatasetSpec d;
+  d.line = Reader::line_of(n);
+  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind: simulated, real or emulated");
+  const auto kind = r.as<std::string>(n["kind"], "kind");
+  if (kind == "simulated") {
+    d.kind = DatasetKind::kSimulated;
+    r.keys(n, "a simulated dataset", {"kind", "walks", "seed", "regime", "length", "imus"});
+    if (n["walks"]) {
+      const auto w = r.as<long long>(n["walks"], "walks");
+      if (w < 1) r.fail(n["walks"], "walks must be at least 1, got " + n["walks"].Scalar());
+      d.walks = static_cast<std::size_t>(w);
+    }
+    if (n["seed"]) d.seed = r.as<std::uint64_t>(n["seed"], "seed");
+    if (n["regime"]) {
+      d.regime = r.as<std::string>(n["regime"], "regime");
+      if (d.regime != "seed" && d.regime != "normal") r.fail(n["regime"], "regime is seed or normal, got " + d.regime);
+    }
+    if (n["length"]) d.length_m = r.positive(n["length"], "length [m]");
+  } else if (kind == "real" || kind == "emulated") {
+    d.kind = kind == "real" ? DatasetKind::kReal : DatasetKind::kEmulated;
+    r.keys(n, "a " + kind + " dataset", {"kind", "path", "imus", "true_length"});
+    std::string path = "../shared/datasets/iez";
+    if (n["path"]) path = r.as<std::string>(n["path"], "path");
+    if (data_dir) {
+      d.path = *data_dir;
+    } else {
+      d.path = fs::path(path).is_absolute() ? path : (root / path).lexically_normal().string();
+    }
+    std::error_code ec;
+    if (!fs::is_directory(d.path, ec))
+      r.fail(n["path"] ? n["path"] : n, "data folder " + d.path + " does not exist" +
+                                            (data_dir ? " (from --data)" : " (use --data DIR to point elsewhere)"));
+    if (n["true_length"]) d.true_length_m = r.positive(n["true_length"], "true_length [m]");
+  } else {
+    r.fail(n["kind"], "unknown dataset kind '" + kind + "' (simulated, real, emulated)");
+  }
+  d.imus = read_imus(r, n["imus"]);
+  return d;
+}
+
+AlgorithmSpec read_algorithm(const Reader& r, const YAML::Node& n) {
+  r.keys(n, "an algorithm entry", {"label", "id", "parameters"});
+  AlgorithmSpec a;
+  a.line = Reader::line_of(n);
+  if (!n["id"]) r.fail(n, "an algorithm entry needs an id");
+  a.id = r.as<std::string>(n["id"], "id");
+  a.label = n["label"] ? r.as<std::string>(n["label"], "label") : a.id;
+  if (a.label.empty() || a.label.find_first_of(",\"\n@") != std::string::npos)
+    r.fail(n["label"] ? n["label"] : n, "label '" + a.label + "' must be non-empty, without , \" @ or newlines");
+  std::unique_ptr<engine::Algorithm> alg;
+  try {
+    alg = make_algorithm_or_throw(a.id);
+  } catch (const std::invalid_argument& e) {
+    r.fail(n["id"], e.what());
+  }
+  if (const auto& p = n["parameters"]) {
+    if (!p.IsMap()) r.fail(p, "parameters must be a map of key: value # unit");
+    const auto infos = alg->parameters();
+    for (const auto& kv : p) {
+      const auto key = kv.first.as<std::string>();
+      if (!kv.second.IsScalar()) r.fail(kv.second, "parameter " + key + " needs one value");
+      const auto value = kv.second.Scalar();
+      try {
+        set_field_parameter(*alg, key, value);
+      } catch (const std::invalid_argument& e) {
+        r.fail(kv.first, e.what());
+      }
+      // A unit written beside the value must be the parameter's field unit: a config saying
+      // "# deg/s" for a rad/s parameter would otherwise be silently 57 times off.
+      const auto unit = r.unit_comment(kv.second);
+      const auto info = std::find_if(infos.begin(), infos.end(), [&](const auto& i) { return i.key == key; });
+      if (!unit.empty() && info != infos.end() && unit != info->unit)
+        r.fail(kv.second, "parameter " + key + " is given in " + info->unit + ", but the comment says " + unit);
+      a.parameters.emplace_back(key, value);
+    }
+  }
+  return a;
+}
+
+std::pair<std::string, std::string> split_cell(const Reader& r, const YAML::Node& n) {
+  const auto s = r.as<std::string>(n, "comparison cell");
+  const auto at = s.rfind('@');
+  if (at == std::string::npos || at == 0) r.fail(n, "a comparison cell is LABEL@CODE (e.g. 15IEZ+ZARU@C03), got " + s);
+  return {s.substr(0, at), s.substr(at + 1)};
+}
+
+void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
+  auto& s = c.statistics;
+  s.comparison_sets = {"same_algorithm", "same_configuration"};
+  if (!n) return;
+  r.keys(n, "statistics", {"outliers", "alpha", "comparisons"});
+  if (const auto& o = n["outliers"]) {
+    r.keys(o, "statistics.outliers", {"rule", "k"});
+    if (o["rule"]) {
+      s.outlier_rule = r.as<std::string>(o["rule"], "outliers.rule");
+      if (s.outlier_rule != "none" && s.outlier_rule != "mean_sd" && s.outlier_rule != "median_mad")
+        r.fail(o["rule"], "outliers.rule is none, mean_sd or median_mad, got " + s.outlier_rule);
+    }
+    if (o["k"]) s.outlier_k = r.positive(o["k"], "outliers.k [sd]");
+  }
+  if (n["alpha"]) {
+    s.alpha = r.as<double>(n["alpha"], "alpha");
+    if (!(s.alpha > 0.0 && s.alpha < 1.0)) r.fail(n["alpha"], "alpha must lie in (0, 1), got " + n["alpha"].Scalar());
+  }
+  if (const auto& cmp = n["comparisons"]) {
+    if (!cmp.IsSequence()) r.fail(cmp, "comparisons must be a list");
+    s.comparison_sets.clear();
+    for (const auto& e : cmp) {
+      if (e.IsScalar()) {
+        const auto set = e.Scalar();
+        if (set != "same_algorithm" && set != "same_configuration")
+          r.fail(e, "unknown comparison set '" + set + "' (same_algorithm, same_configuration, or {a: LABEL@CODE, b: LABEL@CODE})");
+        s.comparison_sets.push_back(set);
+        continue;
+      }
+      r.keys(e, "a comparison", {"a", "b"});
+      if (!e["a"] || !e["b"]) r.fail(e, "a comparison needs a and b");
+      for (const auto& side : {e["a"], e["b"]}) {
+        const auto [label, code] = split_cell(r, side);
+        if (std::none_of(c.algorithms.begin(), c.algorithms.end(), [&](const auto& a) { return a.label == label; }))
+          r.fail(side, "comparison names algorithm label '" + label + "', which the config does not define");
+        const auto rc = engine::parse_config_code(code);
+        if (!rc || std::find(c.configurations.begin(), c.configurations.end(), *rc) == c.configurations.end())
+          r.fail(side, "comparison names configuration '" + code + "', which is not in configurations");
+      }
+      s.comparison_pairs.emplace_back(e["a"].Scalar(), e["b"].Scalar());
+    }
+  }
+}
+
+}  // namespace
+
+SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
+                               const std::optional<std::string>& data_dir) {
+  Reader r(path, text);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw datasets::InputError(path, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
+                               "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) r.fail_line(1, "a sweep config is a map with datasets, algorithms, configurations, ...");
+  r.keys(root, "the sweep config", {"name", "description", "datasets", "algorithms", "configurations", "statistics", "outputs"});
+  SweepConfig c;
+  c.path = path;
+  c.text = text;
+  c.name = root["name"] ? r.as<std::string>(root["name"], "name") : fs::path(path).stem().string();
+  if (root["description"]) c.description = r.as<std::string>(root["description"], "description");
+
+  const auto& confs = root["configurations"];
+  if (!confs) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
+  if (confs.IsScalar() && confs.Scalar() == "all") {
+    for (int a = 0; a < 4; ++a)
+      for (int g = 0; g < 4; ++g) c.configurations.push_back({a, g});
+  } else {
+    if (!confs.IsSequence() || confs.size() == 0) r.fail(confs, "configurations must be a list of codes C00 .. C33, or all");
+    for (const auto& x : confs) {
+      const auto code = r.as<std::string>(x, "configuration");
+      const auto rc = engine::parse_config_code(code);
+      if (!rc) r.fail(x, "unknown configuration '" + code + "' (C<a><g>, a and g in 0..3: C00 .. C33)");
+      if (std::find(c.configurations.begin(), c.configurations.end(), *rc) != c.configurations.end())
+        r.fail(x, "configuration " + code + " listed twice");
+      c.configurations.push_back(*rc);
+    }
+  }
+
+  const auto& ds = root["datasets"];
+  if (!ds || !ds.IsSequence() || ds.size() == 0) r.fail(ds ? ds : root, "datasets must be a non-empty list");
+  const auto proj = project_root(path);
+  for (const auto& d : ds) c.datasets.push_back(read_dataset(r, d, proj, data_dir));
+
+  const auto& algs = root["algorithms"];
+  if (!algs || !algs.IsSequence() || algs.size() == 0) r.fail(algs ? algs : root, "algorithms must be a non-empty list");
+  std::set<std::string> labels;
+  for (const auto& a : algs) {
+    auto spec = read_algorithm(r, a);
+    if (!labels.insert(spec.label).second)
+      r.fail(a, "label '" + spec.label + "' used twice; give each parameter variant its own label");
+    c.algorithms.push_back(std::move(spec));
+  }
+
+  read_statistics(r, root["statistics"], c);
+
+  c.outputs.dir = "pdrbench-results/" + c.name;
+  if (const auto& o = root["outputs"]) {
+    r.keys(o, "outputs", {"dir", "figures", "trajectory_stride"});
+    if (o["dir"]) c.outputs.dir = r.as<std::string>(o["dir"], "outputs.dir");
+    if (o["figures"]) c.outputs.figures = r.as<bool>(o["figures"], "outputs.figures");
+    if (o["trajectory_stride"]) {
+      const auto s = r.as<long long>(o["trajectory_stride"], "outputs.trajectory_stride");
+      if (s < 1) r.fail(o["trajectory_stride"], "trajectory_stride must be at least 1 sample");
+      c.outputs.trajectory_stride = static_cast<std::size_t>(s);
+    }
+  }
+  return c;
+}
+
+SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir) {
+  std::string text;
+  try {
+    text = reports::read_file(path);
+  } catch (const std::runtime_error&) {
+    throw datasets::InputError(path, 0, "cannot read the sweep config");
+  }
+  return parse_sweep_config(text, path, data_dir);
+}
+
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec) {
+  auto a = make_algorithm_or_throw(spec.id);
+  for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v);
+  return a;
+}
+
+}  // namespace pdr::experiments

@@ -1,0 +1,76 @@
+#pragma once
+// The sweep configuration (YAML, field units written beside each value, unknown keys are errors
+// naming file:line). Example and every key: configs/paper.yaml. Converted once, here: algorithm
+// parameters go through set_field_parameter (field units -> SI); lengths are metres.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/algorithm.hpp"
+#include "engine/mpu6050.hpp"
+#include "reports/sweep.hpp"
+
+namespace pdr::experiments {
+
+enum class DatasetKind { kSimulated, kReal, kEmulated };
+const char* dataset_kind_name(DatasetKind k);
+
+struct DatasetSpec {
+  DatasetKind kind = DatasetKind::kSimulated;
+  std::size_t line = 0;           ///< where it was declared (for messages)
+  std::vector<int> imus{1};       ///< which IMU of each two-IMU walk
+  // simulated
+  std::size_t walks = 30;         ///< per configuration
+  std::uint64_t seed = 1;
+  std::string regime = "seed";    ///< "seed" (0.82-0.98 m/s) or "normal" (1.2-1.4 m/s)
+  double length_m = 22.1;         ///< true circuit length D_T [m]
+  // real and emulated: a folder of prototype files conf-<a1><g1><a2><g2>-*.csv
+  std::string path;               ///< resolved (absolute or relative to the working folder)
+  std::optional<double> true_length_m;  ///< D_T override; 22.1 m otherwise
+  bool strict_timestamps = false;       ///< time going back or jumping is an error (run --strict-time)
+};
+
+struct AlgorithmSpec {
+  std::string label;  ///< unique; the table row
+  std::string id;     ///< registered algorithm id
+  std::vector<std::pair<std::string, std::string>> parameters;  ///< key, value in field units
+  std::size_t line = 0;
+};
+
+struct OutputSpec {
+  std::string dir;                     ///< default output folder (relative to the working folder)
+  bool figures = true;
+  std::size_t trajectory_stride = 5;   ///< keep every n-th sample of each walk for the figures
+};
+
+struct SweepConfig {
+  std::string path;   ///< the YAML file
+  std::string text;   ///< its content (hashed into the provenance)
+  std::string name;
+  std::string description;
+  std::vector<DatasetSpec> datasets;
+  std::vector<AlgorithmSpec> algorithms;
+  std::vector<engine::RangeConfig> configurations;
+  reports::StatisticsOptions statistics;
+  OutputSpec outputs;
+};
+
+/// Reads and validates a sweep configuration. Relative data paths resolve against the project
+/// root (the nearest ancestor of the file holding .git, else the file's folder); `data_dir`
+/// (--data) replaces the path of every real and emulated dataset. Throws datasets::InputError
+/// (file, line, problem) for anything wrong.
+SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir = {});
+SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
+                               const std::optional<std::string>& data_dir = {});
+
+/// A configured instance of an algorithm entry (already validated by the loader).
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec);
+
+/// FNV-1a 64-bit hash as 16 hex digits (config provenance).
+std::string fnv1a_hex(std::string_view text);
+
+}  // namespace pdr::experiments

@@ -1,0 +1,21 @@
+#pragma once
+// Statistics of a sweep from its walk records (algorithms.md section 9): per cell and metric,
+// one pass of outlier removal, descriptive statistics and Shapiro-Wilk on what remains; Welch's
+// test for every pair of cells and for the named comparisons (Holm-adjusted within each metric).
+// Run on a whole sweep, or on the union of merged shards.
+#include <string>
+#include <vector>
+
+#include "reports/sweep.hpp"
+
+namespace pdr::experiments {
+
+/// Fills cells, all_pairs and comparisons from walks, algorithms, configurations and statistics.
+void compute_statistics(reports::SweepResults& r);
+
+/// Merges shard results of the same sweep (same config hash and job count) into one, walks in
+/// job order; throws std::invalid_argument when they do not belong together, overlap, or leave
+/// jobs missing. Statistics are not computed.
+reports::SweepResults merge_results(std::vector<reports::SweepResults> parts);
+
+}  // namespace pdr::experiments

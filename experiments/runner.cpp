@@ -1,0 +1,334 @@
+#include "experiments/runner.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "datasets/iez_csv.hpp"
+#include "datasets/input_error.hpp"
+#include "datasets/loader.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
+#include "engine/metrics.hpp"
+#include "reports/build_info.hpp"
+
+#ifndef PDR_VERSION
+#define PDR_VERSION "unknown"
+#endif
+
+namespace pdr::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool dominates(engine::RangeConfig wide, engine::RangeConfig narrow) {
+  return wide.accel >= narrow.accel && wide.gyro >= narrow.gyro;
+}
+
+/// Prototype files of a folder, sorted by name, with their IMUs' configurations.
+std::vector<std::string> prototype_files(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const auto name = e.path().filename().string();
+    if (e.is_regular_file() && name.rfind("conf-", 0) == 0 && e.path().extension() == ".csv")
+      files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw datasets::InputError(dir, 0, "no prototype files conf-<a1><g1><a2><g2>-*.csv in this folder");
+  return files;
+}
+
+datasets::Recording materialize_simulated(const SweepConfig& c, const RecordingRef& ref) {
+  const auto& ds = c.datasets[ref.dataset];
+  datasets::sim::SimulationRequest req;
+  req.config = ref.config;
+  req.seed = ds.seed;
+  req.walks = 1;
+  req.regime = datasets::sim::parse_regime(ds.regime);
+  req.length_m = ds.length_m;
+  // Walk k of a seed is generated alone, in whatever job and thread needs it.
+  const auto walk = datasets::sim::simulate_walk(req, static_cast<int>(ref.walk_index) + 1);
+  return datasets::sim::to_recording(walk, ref.imu, ref.config);
+}
+
+std::vector<reports::Point2> downsample(const std::vector<engine::Vec3>& n_pos, std::size_t stride) {
+  std::vector<reports::Point2> out;
+  if (n_pos.empty()) return out;
+  out.reserve(n_pos.size() / stride + 2);
+  for (std::size_t k = 0; k < n_pos.size(); k += stride)
+    out.push_back({static_cast<float>(n_pos[k].x()), static_cast<float>(n_pos[k].y())});
+  if ((n_pos.size() - 1) % stride != 0)
+    out.push_back({static_cast<float>(n_pos.back().x()), static_cast<float>(n_pos.back().y())});
+  return out;
+}
+
+/// Live progress on stderr: done/total, rate, ETA; only when asked (stderr is a terminal).
+class Progress {
+ public:
+  Progress(bool on, std::size_t total) : on_(on), total_(total), start_(clock::now()) {
+    if (on_) thread_ = std::thread([this] { loop(); });
+  }
+  ~Progress() {
+    if (!on_) return;
+    {
+      std::lock_guard lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    print();
+    std::fputc('\n', stderr);
+  }
+  void add(std::size_t n) { done_.fetch_add(n, std::memory_order_relaxed); }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  void loop() {
+    std::unique_lock lock(m_);
+    while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) print();
+  }
+  void print() const {
+    const auto done = done_.load(std::memory_order_relaxed);
+    const double s = std::chrono::duration<double>(clock::now() - start_).count();
+    const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
+    const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    std::fprintf(stderr, "\r%zu/%zu walk runs, %.0f/s, ETA %.1f s   ", done, total_, rate, eta);
+    std::fflush(stderr);
+  }
+  bool on_;
+  std::size_t total_;
+  clock::time_point start_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace
+
+datasets::Recording emulate_narrower(const std::string& path, int imu, engine::RangeConfig source,
+                                     engine::RangeConfig target) {
+  if (!dominates(source, target))
+    throw std::invalid_argument("range emulation needs a narrower target: " + engine::config_code(target) +
+                                " from " + engine::config_code(source));
+  auto rows = datasets::read_iez_csv(path);
+  const std::size_t off = imu == 2 ? 6 : 0;
+  const auto su = [](int r) { return static_cast<std::size_t>(r); };
+  const double accel_ratio = engine::kAccelLsbPerG[su(target.accel)] / engine::kAccelLsbPerG[su(source.accel)];
+  const double gyro_ratio = engine::kGyroLsbPerDps[su(target.gyro)] / engine::kGyroLsbPerDps[su(source.gyro)];
+  for (auto& row : rows) {
+    for (std::size_t i = 0; i < 6; ++i) {
+      auto& c = row.counts[off + i];
+      const double ratio = i < 3 ? accel_ratio : gyro_ratio;
+      // A source reading at its limit was at least that large: it saturates the narrower range too.
+      const double v = engine::is_saturated(c) ? (c > 0 ? 1e9 : -1e9) : std::round(c * ratio);
+      c = static_cast<std::int32_t>(std::clamp(v, double(engine::kCountMin), double(engine::kCountMax)));
+    }
+  }
+  auto rec = datasets::to_recording(rows, imu, target, path);
+  rec.id += "@" + engine::config_code(target);
+  rec.source = path + " (" + engine::config_code(source) + " emulated as " + engine::config_code(target) + ")";
+  return rec;
+}
+
+std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
+  std::vector<RecordingRef> refs;
+  for (std::size_t d = 0; d < c.datasets.size(); ++d) {
+    const auto& ds = c.datasets[d];
+    std::vector<std::string> files;
+    if (ds.kind != DatasetKind::kSimulated) files = prototype_files(ds.path);
+    for (const auto target : c.configurations) {
+      RecordingRef ref;
+      ref.dataset = d;
+      ref.kind = ds.kind;
+      ref.config = target;
+      if (ds.kind == DatasetKind::kSimulated) {
+        for (std::size_t w = 0; w < ds.walks; ++w)
+          for (int imu : ds.imus) {
+            ref.walk_index = w;
+            ref.imu = imu;
+            ref.id = datasets::sim::walk_file_name(target, ds.seed, static_cast<int>(w) + 1) + "#imu" +
+                     std::to_string(imu);
+            refs.push_back(ref);
+          }
+        continue;
+      }
+      for (const auto& f : files)
+        for (int imu : ds.imus) {
+          const auto own = datasets::config_from_filename(f, imu);
+          if (!own) continue;
+          const auto name = fs::path(f).filename().string() + "#imu" + std::to_string(imu);
+          if (ds.kind == DatasetKind::kReal) {
+            if (!(*own == target)) continue;
+            ref.id = name;
+          } else {
+            // Only sources wide enough for every configuration of the sweep, so each
+            // configuration is compared on the same physical walks.
+            if (!std::all_of(c.configurations.begin(), c.configurations.end(),
+                             [&](auto t) { return dominates(*own, t); }))
+              continue;
+            ref.source_config = *own;
+            ref.id = name + "@" + engine::config_code(target);
+          }
+          ref.path = f;
+          ref.imu = imu;
+          refs.push_back(ref);
+        }
+    }
+  }
+  if (refs.empty())
+    throw std::invalid_argument(c.path + ": no recordings match the configurations of this sweep");
+  return refs;
+}
+
+datasets::Recording materialize(const SweepConfig& c, const RecordingRef& ref) {
+  const auto& ds = c.datasets[ref.dataset];
+  datasets::Recording rec;
+  switch (ref.kind) {
+    case DatasetKind::kSimulated: return materialize_simulated(c, ref);
+    case DatasetKind::kReal: {
+      datasets::LoadOptions o;
+      o.format = datasets::FileFormat::kIez;
+      o.imu = ref.imu;
+      o.config = ref.config;
+      o.strict_timestamps = ds.strict_timestamps;
+      rec = datasets::load_recording(ref.path, o);
+      break;
+    }
+    case DatasetKind::kEmulated: rec = emulate_narrower(ref.path, ref.imu, ref.source_config, ref.config); break;
+  }
+  if (ds.true_length_m) rec.true_length_m = *ds.true_length_m;
+  return rec;
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto bad = [&] { return std::invalid_argument("--shard takes K/N with 1 <= K <= N, got '" + text + "'"); };
+  if (slash == std::string::npos) throw bad();
+  std::size_t k = 0, n = 0;
+  try {
+    std::size_t used = 0;
+    k = std::stoul(text.substr(0, slash), &used);
+    if (used != slash) throw bad();
+    n = std::stoul(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw bad();
+  } catch (const std::logic_error&) {
+    throw bad();
+  }
+  if (k < 1 || k > n) throw bad();
+  return {k - 1, n};
+}
+
+std::pair<std::size_t, std::size_t> shard_range(std::size_t total, const Shard& s) {
+  return {total * s.index / s.count, total * (s.index + 1) / s.count};
+}
+
+reports::SweepResults results_skeleton(const SweepConfig& c) {
+  reports::SweepResults r;
+  for (const auto& a : c.algorithms) r.algorithms.push_back({a.label, a.id, a.parameters});
+  for (const auto rc : c.configurations) r.configurations.push_back(engine::config_code(rc));
+  r.statistics = c.statistics;
+  auto& p = r.provenance;
+  p.version = PDR_VERSION;
+  p.git_revision = reports::build_git_revision();
+  p.config_path = c.path;
+  p.config_name = c.name;
+  p.config_hash = fnv1a_hex(c.text);
+  for (const auto& d : c.datasets) {
+    if (d.kind == DatasetKind::kSimulated) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "simulated: %zu walks per configuration, seed %llu, regime %s, length %g m",
+                    d.walks, static_cast<unsigned long long>(d.seed), d.regime.c_str(), d.length_m);
+      p.datasets.push_back(buf);
+      p.seeds.push_back(d.seed);
+    } else {
+      p.datasets.push_back(std::string(dataset_kind_name(d.kind)) + ": " + d.path);
+    }
+  }
+  return r;
+}
+
+reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  auto results = results_skeleton(c);
+  const auto refs = list_recordings(c);
+  std::vector<std::unique_ptr<engine::Algorithm>> algorithms;
+  for (const auto& a : c.algorithms) algorithms.push_back(build_algorithm(a));
+  const std::size_t n_alg = algorithms.size();
+  const std::size_t total = refs.size() * n_alg;
+  const auto [begin, end] = shard_range(total, o.shard);
+  auto& walks = results.walks;
+  walks.resize(end - begin);
+  const std::size_t first_rec = begin / n_alg, last_rec = end == begin ? first_rec : (end - 1) / n_alg + 1;
+  const auto t1 = clock::now();
+
+  Progress progress(o.progress, end - begin);
+  const auto run_recording = [&](std::size_t r) {
+    const auto& ref = refs[r];
+    // Materialised inside the job: only a few recordings are alive at once.
+    const auto rec = materialize(c, ref);
+    const std::size_t a0 = std::max(begin, r * n_alg) - r * n_alg;
+    const std::size_t a1 = std::min(end, (r + 1) * n_alg) - r * n_alg;
+    for (std::size_t a = a0; a < a1; ++a) {
+      const std::size_t job = r * n_alg + a;
+      auto& w = walks[job - begin];
+      w.job = job;
+      w.algorithm = c.algorithms[a].label;
+      w.algorithm_id = c.algorithms[a].id;
+      w.config = engine::config_code(ref.config);
+      w.walk = rec.id;
+      w.dataset = dataset_kind_name(ref.kind);
+      w.imu = rec.imu;
+      w.samples = rec.samples.size();
+      w.true_length_m = rec.true_length_m;
+      w.clipped_accel = rec.clipped.accel_samples;
+      w.clipped_gyro = rec.clipped.gyro_samples;
+      const auto run = algorithms[a]->run(rec.samples);
+      if (!run.ok()) {
+        w.failure = run.diag.failure;
+      } else {
+        const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
+        w.EP = m.EP;
+        w.ED = m.ED;
+        w.distance_m = m.D_E;
+        w.displacement_m = m.D_if;
+        w.stationary_fraction = rec.samples.empty() ? 0.0
+                                                    : static_cast<double>(run.diag.stance_samples) /
+                                                          static_cast<double>(rec.samples.size());
+        if (c.outputs.figures) w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
+      }
+      progress.add(1);
+    }
+  };
+  const int threads = o.threads > 0 ? static_cast<int>(o.threads) : tbb::task_arena::automatic;
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first_rec, last_rec, 1), [&](const auto& range) {
+      for (std::size_t r = range.begin(); r != range.end(); ++r) run_recording(r);
+    });
+  });
+  const auto t2 = clock::now();
+  auto& p = results.provenance;
+  p.command_line = o.command_line;
+  p.threads = static_cast<std::size_t>(arena.max_concurrency());
+  p.shard = o.shard.active() ? o.shard.text() : "";
+  p.total_jobs = total;
+  p.seconds_load = std::chrono::duration<double>(t1 - t0).count();
+  p.seconds_run = std::chrono::duration<double>(t2 - t1).count();
+  return results;
+}
+
+}  // namespace pdr::experiments

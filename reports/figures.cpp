@@ -1,0 +1,238 @@
+#include "reports/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "stats/descriptive.hpp"
+
+namespace pdr::reports {
+
+namespace {
+
+constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                    "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+const char* color(std::size_t i) { return kPalette[i % (sizeof kPalette / sizeof kPalette[0])]; }
+
+std::string f1(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", x);
+  return buf;
+}
+
+std::string tick_text(double x, double step) {
+  char buf[32];
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(x) < step * 1e-6 ? 0.0 : x);
+  return buf;
+}
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+/// A step of 1, 2 or 5 times a power of ten giving about `n` intervals over `span`.
+double nice_step(double span, int n) {
+  if (!(span > 0.0)) return 1.0;
+  const double raw = span / n;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
+}
+
+/// Maps data coordinates to a plot rectangle of the SVG.
+struct Frame {
+  double x0, y0, w, h;           // pixels: top-left corner and size
+  double xmin, xmax, ymin, ymax;  // data
+  double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
+  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
+};
+
+std::string text(double x, double y, const std::string& s, const char* anchor = "middle", int size = 12,
+                 const std::string& extra = "") {
+  return "<text x=\"" + f1(x) + "\" y=\"" + f1(y) + "\" text-anchor=\"" + anchor + "\" font-size=\"" +
+         std::to_string(size) + "\"" + extra + ">" + esc(s) + "</text>\n";
+}
+
+std::string line(double x1, double y1, double x2, double y2, const char* stroke = "#000", double width = 1.0,
+                 const std::string& extra = "") {
+  return "<line x1=\"" + f1(x1) + "\" y1=\"" + f1(y1) + "\" x2=\"" + f1(x2) + "\" y2=\"" + f1(y2) +
+         "\" stroke=\"" + stroke + "\" stroke-width=\"" + f1(width) + "\"" + extra + "/>\n";
+}
+
+/// Frame, grid, ticks and axis titles.
+std::string axes(const Frame& f, const std::string& xlabel, const std::string& ylabel, bool xticks = true) {
+  std::string s = "<rect x=\"" + f1(f.x0) + "\" y=\"" + f1(f.y0) + "\" width=\"" + f1(f.w) + "\" height=\"" +
+                  f1(f.h) + "\" fill=\"#fff\" stroke=\"#444\"/>\n";
+  const double ys = nice_step(f.ymax - f.ymin, 5);
+  for (double y = std::ceil(f.ymin / ys) * ys; y <= f.ymax + ys * 1e-9; y += ys) {
+    s += line(f.x0, f.py(y), f.x0 + f.w, f.py(y), "#e4e4e4");
+    s += text(f.x0 - 5, f.py(y) + 4, tick_text(y, ys), "end", 11);
+  }
+  if (xticks) {
+    const double xs = nice_step(f.xmax - f.xmin, 5);
+    for (double x = std::ceil(f.xmin / xs) * xs; x <= f.xmax + xs * 1e-9; x += xs) {
+      s += line(f.px(x), f.y0, f.px(x), f.y0 + f.h, "#e4e4e4");
+      s += text(f.px(x), f.y0 + f.h + 15, tick_text(x, xs), "middle", 11);
+    }
+  }
+  if (!xlabel.empty()) s += text(f.x0 + f.w / 2, f.y0 + f.h + 32, xlabel);
+  const double cy = f.y0 + f.h / 2;
+  s += text(f.x0 - 42, cy, ylabel, "middle", 12, " transform=\"rotate(-90 " + f1(f.x0 - 42) + " " + f1(cy) + ")\"");
+  return s;
+}
+
+std::string svg_document(double w, double h, const std::string& body) {
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + f1(w) + "\" height=\"" + f1(h) + "\" viewBox=\"0 0 " +
+         f1(w) + " " + f1(h) + "\" font-family=\"Helvetica, Arial, sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" +
+         body + "</svg>\n";
+}
+
+Figure trajectory_figure(const SweepResults& r, const std::string& conf) {
+  // One square data window shared by every panel, so the panels compare at a glance.
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  std::size_t walks = 0;
+  for (const auto& w : r.walks) {
+    if (w.config != conf || w.trajectory.empty()) continue;
+    ++walks;
+    for (const auto& p : w.trajectory) {
+      xmin = std::min(xmin, double(p[0]));
+      xmax = std::max(xmax, double(p[0]));
+      ymin = std::min(ymin, double(p[1]));
+      ymax = std::max(ymax, double(p[1]));
+    }
+  }
+  if (walks == 0) xmin = ymin = -1.0, xmax = ymax = 1.0;
+  const double span = std::max(xmax - xmin, ymax - ymin) * 1.08 + 1e-6;
+  const double cx = (xmin + xmax) / 2, cy = (ymin + ymax) / 2;
+  const std::size_t n = r.algorithms.size();
+  const std::size_t cols = n <= 1 ? 1 : n <= 4 ? 2 : 3;
+  const std::size_t rows = (n + cols - 1) / cols;
+  const double side = 340, left = 60, top = 50, gap_x = 80, gap_y = 75;
+  const double nc = static_cast<double>(cols), nr = static_cast<double>(rows);
+  const double W = left + nc * side + (nc - 1) * gap_x + 30;
+  const double H = top + nr * side + (nr - 1) * gap_y + 75;
+  std::string body = text(W / 2, 24, "Trajectories, " + conf + ": all walks overlaid (o start, x end)", "middle", 16,
+                          " font-weight=\"bold\"");
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto& label = r.algorithms[a].label;
+    Frame f{left + double(a % cols) * (side + gap_x), top + double(a / cols) * (side + gap_y), side, side,
+            cx - span / 2, cx + span / 2, cy - span / 2, cy + span / 2};
+    body += axes(f, "x [m]", "y [m]");
+    std::size_t shown = 0;
+    std::string ends;
+    for (const auto& w : r.walks) {
+      if (w.config != conf || w.algorithm != label || w.trajectory.empty()) continue;
+      body += "<polyline fill=\"none\" stroke=\"" + std::string(color(a)) +
+              "\" stroke-opacity=\"0.45\" stroke-width=\"1\" points=\"";
+      for (const auto& p : w.trajectory) body += f1(f.px(p[0])) + "," + f1(f.py(p[1])) + " ";
+      body += "\"/>\n";
+      const auto& s = w.trajectory.front();
+      const auto& e = w.trajectory.back();
+      ends += "<circle cx=\"" + f1(f.px(s[0])) + "\" cy=\"" + f1(f.py(s[1])) +
+              "\" r=\"4\" fill=\"none\" stroke=\"#080\" stroke-width=\"1.5\"/>\n";
+      const double ex = f.px(e[0]), ey = f.py(e[1]);
+      ends += line(ex - 3, ey - 3, ex + 3, ey + 3, "#000", 1.5) + line(ex - 3, ey + 3, ex + 3, ey - 3, "#000", 1.5);
+      ++shown;
+    }
+    body += ends;
+    body += text(f.x0 + f.w / 2, f.y0 - 8, label + " (" + std::to_string(shown) + " walks)", "middle", 13,
+                 " font-weight=\"bold\"");
+  }
+  return {"trajectories_" + conf + ".svg",
+          "Trajectories of every walk in " + conf + ", one panel per algorithm (cf. the paper's Figs. 4-7).",
+          svg_document(W, H, body)};
+}
+
+struct Group {
+  std::string label;
+  std::vector<double> values;
+  const char* fill;
+};
+
+Figure box_figure(const std::string& file, const std::string& title, const std::string& ylabel,
+                  const std::vector<Group>& groups, const std::vector<std::pair<std::string, const char*>>& legend) {
+  const double slot = groups.size() > 8 ? 44 : 80;
+  const double left = 70, top = 50, plot_h = 360;
+  const double W = std::max(520.0, left + slot * double(groups.size()) + 40);
+  const bool rotate = groups.size() > 8;
+  const double H = top + plot_h + (rotate ? 120 : 60) + (legend.empty() ? 0 : 20);
+  double vmax = 0.0;
+  for (const auto& g : groups)
+    for (double v : g.values) vmax = std::max(vmax, v);
+  Frame f{left, top, slot * double(groups.size()), plot_h, 0.0, double(groups.size()), 0.0, vmax > 0 ? vmax * 1.05 : 1.0};
+  std::string body = text(W / 2, 24, title, "middle", 16, " font-weight=\"bold\"");
+  body += axes(f, "", ylabel, false);
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const auto& g = groups[i];
+    const double xc = f.px(double(i) + 0.5), half = slot * 0.3;
+    const double ly = top + plot_h + 16;
+    if (rotate)
+      body += text(xc, ly, g.label, "end", 11, " transform=\"rotate(-45 " + f1(xc) + " " + f1(ly) + ")\"");
+    else
+      body += text(xc, ly, g.label, "middle", 12);
+    if (g.values.empty()) continue;
+    std::vector<double> v = g.values;
+    std::sort(v.begin(), v.end());
+    const double q1 = stats::quantile_sorted(v, 0.25), med = stats::quantile_sorted(v, 0.5),
+                 q3 = stats::quantile_sorted(v, 0.75);
+    const double lo_fence = q1 - 1.5 * (q3 - q1), hi_fence = q3 + 1.5 * (q3 - q1);
+    const double wlo = *std::find_if(v.begin(), v.end(), [&](double x) { return x >= lo_fence; });
+    const double whi = *std::find_if(v.rbegin(), v.rend(), [&](double x) { return x <= hi_fence; });
+    body += line(xc, f.py(wlo), xc, f.py(q1)) + line(xc, f.py(q3), xc, f.py(whi));
+    body += line(xc - half / 2, f.py(wlo), xc + half / 2, f.py(wlo)) + line(xc - half / 2, f.py(whi), xc + half / 2, f.py(whi));
+    body += "<rect x=\"" + f1(xc - half) + "\" y=\"" + f1(f.py(q3)) + "\" width=\"" + f1(2 * half) + "\" height=\"" +
+            f1(std::max(0.5, f.py(q1) - f.py(q3))) + "\" fill=\"" + g.fill + "\" fill-opacity=\"0.55\" stroke=\"#222\"/>\n";
+    body += line(xc - half, f.py(med), xc + half, f.py(med), "#000", 2.0);
+    for (double x : v)
+      if (x < wlo || x > whi)
+        body += "<circle cx=\"" + f1(xc) + "\" cy=\"" + f1(f.py(x)) + "\" r=\"2.5\" fill=\"none\" stroke=\"#222\"/>\n";
+  }
+  double lx = left;
+  for (const auto& [name, fill] : legend) {
+    const double ly = H - 14;
+    body += "<rect x=\"" + f1(lx) + "\" y=\"" + f1(ly - 10) + "\" width=\"12\" height=\"12\" fill=\"" + fill +
+            "\" fill-opacity=\"0.55\" stroke=\"#222\"/>\n" + text(lx + 16, ly, name, "start", 12);
+    lx += 30 + 7.5 * double(name.size());
+  }
+  return {file, title + " (all successful walks; whiskers at 1.5 IQR)", svg_document(W, H, body)};
+}
+
+std::vector<double> values(const SweepResults& r, Metric m, const std::string* alg, const std::string* conf) {
+  std::vector<double> v;
+  for (const auto& w : r.walks)
+    if (w.ok() && (!alg || w.algorithm == *alg) && (!conf || w.config == *conf))
+      v.push_back(m == Metric::kEP ? w.EP : std::abs(w.ED));
+  return v;
+}
+
+}  // namespace
+
+std::vector<Figure> make_figures(const SweepResults& r) {
+  std::vector<Figure> out;
+  for (const auto& conf : r.configurations) out.push_back(trajectory_figure(r, conf));
+  for (Metric m : kMetrics) {
+    const std::string key = metric_key(m), title = metric_title(m);
+    std::vector<Group> by_alg, by_conf, by_both;
+    for (std::size_t a = 0; a < r.algorithms.size(); ++a)
+      by_alg.push_back({r.algorithms[a].label, values(r, m, &r.algorithms[a].label, nullptr), color(a)});
+    std::vector<std::pair<std::string, const char*>> legend;
+    for (std::size_t c = 0; c < r.configurations.size(); ++c) {
+      by_conf.push_back({r.configurations[c], values(r, m, nullptr, &r.configurations[c]), color(c)});
+      legend.emplace_back(r.configurations[c], color(c));
+    }
+    for (const auto& a : r.algorithms)
+      for (std::size_t c = 0; c < r.configurations.size(); ++c)
+        by_both.push_back({a.label + " " + r.configurations[c], values(r, m, &a.label, &r.configurations[c]), color(c)});
+    out.push_back(box_figure("box_" + key + "_by_algorithm.svg", title + " by algorithm", title, by_alg, {}));
+    out.push_back(box_figure("box_" + key + "_by_configuration.svg", title + " by configuration", title, by_conf, {}));
+    out.push_back(box_figure("box_" + key + "_by_algorithm_configuration.svg", title + " by algorithm and configuration",
+                             title, by_both, legend));
+  }
+  return out;
+}
+
+}  // namespace pdr::reports

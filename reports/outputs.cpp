@@ -1,0 +1,54 @@
+#include "reports/outputs.hpp"
+
+#include <filesystem>
+
+#include "reports/atomic_file.hpp"
+#include "reports/figures.hpp"
+#include "reports/results_json.hpp"
+#include "reports/tables.hpp"
+#include "reports/walks_csv.hpp"
+
+namespace pdr::reports {
+
+namespace fs = std::filesystem;
+
+std::string index_html(const SweepResults& r, const std::vector<Figure>& figures) {
+  std::string s =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + r.provenance.config_name +
+      ": pdrbench results</title>\n<style>body{font-family:Helvetica,Arial,sans-serif;margin:2em;max-width:1300px}"
+      "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right;"
+      "font-size:13px}td:first-child,th:first-child{text-align:left}.note{font-size:13px;color:#333}"
+      "figure{display:inline-block;margin:1em 1em 1em 0;vertical-align:top}figcaption{font-size:13px;max-width:700px}"
+      "img{max-width:100%;border:1px solid #ddd}</style></head><body>\n<h1>" +
+      r.provenance.config_name + ": Tables III and IV</h1>\n<p>";
+  s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, "
+       "<a href=\"walks.csv\">walks.csv</a>.</p>\n";
+  s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
+  if (!figures.empty()) {
+    s += "<h2>Figures</h2>\n";
+    for (const auto& f : figures)
+      s += "<figure><img src=\"figures/" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption +
+           "</figcaption></figure>\n";
+  }
+  s += "<h2>Comparisons and per-cell statistics</h2>\n";
+  for (Metric m : kMetrics) s += to_html(comparisons_table(r, m));
+  for (Metric m : kMetrics) s += to_html(cell_statistics_table(r, m));
+  return s + "</body></html>\n";
+}
+
+void write_outputs(const std::string& dir, const SweepResults& r, const OutputOptions& o) {
+  const fs::path d(dir);
+  write_file_atomic((d / "results.json").string(), results_to_json(r));
+  write_file_atomic((d / "tables.md").string(), tables_markdown(r));
+  write_file_atomic((d / "walks.csv").string(), walks_csv(r));
+  if (o.trajectories) write_file_atomic((d / "trajectories.json").string(), trajectories_to_json(r));
+  std::vector<Figure> figures;
+  if (o.figures) {
+    figures = make_figures(r);
+    fs::create_directories(d / "figures");
+    for (const auto& f : figures) write_file_atomic((d / "figures" / f.file).string(), f.svg);
+  }
+  write_file_atomic((d / "index.html").string(), index_html(r, figures));
+}
+
+}  // namespace pdr::reports

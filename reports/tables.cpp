@@ -1,0 +1,217 @@
+#include "reports/tables.hpp"
+
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <cstdio>
+
+#include "reports/paper_tables.hpp"
+
+namespace pdr::reports {
+
+namespace {
+
+std::string escape_html(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string escape_md(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+/// True when `value` lies outside the 95 % t confidence interval of the cell's mean.
+bool outside_ci(const stats::Descriptive& d, double value) {
+  if (d.n < 2 || !(d.sd > 0.0)) return false;
+  const boost::math::students_t t(static_cast<double>(d.n - 1));
+  const double half = boost::math::quantile(boost::math::complement(t, 0.025)) * d.sd / std::sqrt(static_cast<double>(d.n));
+  return std::abs(d.mean - value) > half;
+}
+
+std::string p_text(double p) {
+  char buf[32];
+  if (p < 1e-4) std::snprintf(buf, sizeof buf, "%.1e", p);
+  else std::snprintf(buf, sizeof buf, "%.4f", p);
+  return buf;
+}
+
+}  // namespace
+
+std::string fixed(double x, int decimals) {
+  if (!std::isfinite(x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+TextTable main_table(const SweepResults& r, Metric m) {
+  const bool ep = m == Metric::kEP;
+  TextTable t;
+  t.title = ep ? "Table III: mean positioning error EP (ours, paper in parentheses)"
+               : "Table IV: mean accumulated distance error |ED| (ours, paper in parentheses)";
+  t.header.push_back("algorithm");
+  for (const auto& c : r.configurations) t.header.push_back(c);
+  std::size_t flagged = 0, compared = 0;
+  for (const auto& a : r.algorithms) {
+    std::vector<std::string> row{a.label};
+    for (const auto& conf : r.configurations) {
+      const auto i = r.find_cell(a.label, conf);
+      const auto& s = r.cells[i].of(m);
+      std::string text = s.summary ? fixed(s.summary->mean, 5) : "-";
+      // The paper's value belongs to the default parameters of the algorithm id.
+      const auto paper = a.parameters.empty() ? paper_tables().lookup(ep, a.id, conf) : std::nullopt;
+      if (paper) {
+        text += " (" + fixed(*paper, 5) + ")";
+        if (s.summary) {
+          ++compared;
+          if (outside_ci(*s.summary, *paper)) {
+            text += " *";
+            ++flagged;
+          }
+        }
+      }
+      row.push_back(text);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (compared > 0) {
+    t.notes.push_back("* the paper's mean lies outside our 95 % confidence interval of the mean (one-sample t, alpha 0.05): " +
+                      std::to_string(flagged) + " of " + std::to_string(compared) + " cells.");
+    t.notes.push_back("Paper values: " + paper_tables().source + ".");
+  }
+  return t;
+}
+
+TextTable cell_statistics_table(const SweepResults& r, Metric m) {
+  TextTable t;
+  t.title = std::string("Per-cell statistics of ") + metric_title(m) + " (after outlier removal)";
+  t.header = {"algorithm", "config", "n", "failed", "removed", "mean", "sd", "median", "IQR", "Shapiro-Wilk W", "p"};
+  for (const auto& c : r.cells) {
+    const auto& s = c.of(m);
+    std::string removed;
+    for (std::size_t i = 0; i < s.removed_walks.size(); ++i) {
+      if (i > 0) removed += "; ";
+      removed += s.removed_walks[i];
+      removed += " = ";
+      removed += fixed(s.removed_values[i], 5);
+    }
+    const auto d = s.summary.value_or(stats::Descriptive{});
+    const double nan = std::nan("");
+    t.rows.push_back({c.algorithm, c.config, std::to_string(s.kept.size()) + "/" + std::to_string(s.n_valid),
+                      std::to_string(c.n_failed), removed.empty() ? "0" : removed, s.summary ? fixed(d.mean, 5) : "-",
+                      s.summary ? fixed(d.sd, 5) : "-", s.summary ? fixed(d.median, 5) : "-",
+                      s.summary ? fixed(d.iqr, 5) : "-", s.sw_W ? fixed(*s.sw_W, 4) : s.sw_note,
+                      s.sw_p ? p_text(*s.sw_p) : fixed(nan, 0)});
+  }
+  t.notes.push_back("n = walks kept / successful walks; failed walks are excluded from all statistics.");
+  return t;
+}
+
+TextTable comparisons_table(const SweepResults& r, Metric m) {
+  TextTable t;
+  t.title = std::string("Welch's t-tests on ") + metric_title(m) + " (named comparisons)";
+  t.header = {"a", "b", "mean a", "mean b", "t", "df", "p", "p (Holm)", "significant"};
+  std::size_t sig = 0, n = 0;
+  for (const auto& c : r.comparisons) {
+    if (c.metric != m) continue;
+    const auto& a = r.cells[c.a];
+    const auto& b = r.cells[c.b];
+    std::vector<std::string> row{a.algorithm + " " + a.config, b.algorithm + " " + b.config};
+    if (c.welch) {
+      const auto& w = *c.welch;
+      const bool s = c.p_holm && *c.p_holm < r.statistics.alpha;
+      sig += s;
+      ++n;
+      row.insert(row.end(), {fixed(w.mean_a, 5), fixed(w.mean_b, 5), fixed(w.t, 3), fixed(w.df, 1), p_text(w.p),
+                             c.p_holm ? p_text(*c.p_holm) : "-", s ? "yes" : "no"});
+    } else {
+      row.insert(row.end(), {"-", "-", "-", "-", c.note, "-", "-"});
+    }
+    t.rows.push_back(std::move(row));
+  }
+  t.notes.push_back(std::to_string(sig) + " of " + std::to_string(n) + " comparisons significant at alpha " +
+                    fixed(r.statistics.alpha, 3) + " after Holm's correction within " + metric_title(m) + ".");
+  return t;
+}
+
+std::string summary_paragraph(const SweepResults& r) {
+  const auto failed = r.failed();
+  std::string s = std::to_string(r.walks.size()) + " walk runs (" + std::to_string(r.algorithms.size()) + " algorithms x " +
+                  std::to_string(r.configurations.size()) + " configurations); " + std::to_string(failed) +
+                  " failed and excluded from the statistics";
+  if (failed > 0) {
+    s += " (";
+    std::size_t shown = 0;
+    for (const auto& w : r.walks)
+      if (!w.ok() && shown++ < 5) {
+        if (shown > 1) s += "; ";
+        s += w.algorithm + " on " + w.walk + ": " + w.failure;
+      }
+    s += shown > 5 ? "; ...)" : ")";
+  }
+  s += ". Outliers: " + r.statistics.outlier_rule + " with k = " + fixed(r.statistics.outlier_k, 1) +
+       ", one pass per cell and metric.";
+  return s;
+}
+
+std::string to_markdown(const TextTable& t) {
+  const auto cells = [](std::string& s, const std::vector<std::string>& row) {
+    s += '|';
+    for (const auto& c : row) {
+      s += ' ';
+      s += escape_md(c);
+      s += " |";
+    }
+    s += '\n';
+  };
+  std::string s = "### " + t.title + "\n\n";
+  cells(s, t.header);
+  s += '|';
+  for (std::size_t i = 0; i < t.header.size(); ++i) s += i == 0 ? "---|" : "---:|";
+  s += '\n';
+  for (const auto& row : t.rows) cells(s, row);
+  for (const auto& n : t.notes) {
+    s += '\n';
+    s += n;
+    s += '\n';
+  }
+  return s + "\n";
+}
+
+std::string to_html(const TextTable& t) {
+  std::string s = "<h3>" + escape_html(t.title) + "</h3>\n<table>\n<tr>";
+  for (const auto& h : t.header) s += "<th>" + escape_html(h) + "</th>";
+  s += "</tr>\n";
+  for (const auto& row : t.rows) {
+    s += "<tr>";
+    for (const auto& c : row) s += "<td>" + escape_html(c) + "</td>";
+    s += "</tr>\n";
+  }
+  s += "</table>\n";
+  for (const auto& n : t.notes) s += "<p class=\"note\">" + escape_html(n) + "</p>\n";
+  return s;
+}
+
+std::string main_tables_markdown(const SweepResults& r) {
+  return to_markdown(main_table(r, Metric::kEP)) + to_markdown(main_table(r, Metric::kAbsED));
+}
+
+std::string tables_markdown(const SweepResults& r) {
+  std::string s = "# " + r.provenance.config_name + ": Tables III and IV\n\n" + summary_paragraph(r) + "\n\n";
+  s += main_tables_markdown(r);
+  for (Metric m : kMetrics) s += to_markdown(comparisons_table(r, m));
+  for (Metric m : kMetrics) s += to_markdown(cell_statistics_table(r, m));
+  return s;
+}
+
+}  // namespace pdr::reports

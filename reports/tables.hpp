@@ -1,0 +1,40 @@
+#pragma once
+// Tables III and IV as in the paper (algorithms as rows, configurations as columns, the paper's
+// value beside ours), the per-cell statistics and the named Welch comparisons, rendered as
+// Markdown (tables.md, stdout) or HTML (index.html) from one description.
+#include <string>
+#include <vector>
+
+#include "reports/sweep.hpp"
+
+namespace pdr::reports {
+
+struct TextTable {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> notes;  ///< paragraphs under the table
+};
+
+/// Table III (EP) or IV (|ED|): "ours (paper)" per cell, * where the paper's mean lies outside
+/// our 95 % confidence interval of the mean (a one-sample t-test at alpha 0.05).
+TextTable main_table(const SweepResults& r, Metric m);
+/// n, removed outliers, mean, sd, median, IQR, Shapiro-Wilk per cell for both metrics.
+TextTable cell_statistics_table(const SweepResults& r, Metric m);
+/// The named comparisons (Welch's test, Holm-adjusted p).
+TextTable comparisons_table(const SweepResults& r, Metric m);
+/// A paragraph on what the run holds: walks, failures (excluded from statistics), outlier rule.
+std::string summary_paragraph(const SweepResults& r);
+
+std::string to_markdown(const TextTable& t);
+std::string to_html(const TextTable& t);
+
+/// Tables III and IV only (what `pdrbench run` prints on stdout).
+std::string main_tables_markdown(const SweepResults& r);
+/// The whole tables.md.
+std::string tables_markdown(const SweepResults& r);
+
+/// Fixed-point text with `decimals` digits, "-" for NaN.
+std::string fixed(double x, int decimals);
+
+}  // namespace pdr::reports

@@ -1,0 +1,43 @@
+#include "reports/walks_csv.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace pdr::reports {
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/// Shortest text that reads back to the same double; empty for NaN.
+std::string num(double x) {
+  if (!std::isfinite(x)) return "";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace
+
+std::string walks_csv(const SweepResults& r) {
+  std::string s =
+      "job,algorithm,algorithm_id,config,walk,dataset,imu,samples,true_length_m,EP,ED,abs_ED,distance_m,"
+      "displacement_m,stationary_fraction,clipped_accel_samples,clipped_gyro_samples,failure\n";
+  for (const auto& w : r.walks) {
+    const bool ok = w.ok();
+    s += std::to_string(w.job) + ',' + quoted(w.algorithm) + ',' + quoted(w.algorithm_id) + ',' + w.config + ',' +
+         quoted(w.walk) + ',' + w.dataset + ',' + std::to_string(w.imu) + ',' + std::to_string(w.samples) + ',' +
+         num(w.true_length_m) + ',' + (ok ? num(w.EP) : "") + ',' + (ok ? num(w.ED) : "") + ',' +
+         (ok ? num(std::abs(w.ED)) : "") + ',' + (ok ? num(w.distance_m) : "") + ',' +
+         (ok ? num(w.displacement_m) : "") + ',' + (ok ? num(w.stationary_fraction) : "") + ',' +
+         std::to_string(w.clipped_accel) + ',' + std::to_string(w.clipped_gyro) + ',' + quoted(w.failure) + '\n';
+  }
+  return s;
+}
+
+}  // namespace pdr::reports
