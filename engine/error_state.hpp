@@ -28,18 +28,24 @@ struct ErrorState15 {
   static constexpr bool kHasBiases = true;
 };
 
-/// Eqs. (11)-(12) for 9 states, eq. (19) for 15: S = skew(f^n) with gravity still in f^n
-/// (as the reference), C = C_nb of this step.
+/// Eqs. (11)-(12) for 9 states, eq. (19) for 15, as F = I + 3x3 blocks: S = skew(f^n) with
+/// gravity still in f^n (as the reference), C = C_nb of this step.
 template <class L>
-MatN<L::kSize> transition_matrix(const Vec3& n_f, const Mat3& C_nb, double dt) {
-  MatN<L::kSize> F = MatN<L::kSize>::Identity();
-  F.template block<3, 3>(L::kPos, L::kVel) = dt * Mat3::Identity();
-  F.template block<3, 3>(L::kVel, L::kAtt) = -dt * skew(n_f);
+BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> transition_blocks(const Vec3& n_f, const Mat3& C_nb, double dt) {
+  BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> F;
+  F.blocks[0] = {L::kPos, L::kVel, dt * Mat3::Identity()};
+  F.blocks[1] = {L::kVel, L::kAtt, -dt * skew(n_f)};
   if constexpr (L::kHasBiases) {
-    F.template block<3, 3>(L::kAtt, L::kGyroBias) = dt * C_nb;
-    F.template block<3, 3>(L::kVel, L::kAccelBias) = dt * C_nb;
+    F.blocks[2] = {L::kAtt, L::kGyroBias, dt * C_nb};
+    F.blocks[3] = {L::kVel, L::kAccelBias, dt * C_nb};
   }
   return F;
+}
+
+/// The same F as a dense matrix.
+template <class L>
+MatN<L::kSize> transition_matrix(const Vec3& n_f, const Mat3& C_nb, double dt) {
+  return transition_blocks<L>(n_f, C_nb, dt).dense();
 }
 
 }  // namespace pdr::engine

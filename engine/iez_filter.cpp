@@ -73,20 +73,14 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
       C_new = rotation_update(nav.C_nb, w, dt);  // eq. (5)
     }
     const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);  // eqs. (6)-(8), trapezoid
-    ekf.predict(transition_matrix<L>(n_f, nav.C_nb, dt), q_diag);
+    ekf.predict(transition_blocks<L>(n_f, nav.C_nb, dt), q_diag);  // blockwise F P F^T
 
     if (diag.stance[k]) {
-      VecN<L::kSize> dx;
+      VecN<L::kSize> dx;  // H selects states: the update works on sub-blocks of P
       if constexpr (L::kHasBiases)
-        dx = [&] {
-          const auto m = zupt_zaru<L>(nav.n_vel, w, s.sigma_zupt, s.sigma_zaru);
-          return ekf.update(m.H, m.r_diag, m.z);
-        }();
+        dx = ekf.update(zupt_zaru_selection<L>(nav.n_vel, w, s.sigma_zupt, s.sigma_zaru));
       else
-        dx = [&] {
-          const auto m = zupt<L>(nav.n_vel, s.sigma_zupt);
-          return ekf.update(m.H, m.r_diag, m.z);
-        }();
+        dx = ekf.update(zupt_selection<L>(nav.n_vel, s.sigma_zupt));
       ++diag.updates;
       nav.C_nb = attitude_correction(nav.C_nb, dx.template segment<3>(L::kAtt));
       nav.n_vel -= dx.template segment<3>(L::kVel);

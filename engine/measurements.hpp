@@ -12,28 +12,49 @@ struct Measurement {
   VecN<M> z = VecN<M>::Zero();
 };
 
-/// ZUPT (eqs. 13-15): at stance the velocity is zero, so the estimate itself is the error.
+/// The dense form of a selection measurement.
+template <int N, int M>
+Measurement<N, M> dense(const SelectionMeasurement<N, M>& s) {
+  Measurement<N, M> m;
+  m.H = s.H();
+  m.r_diag = s.r_diag;
+  m.z = s.z;
+  return m;
+}
+
+/// ZUPT (eqs. 13-15): at stance the velocity is zero, so the estimate itself is the error;
+/// H selects dv.
 template <class L>
-Measurement<L::kSize, 3> zupt(const Vec3& n_vel, double sigma_vel) {
-  Measurement<L::kSize, 3> m;
-  m.H.template block<3, 3>(0, L::kVel).setIdentity();
+SelectionMeasurement<L::kSize, 3> zupt_selection(const Vec3& n_vel, double sigma_vel) {
+  SelectionMeasurement<L::kSize, 3> m;
+  m.index = {L::kVel, L::kVel + 1, L::kVel + 2};
   m.r_diag.setConstant(sigma_vel * sigma_vel);
   m.z = n_vel;
   return m;
 }
 
 /// ZUPT + ZARU (eq. 29): at stance velocity and angular rate are zero; the rate residual
-/// w - b_w is the gyro-bias error (truth minus estimate), so H picks +db_w.
+/// w - b_w is the gyro-bias error (truth minus estimate), so H picks dv and +db_w.
 template <class L>
-Measurement<L::kSize, 6> zupt_zaru(const Vec3& n_vel, const Vec3& b_omega_corrected,
-                                   double sigma_vel, double sigma_rate) {
+SelectionMeasurement<L::kSize, 6> zupt_zaru_selection(const Vec3& n_vel, const Vec3& b_omega_corrected,
+                                                      double sigma_vel, double sigma_rate) {
   static_assert(L::kHasBiases, "ZARU needs a gyro-bias state");
-  Measurement<L::kSize, 6> m;
-  m.H.template block<3, 3>(0, L::kVel).setIdentity();
-  m.H.template block<3, 3>(3, L::kGyroBias).setIdentity();
+  SelectionMeasurement<L::kSize, 6> m;
+  m.index = {L::kVel, L::kVel + 1, L::kVel + 2, L::kGyroBias, L::kGyroBias + 1, L::kGyroBias + 2};
   m.r_diag << Vec3::Constant(sigma_vel * sigma_vel), Vec3::Constant(sigma_rate * sigma_rate);
   m.z << n_vel, b_omega_corrected;
   return m;
+}
+
+/// Dense forms of the two (same models).
+template <class L>
+Measurement<L::kSize, 3> zupt(const Vec3& n_vel, double sigma_vel) {
+  return dense(zupt_selection<L>(n_vel, sigma_vel));
+}
+template <class L>
+Measurement<L::kSize, 6> zupt_zaru(const Vec3& n_vel, const Vec3& b_omega_corrected, double sigma_vel,
+                                   double sigma_rate) {
+  return dense(zupt_zaru_selection<L>(n_vel, b_omega_corrected, sigma_vel, sigma_rate));
 }
 
 }  // namespace pdr::engine

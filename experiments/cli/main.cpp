@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   pdr::cli::add_walk_command(app, exit_code);
   pdr::cli::add_algorithms_command(app, exit_code);
+  pdr::cli::add_bench_command(app, exit_code);
   pdr::cli::add_stats_command(app, exit_code);
   pdr::cli::add_run_command(app, exit_code);
   pdr::cli::add_check_command(app, exit_code);

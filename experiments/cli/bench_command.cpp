@@ -1,0 +1,79 @@
+// pdrbench bench: throughput of one algorithm on the user's own recording (issue 7), so
+// algorithms can be compared on one's data in one line. One thread; the file is loaded once.
+#include <chrono>
+#include <ctime>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "datasets/loader.hpp"
+#include "experiments/algorithm_config.hpp"
+#include "experiments/cli/commands.hpp"
+
+namespace pdr::cli {
+
+namespace {
+struct BenchOptions {
+  std::string file;
+  int imu = 1;
+  std::string algorithm = "9IEZ";
+  std::vector<std::string> settings;
+  double seconds = 2.0;
+};
+
+// CPU time of this thread [s]: on a shared machine it measures the algorithm, not the queue
+// for the core (the wall-clock rate is reported beside it).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+int run_bench(const BenchOptions& o) {
+  auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);
+  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
+  datasets::LoadOptions load;
+  load.imu = o.imu;
+  const auto rec = datasets::load_recording(o.file, load);
+  // A failing run would time the early exit, not the algorithm: refuse it.
+  const auto first = algorithm->run(rec.samples);
+  if (!first.ok()) {
+    std::cerr << "pdrbench: " << o.file << ": " << algorithm->id() << " failed: " << first.diag.failure << "\n";
+    return 2;
+  }
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const double cpu_start = thread_cpu_s();
+  const auto budget = std::chrono::duration<double>(o.seconds);
+  std::size_t runs = 0;
+  std::size_t checksum = 0;  // keeps the optimiser from dropping the runs
+  do {
+    checksum += algorithm->run(rec.samples).diag.updates;
+    ++runs;
+  } while (Clock::now() - start < budget);
+  const double cpu = thread_cpu_s() - cpu_start;
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  if (checksum != runs * first.diag.updates) throw std::runtime_error("bench: runs disagree (non-deterministic algorithm?)");
+  const double total = static_cast<double>(rec.samples.size()) * static_cast<double>(runs);
+  nlohmann::json j;
+  j["algorithm"] = algorithm->id();
+  j["samples"] = rec.samples.size();
+  j["runs"] = runs;
+  j["samples_per_s"] = total / cpu;  // per core: samples over this thread's CPU time
+  j["wall_samples_per_s"] = total / elapsed;
+  std::cout << j.dump() << "\n";
+  return 0;
+}
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* sub = app.add_subcommand("bench", "Time one algorithm on one recording (one thread) and print samples/s as JSON");
+  sub->add_option("FILE", o->file, "Recording (prototype CSV or SI CSV with a header)")->required();
+  sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
+  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2)")->check(CLI::Range(1, 2));
+  sub->add_option("--seconds", o->seconds, "How long to keep running the algorithm [s]")->check(CLI::Range(0.01, 3600.0));
+  sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
+  sub->callback([o, &exit_code] { exit_code = run_bench(*o); });
+}
+
+}  // namespace pdr::cli
