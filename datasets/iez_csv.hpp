@@ -1,6 +1,8 @@
 #pragma once
 // The prototype's CSV (shared/datasets/iez/README.md): no header, 13 columns
-// t_ms, ax1..gz1, ax2..gz2 as raw int16 counts; blank lines and CRLF tolerated.
+// t_ms, ax1..gz1, ax2..gz2 as raw int16 counts; blank lines and CRLF tolerated. The loader
+// reads it through csv_format.hpp's iez_format(imu); the rows of counts here serve work on the
+// counts themselves (range emulation, writing simulated walks), and tests check both agree.
 #include <array>
 #include <cstdint>
 #include <optional>

@@ -3,46 +3,46 @@
 #include "datasets/csv_text.hpp"
 #include "datasets/iez_csv.hpp"
 #include "datasets/input_error.hpp"
-#include "datasets/si_csv.hpp"
 
 namespace pdr::datasets {
 
-namespace {
-bool looks_like_si_header(std::string_view text) {
-  bool result = false, seen = false;
-  for_each_line(text, [&](std::size_t, std::string_view line) {
-    if (seen) return;
-    seen = true;
-    const char c = line.front();
-    result = !(c == '-' || c == '+' || (c >= '0' && c <= '9'));
-  });
-  return result;
+CsvFormat resolve_format(std::string_view text, const LoadOptions& o) {
+  if (o.csv_format) return *o.csv_format;
+  switch (o.format) {
+    case FileFormat::kIez: return iez_format(o.imu);
+    case FileFormat::kSi: return si_format();
+    case FileFormat::kXio: return xio_format();
+    case FileFormat::kAuto: break;
+  }
+  return detect_format(text, o.imu);
 }
-}  // namespace
 
-Recording load_recording(const std::string& path, const LoadOptions& o) {
+LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) {
+  if (o.imu != 1 && o.imu != 2) throw InputError(path, 0, "IMU must be 1 or 2, got " + std::to_string(o.imu));
   const std::string text = read_text_file(path);
-  FileFormat format = o.format;
-  if (format == FileFormat::kAuto) format = looks_like_si_header(text) ? FileFormat::kSi : FileFormat::kIez;
-  Recording r;
-  if (format == FileFormat::kSi) {
-    r = parse_si_csv(text, path);
-    r.config = o.config;
-  } else {
-    if (o.imu != 1 && o.imu != 2) throw InputError(path, 0, "IMU must be 1 or 2, got " + std::to_string(o.imu));
-    auto config = o.config ? o.config : config_from_filename(path, o.imu);
+  const CsvFormat format = resolve_format(text, o);
+  const bool counts_need_config = (format.accel.unit == SensorUnit::kCounts && !format.accel.range) ||
+                                  (format.gyro.unit == SensorUnit::kCounts && !format.gyro.range);
+  auto config = o.config;
+  if (!config && counts_need_config) {
+    config = config_from_filename(path, format.imu > 0 ? format.imu : 1);
     if (!config)
       throw InputError(path, 0, "the file name does not start with conf-<a1><g1><a2><g2>; give the configuration explicitly (e.g. --config C33)");
-    r = to_recording(parse_iez_csv(text, path), o.imu, *config, path);
   }
-  if (o.true_length_m) r.true_length_m = *o.true_length_m;
-  return r;
+  LoadedRecording out{read_csv(text, path, format, config), format};
+  if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
+  return out;
+}
+
+Recording load_recording(const std::string& path, const LoadOptions& o) {
+  return load_with_format(path, o).recording;
 }
 
 std::optional<FileFormat> parse_file_format(const std::string& name) {
   if (name == "auto") return FileFormat::kAuto;
   if (name == "iez") return FileFormat::kIez;
   if (name == "si") return FileFormat::kSi;
+  if (name == "xio") return FileFormat::kXio;
   return std::nullopt;
 }
 

@@ -3,23 +3,37 @@
 #include <optional>
 #include <string>
 
+#include "datasets/csv_format.hpp"
 #include "datasets/recording.hpp"
 
 namespace pdr::datasets {
 
-enum class FileFormat { kAuto, kIez, kSi };
+enum class FileFormat { kAuto, kIez, kSi, kXio };
 
 struct LoadOptions {
   FileFormat format = FileFormat::kAuto;
+  std::optional<CsvFormat> csv_format;        ///< a description (e.g. a user's file); overrides `format`
   int imu = 1;                                ///< prototype files hold two IMUs
   std::optional<engine::RangeConfig> config;  ///< overrides the file name's configuration
   std::optional<double> true_length_m;        ///< D_T; the circuit's 22.1 m otherwise
+  bool strict_timestamps = false;             ///< time going back or jumping is an error, not a warning (timestamps.hpp)
 };
 
-/// kAuto: a header with t, ax, ... means SI CSV, otherwise the prototype's format.
+/// The description `o` selects for a file with this text (kAuto: detect_format).
+CsvFormat resolve_format(std::string_view text, const LoadOptions& o);
+
+/// Reads with resolve_format; raw counts without their own range take the configuration from
+/// `config` or else the file name conf-<a1><g1><a2><g2>-...
 Recording load_recording(const std::string& path, const LoadOptions& options = {});
 
-/// "iez", "si", "auto"; nullopt for anything else.
+/// The recording and the description it was read with (its nominal rate, algorithm defaults).
+struct LoadedRecording {
+  Recording recording;
+  CsvFormat format;
+};
+LoadedRecording load_with_format(const std::string& path, const LoadOptions& options = {});
+
+/// "iez", "si", "xio", "auto"; nullopt for anything else.
 std::optional<FileFormat> parse_file_format(const std::string& name);
 
 }  // namespace pdr::datasets

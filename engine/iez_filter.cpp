@@ -48,8 +48,13 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
     ekf.P.diagonal().template segment<3>(L::kGyroBias).setConstant(s.prior_gyro_bias * s.prior_gyro_bias);
     ekf.P.diagonal().template segment<3>(L::kAccelBias).setConstant(s.prior_accel_bias * s.prior_accel_bias);
   }
-  const double dt = s.dt;
-  const VecN<L::kSize> q_diag = process_noise<L>(s, dt);
+  double dt = s.dt;  // per step from the timestamps when s.time.use_timestamps (time_step.hpp)
+  VecN<L::kSize> q_diag = process_noise<L>(s, dt);
+  const TimeSteps steps = s.time.use_timestamps ? compute_time_steps(imu, s.dt, s.time) : TimeSteps{};
+  if (!steps.report.failure.empty()) {
+    diag.failure = steps.report.failure;
+    return out;
+  }
 
   out.n_pos.resize(n);
   out.n_pos[0] = nav.n_pos;
@@ -63,6 +68,19 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
   }
 
   for (std::size_t k = 1; k < n; ++k) {
+    if (s.time.use_timestamps && steps.dt[k] != dt) {
+      dt = steps.dt[k];
+      q_diag = process_noise<L>(s, dt);
+    }
+    if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
+      out.n_pos[k] = nav.n_pos;
+      diag.P_trace[k] = diag.P_trace[k - 1];
+      if constexpr (L::kHasBiases) {
+        diag.b_gyro[k] = b_gyro;
+        diag.b_accel[k] = b_accel;
+      }
+      continue;
+    }
     const Vec3 w = imu[k].b_omega - b_gyro;
     const Vec3 f = imu[k].b_f - b_accel;
     Mat3 C_new;
@@ -110,7 +128,10 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
 
 }  // namespace
 
-RunResult run_iez(const ImuSeries& imu, const IezSettings& s, int states, Orientation orientation) {
+RunResult run_iez(const ImuSeries& imu, const IezSettings& given, int states, Orientation orientation) {
+  IezSettings s = given;  // durations in seconds become samples at the nominal rate
+  if (s.alignment_s > 0.0) s.alignment.samples = samples_in(s.alignment_s, s.dt);
+  if (s.stance_window_s > 0.0) s.stance.window = samples_in(s.stance_window_s, s.dt);
   if (states == 15) return run_layout<ErrorState15>(imu, s, orientation);
   return run_layout<ErrorState9>(imu, s, orientation);
 }

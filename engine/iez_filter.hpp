@@ -7,6 +7,7 @@
 #include "engine/madgwick.hpp"
 #include "engine/mpu6050.hpp"
 #include "engine/stance_detector.hpp"
+#include "engine/time_step.hpp"
 
 namespace pdr::engine {
 
@@ -15,7 +16,10 @@ enum class Orientation { kIntegration, kMadgwick };  ///< eq. (5) or eq. (26)
 struct IezSettings {
   AlignmentSettings alignment = kDefaultAlignment;
   StanceDetectorSettings stance = kDefaultStanceDetector;
-  double dt = 0.01;               ///< fixed integration step [s] (reference semantics)
+  double dt = 0.01;               ///< fixed integration step [s] (reference semantics); the nominal step with time.use_timestamps
+  TimeStepSettings time = kDefaultTimeSteps;  ///< integrate with the recorded timestamps (time_step.hpp)
+  double alignment_s = 0.0;       ///< alignment length [s] when > 0, replaces alignment.samples at the nominal rate
+  double stance_window_s = 0.0;   ///< detector window [s] when > 0, replaces stance.window at the nominal rate
   double gravity = kReferenceGravity;  ///< [m/s^2]
   double sigma_gyro = 0.01;       ///< attitude process noise, Q = (sigma dt)^2 [rad/s]
   double sigma_accel = 0.1;       ///< velocity process noise, Q = (sigma dt)^2 [m/s^2]
@@ -42,7 +46,13 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"stance.accel_low", "m/s^2", 1.0, "stance if |f| is above"}, s.stance.accel_low);
   f(ParameterInfo{"stance.accel_high", "m/s^2", 1.0, "stance if |f| is below"}, s.stance.accel_high);
   f(ParameterInfo{"stance.window", "samples", 1.0, "window W of the two in-place passes"}, s.stance.window);
-  f(ParameterInfo{"dt", "s", 1.0, "fixed integration step"}, s.dt);
+  f(ParameterInfo{"dt", "s", 1.0, "fixed integration step (nominal step with time.use_timestamps)"}, s.dt);
+  f(ParameterInfo{"alignment.seconds", "s", 1.0, "alignment length when > 0 (replaces alignment.samples)"}, s.alignment_s);
+  f(ParameterInfo{"stance.window_s", "s", 1.0, "detector window when > 0 (replaces stance.window)"}, s.stance_window_s);
+  f(ParameterInfo{"time.use_timestamps", "bool", 1.0, "integrate over the recorded steps instead of dt"}, s.time.use_timestamps);
+  f(ParameterInfo{"time.bad_step_policy", "code", 1.0, "step <= 0: 0 drop sample, 1 nominal dt, 2 fail"}, s.time.bad_step_policy);
+  f(ParameterInfo{"time.gap_steps", "steps", 1.0, "a step longer than this many nominal steps is a gap"}, s.time.gap_steps);
+  f(ParameterInfo{"time.gap_policy", "code", 1.0, "gap: 0 integrate measured step, 1 nominal dt, 2 fail"}, s.time.gap_policy);
   f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed in the navigation frame"}, s.gravity);
   f(ParameterInfo{"ekf.sigma_gyro", "rad/s", 1.0, "attitude process noise"}, s.sigma_gyro);
   f(ParameterInfo{"ekf.sigma_accel", "m/s^2", 1.0, "velocity process noise"}, s.sigma_accel);

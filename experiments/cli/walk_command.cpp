@@ -5,8 +5,10 @@
 
 #include "datasets/loader.hpp"
 #include "engine/metrics.hpp"
+#include "engine/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/format_file.hpp"
 
 namespace pdr::cli {
 
@@ -22,20 +24,64 @@ struct WalkOptions {
   double true_length = 22.1;
 };
 
+/// The algorithm's time settings, read back through its parameters (time_step.hpp).
+std::pair<double, engine::TimeStepSettings> time_settings(const engine::Algorithm& a) {
+  double dt = 0.01;
+  engine::TimeStepSettings t;
+  for (const auto& p : a.parameters()) {
+    if (p.key == "dt") dt = p.si_value;
+    else if (p.key == "time.use_timestamps") t.use_timestamps = p.si_value != 0.0;
+    else if (p.key == "time.bad_step_policy") t.bad_step_policy = static_cast<int>(p.si_value);
+    else if (p.key == "time.gap_steps") t.gap_steps = p.si_value;
+    else if (p.key == "time.gap_policy") t.gap_policy = static_cast<int>(p.si_value);
+  }
+  return {dt, t};
+}
+
+nlohmann::json time_report(const std::string& file, const datasets::Recording& rec, const engine::Algorithm& a) {
+  const auto [dt, t] = time_settings(a);
+  const auto rep = engine::compute_time_steps(rec.samples, dt, t).report;
+  static constexpr const char* kBad[] = {"drop", "nominal", "fail"};
+  static constexpr const char* kGap[] = {"integrate", "nominal", "fail"};
+  const auto name = [](const char* const* names, int code) { return code >= 0 && code <= 2 ? names[code] : "?"; };
+  nlohmann::json gaps = nlohmann::json::array();
+  for (const auto& g : rep.longest_gaps) gaps.push_back({{"sample", g.sample}, {"t_s", g.t_s}, {"step_s", g.step_s}});
+  if (t.use_timestamps && rep.gaps > 0)  // fixed-step runs: the loader's timestamp check warns
+    std::cerr << "pdrbench: warning: " << file << ": " << rep.gaps << " time steps longer than "
+              << rep.gap_threshold_s * 1e3 << " ms (longest " << rep.max_step_s * 1e3 << " ms); "
+              << "gap policy " << name(kGap, t.gap_policy) << "\n";
+  if (t.use_timestamps && rep.negative_steps > 0)  // zero steps are x-io's duplicated rows: counted in the JSON only
+    std::cerr << "pdrbench: warning: " << file << ": " << rep.negative_steps << " time steps backwards; "
+              << "policy " << name(kBad, t.bad_step_policy) << "\n";
+  return {{"use_timestamps", t.use_timestamps}, {"nominal_dt_s", dt}, {"steps", rep.steps},
+          {"zero_steps", rep.zero_steps}, {"negative_steps", rep.negative_steps},
+          {"bad_step_policy", name(kBad, t.bad_step_policy)}, {"gaps", rep.gaps},
+          {"gap_threshold_s", rep.gap_threshold_s}, {"gap_policy", name(kGap, t.gap_policy)},
+          {"min_step_s", rep.min_step_s}, {"max_step_s", rep.max_step_s}, {"mean_rate_hz", rep.mean_rate_hz},
+          {"longest_gaps", gaps}};
+}
+
 int run_walk(const WalkOptions& o) {
-  auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);
-  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
   datasets::LoadOptions load;
   load.imu = o.imu;
   load.true_length_m = o.true_length;
-  const auto format = datasets::parse_file_format(o.format);
-  if (!format) throw std::invalid_argument("unknown --format '" + o.format + "' (auto, iez, si)");
-  load.format = *format;
+  experiments::select_format(o.format, load);
   if (!o.config.empty()) {
     load.config = engine::parse_config_code(o.config);
     if (!load.config) throw std::invalid_argument("unknown configuration '" + o.config + "' (C00 .. C33)");
   }
-  const auto rec = datasets::load_recording(o.file, load);
+  auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);
+  const auto loaded = datasets::load_with_format(o.file, load);
+  const auto& rec = loaded.recording;
+  for (const auto& [key, value] : loaded.format.algorithm_settings) {  // the format's defaults first
+    try {
+      experiments::set_field_parameter(*algorithm, key, value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("format " + loaded.format.name + ": " + e.what());
+    }
+  }
+  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
+  const auto time_steps = time_report(o.file, rec, *algorithm);
   const auto result = algorithm->run(rec.samples);
   if (!result.ok()) {
     std::cerr << "pdrbench: " << o.file << ": " << algorithm->id() << " failed: " << result.diag.failure << "\n";
@@ -46,6 +92,7 @@ int run_walk(const WalkOptions& o) {
   j["file"] = o.file;
   j["imu"] = rec.imu;
   j["config"] = rec.config ? nlohmann::json(engine::config_code(*rec.config)) : nlohmann::json(nullptr);
+  j["format"] = loaded.format.name;
   j["algorithm"] = algorithm->id();
   j["samples"] = rec.samples.size();
   j["stationary_samples"] = result.diag.stance_samples;
@@ -58,6 +105,7 @@ int run_walk(const WalkOptions& o) {
   j["displacement_3d_m"] = m.displacement_3d;
   j["true_length_m"] = rec.true_length_m;
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
+  j["time_steps"] = time_steps;
   if (!o.trajectory.empty()) {
     const std::string tmp = o.trajectory + ".tmp";
     {
@@ -79,11 +127,11 @@ int run_walk(const WalkOptions& o) {
 void add_walk_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<WalkOptions>();
   auto* sub = app.add_subcommand("walk", "Reconstruct one recording and print its metrics as JSON");
-  sub->add_option("FILE", o->file, "Recording (prototype CSV or SI CSV with a header)")->required();
+  sub->add_option("FILE", o->file, "Recording (a CSV in one of the --format layouts)")->required();
   sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2)")->check(CLI::Range(1, 2));
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--config,-c", o->config, "Range configuration C<a><g>, overriding the file name");
-  sub->add_option("--format", o->format, "File format: auto, iez, si");
+  sub->add_option("--format", o->format, "File format: auto, iez, xio, si, or a format description (YAML) file");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);
   sub->add_option("--trajectory", o->trajectory, "Write t,x,y,z per sample to this CSV");

@@ -1,0 +1,182 @@
+#include "experiments/format_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <stdexcept>
+
+#include "datasets/csv_text.hpp"
+#include "datasets/input_error.hpp"
+
+namespace pdr::experiments {
+
+namespace {
+
+using datasets::SensorUnit;
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  static std::size_t line_of(const YAML::Node& n) {
+    return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0;
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& problem) const {
+    throw datasets::InputError(file_, line_of(n), problem);
+  }
+  void keys(const YAML::Node& n, const std::string& what, std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) fail(n, what + " must be a map of key: value");
+    for (const auto& kv : n) {
+      const auto key = kv.first.as<std::string>();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, "unknown key '" + key + "' in " + what + " (allowed: " + list + ")");
+      }
+    }
+  }
+  template <class T>
+  T as(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be a single value");
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(n, what + ": cannot read '" + n.Scalar() + "'");
+    }
+  }
+  std::size_t count(const YAML::Node& n, const std::string& what) const {
+    const auto v = as<long long>(n, what);
+    if (v < 0) fail(n, what + " must not be negative");
+    return static_cast<std::size_t>(v);
+  }
+  /// A 1-based column number, or a header name for anything that is not a whole number.
+  datasets::Column column(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + ": a column is a 1-based number or a header name");
+    datasets::Column c;
+    long long number = 0;
+    if (YAML::convert<long long>::decode(n, number)) {
+      if (number < 1) fail(n, what + ": column numbers start at 1, got " + n.Scalar());
+      c.number = static_cast<std::size_t>(number);
+    } else {
+      c.name = n.Scalar();
+    }
+    return c;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+SensorUnit sensor_unit(const Reader& r, const YAML::Node& n, bool accel) {
+  const auto u = r.as<std::string>(n, "unit");
+  if (accel && (u == "m/s^2" || u == "m/s2")) return SensorUnit::kMps2;
+  if (accel && u == "g") return SensorUnit::kG;
+  if (!accel && u == "rad/s") return SensorUnit::kRadps;
+  if (!accel && u == "deg/s") return SensorUnit::kDegps;
+  if (u == "counts") return SensorUnit::kCounts;
+  r.fail(n, std::string(accel ? "accel" : "gyro") + ": unknown unit '" + u + "' (" +
+                (accel ? "m/s^2, g, counts" : "rad/s, deg/s, counts") + ")");
+}
+
+void read_axes(const Reader& r, const YAML::Node& n, bool accel, datasets::CsvFormat& f) {
+  const std::string what = accel ? "accel" : "gyro";
+  if (!n) r.fail(YAML::Node(), "missing " + what);
+  if (accel) r.keys(n, what, {"columns", "unit", "signs", "range", "g"});
+  else r.keys(n, what, {"columns", "unit", "signs", "range"});
+  auto& g = accel ? f.accel : f.gyro;
+  const auto& cols = n["columns"];
+  if (!cols || !cols.IsSequence() || cols.size() != 3) r.fail(cols ? cols : n, what + ".columns must list 3 columns (x, y, z)");
+  for (std::size_t i = 0; i < 3; ++i) g.axes[i] = r.column(cols[i], what + ".columns");
+  if (!n["unit"]) r.fail(n, what + " needs a unit");
+  g.unit = sensor_unit(r, n["unit"], accel);
+  if (const auto& signs = n["signs"]) {
+    if (!signs.IsSequence() || signs.size() != 3) r.fail(signs, what + ".signs must list 3 signs (1 or -1)");
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto s = r.as<int>(signs[i], what + ".signs");
+      if (s != 1 && s != -1) r.fail(signs[i], what + ".signs: a sign is 1 or -1, got " + signs[i].Scalar());
+      g.axes[i].sign = s;
+    }
+  }
+  if (const auto& range = n["range"]) {
+    if (g.unit != SensorUnit::kCounts) r.fail(range, what + ".range applies to unit counts only");
+    const auto v = r.as<int>(range, what + ".range");
+    if (v < 0 || v > 3) r.fail(range, what + ".range is an MPU-6050 range index 0..3, got " + range.Scalar());
+    g.range = v;
+  }
+  if (const auto& gn = n["g"]) {
+    f.g_mps2 = r.as<double>(gn, "accel.g");
+    if (!(f.g_mps2 > 0.0) || !std::isfinite(f.g_mps2)) r.fail(gn, "accel.g must be a positive number of m/s^2");
+  }
+}
+
+}  // namespace
+
+datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw datasets::InputError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  }
+  const Reader r(file);
+  if (!root.IsMap()) throw datasets::InputError(file, 1, "a format description is a map with time, accel, gyro, ...");
+  r.keys(root, "the format description", {"name", "delimiter", "skip_lines", "header", "columns", "time", "accel",
+                                          "gyro", "imu", "nominal_rate", "algorithm"});
+  datasets::CsvFormat f;
+  f.name = root["name"] ? r.as<std::string>(root["name"], "name") : std::filesystem::path(file).stem().string();
+  if (const auto& d = root["delimiter"]) {
+    const auto s = r.as<std::string>(d, "delimiter");
+    if (s.size() != 1) r.fail(d, "delimiter must be one character, got '" + s + "'");
+    f.delimiter = s[0];
+  }
+  if (root["skip_lines"]) f.skip_lines = r.count(root["skip_lines"], "skip_lines");
+  if (root["header"]) f.header = r.as<bool>(root["header"], "header");
+  if (root["columns"]) f.columns = r.count(root["columns"], "columns");
+  const auto& t = root["time"];
+  if (!t) throw datasets::InputError(file, 1, "missing time: {column: ..., unit: s|ms|us}");
+  r.keys(t, "time", {"column", "unit"});
+  if (!t["column"]) r.fail(t, "time needs a column");
+  f.time = r.column(t["column"], "time.column");
+  if (const auto& u = t["unit"]) {
+    const auto s = r.as<std::string>(u, "time.unit");
+    if (s == "s") f.time_unit = datasets::TimeUnit::kSeconds;
+    else if (s == "ms") f.time_unit = datasets::TimeUnit::kMilliseconds;
+    else if (s == "us") f.time_unit = datasets::TimeUnit::kMicroseconds;
+    else r.fail(u, "time.unit: unknown unit '" + s + "' (s, ms, us)");
+  }
+  if (!root["accel"] || !root["gyro"]) throw datasets::InputError(file, 1, "missing accel or gyro");
+  read_axes(r, root["accel"], true, f);
+  read_axes(r, root["gyro"], false, f);
+  if (root["imu"]) f.imu = static_cast<int>(r.count(root["imu"], "imu"));
+  if (const auto& rate = root["nominal_rate"]) {
+    f.nominal_rate_hz = r.as<double>(rate, "nominal_rate");
+    if (!(f.nominal_rate_hz > 0.0) || !std::isfinite(f.nominal_rate_hz)) r.fail(rate, "nominal_rate must be a positive number of Hz");
+  }
+  if (const auto& a = root["algorithm"]) {
+    if (!a.IsMap()) r.fail(a, "algorithm must be a map of parameter: value (field units)");
+    for (const auto& kv : a) f.algorithm_settings.emplace_back(kv.first.as<std::string>(), r.as<std::string>(kv.second, kv.first.as<std::string>()));
+  }
+  if (const auto p = datasets::format_problem(f); !p.empty()) throw datasets::InputError(file, 1, p);
+  return f;
+}
+
+datasets::CsvFormat read_format_file(const std::string& path) {
+  return parse_format_yaml(datasets::read_text_file(path), path);
+}
+
+void select_format(const std::string& name_or_path, datasets::LoadOptions& o) {
+  if (const auto f = datasets::parse_file_format(name_or_path)) {
+    o.format = *f;
+    return;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(name_or_path, ec))
+    throw std::invalid_argument("unknown --format '" + name_or_path +
+                                "' (auto, iez, xio, si, or the path of a format description file)");
+  o.csv_format = read_format_file(name_or_path);
+}
+
+}  // namespace pdr::experiments
