@@ -28,9 +28,9 @@ struct IezSettings {
   // configs/algorithms.yaml).
   double sigma_zaru = 0.1;              ///< ZARU measurement noise [rad/s]
   double sigma_gyro_bias_rw = 1e-6;     ///< gyro-bias random walk [rad/s/sqrt(s)]
-  double sigma_accel_bias_rw = 1e-5;    ///< accel-bias random walk [m/s^2/sqrt(s)]
+  double sigma_accel_bias_rw = 0.1e-3 * kReferenceGravity;  ///< accel-bias random walk [m/s^2/sqrt(s)] (0.1 mg/sqrt(s))
   double prior_gyro_bias = 1e-4;        ///< gyro-bias prior sd [rad/s]
-  double prior_accel_bias = 1e-3;       ///< accel-bias prior sd [m/s^2]
+  double prior_accel_bias = 20e-3 * kReferenceGravity;  ///< accel-bias prior sd [m/s^2] (20 mg: datasheet +-50..80 mg as 3 sigma)
   MadgwickSettings madgwick = kDefaultMadgwick;
 };
 inline constexpr IezSettings kDefaultIez{};
@@ -38,7 +38,6 @@ inline constexpr IezSettings kDefaultIez{};
 /// Lists every tunable field of IezSettings with its config unit and SI factor.
 template <class F>
 void visit_parameters(IezSettings& s, F&& f) {
-  constexpr double deg = kPi / 180.0;
   constexpr double mg = kReferenceGravity * 1e-3;
   f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
   f(ParameterInfo{"alignment.gyro_bias_from_rest", "bool", 1.0, "initial gyro bias = mean rate at rest"}, s.alignment.gyro_bias_from_rest);
@@ -57,10 +56,10 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"ekf.sigma_gyro", "rad/s", 1.0, "attitude process noise"}, s.sigma_gyro);
   f(ParameterInfo{"ekf.sigma_accel", "m/s^2", 1.0, "velocity process noise"}, s.sigma_accel);
   f(ParameterInfo{"ekf.sigma_zupt", "m/s", 1.0, "ZUPT measurement noise"}, s.sigma_zupt);
-  f(ParameterInfo{"ekf.sigma_zaru", "deg/s", deg, "ZARU measurement noise (15 states)"}, s.sigma_zaru);
-  f(ParameterInfo{"ekf.sigma_gyro_bias_rw", "deg/s/sqrt(s)", deg, "gyro-bias random walk (15 states)"}, s.sigma_gyro_bias_rw);
+  f(ParameterInfo{"ekf.sigma_zaru", "rad/s", 1.0, "ZARU measurement noise (15 states)"}, s.sigma_zaru);
+  f(ParameterInfo{"ekf.sigma_gyro_bias_rw", "rad/s/sqrt(s)", 1.0, "gyro-bias random walk (15 states)"}, s.sigma_gyro_bias_rw);
   f(ParameterInfo{"ekf.sigma_accel_bias_rw", "mg/sqrt(s)", mg, "accel-bias random walk (15 states)"}, s.sigma_accel_bias_rw);
-  f(ParameterInfo{"ekf.prior_gyro_bias", "deg/s", deg, "gyro-bias prior sd (15 states)"}, s.prior_gyro_bias);
+  f(ParameterInfo{"ekf.prior_gyro_bias", "rad/s", 1.0, "gyro-bias prior sd (15 states)"}, s.prior_gyro_bias);
   f(ParameterInfo{"ekf.prior_accel_bias", "mg", mg, "accel-bias prior sd (15 states)"}, s.prior_accel_bias);
   f(ParameterInfo{"madgwick.beta", "rad/s", 1.0, "Madgwick gradient gain"}, s.madgwick.beta);
   f(ParameterInfo{"madgwick.feedback", "bool", 1.0, "feed EKF attitude corrections into Madgwick"}, s.madgwick.feedback);

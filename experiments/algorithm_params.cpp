@@ -1,0 +1,105 @@
+#include "experiments/algorithm_params.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+
+#include "datasets/csv_text.hpp"
+#include "datasets/input_error.hpp"
+#include "engine/registry.hpp"
+#include "experiments/algorithm_config.hpp"
+
+namespace pdr::experiments {
+
+namespace {
+using datasets::InputError;
+
+std::size_t line_of(const YAML::Node& n) { return static_cast<std::size_t>(n.Mark().line + 1); }
+
+// Nested maps flatten to dotted keys: {stance: {window: 10}} == {stance.window: 10}.
+void flatten(const YAML::Node& node, const std::string& prefix, const std::string& path,
+             std::vector<ParamAssignment>& out) {
+  if (!node.IsMap()) throw InputError(path, line_of(node), "expected a map of parameter: value");
+  for (const auto& kv : node) {
+    const std::string key = prefix + kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      flatten(kv.second, key + ".", path, out);
+    } else if (kv.second.IsScalar()) {
+      out.push_back({key, kv.second.Scalar(), line_of(kv.first)});
+    } else {
+      throw InputError(path, line_of(kv.second), "parameter " + key + " needs a single value");
+    }
+  }
+}
+
+void apply(engine::Algorithm& a, const ParamAssignment& p, const std::string& path) {
+  try {
+    set_field_parameter(a, p.key, p.value);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, p.line, e.what());
+  }
+}
+
+bool has_key(const engine::Algorithm& a, const std::string& key) {
+  for (const auto& info : a.parameters())
+    if (info.key == key) return true;
+  return false;
+}
+}  // namespace
+
+AlgorithmParamFile parse_algorithm_params(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, static_cast<std::size_t>(e.mark.line + 1), "YAML syntax: " + e.msg);
+  }
+  AlgorithmParamFile file;
+  file.path = path;
+  if (root.IsNull()) return file;
+  if (!root.IsMap()) throw InputError(path, line_of(root), "expected a map of algorithm ids");
+  for (const auto& kv : root) {
+    const std::string id = kv.first.as<std::string>();
+    std::vector<ParamAssignment> params;
+    if (!kv.second.IsNull()) flatten(kv.second, "", path, params);
+    if (id == "common") {
+      for (const auto& p : params) {  // a common key must mean something to some algorithm
+        bool used = false;
+        for (auto make : engine::algorithm_factories()) {
+          auto a = make();
+          if (has_key(*a, p.key)) {
+            apply(*a, p, path);
+            used = true;
+          }
+        }
+        if (!used) throw InputError(path, p.line, "unknown parameter '" + p.key + "' (no registered algorithm has it)");
+      }
+      file.common = std::move(params);
+      continue;
+    }
+    auto a = engine::make_algorithm(id);
+    if (!a) {
+      try {
+        make_algorithm_or_throw(id);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(path, line_of(kv.first), e.what());
+      }
+    }
+    for (const auto& p : params) apply(*a, p, path);  // validates key and value now
+    file.per_algorithm[id] = std::move(params);
+  }
+  return file;
+}
+
+AlgorithmParamFile load_algorithm_params(const std::string& path) {
+  return parse_algorithm_params(datasets::read_text_file(path), path);
+}
+
+void apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFile& file) {
+  for (const auto& p : file.common)
+    if (has_key(a, p.key)) apply(a, p, file.path);
+  if (auto it = file.per_algorithm.find(a.id()); it != file.per_algorithm.end())
+    for (const auto& p : it->second) apply(a, p, file.path);
+}
+
+}  // namespace pdr::experiments
