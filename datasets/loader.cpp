@@ -1,8 +1,11 @@
 #include "datasets/loader.hpp"
 
+#include <iostream>
+
 #include "datasets/csv_text.hpp"
 #include "datasets/iez_csv.hpp"
 #include "datasets/input_error.hpp"
+#include "datasets/timestamps.hpp"
 
 namespace pdr::datasets {
 
@@ -30,6 +33,8 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
       throw InputError(path, 0, "the file name does not start with conf-<a1><g1><a2><g2>; give the configuration explicitly (e.g. --config C33)");
   }
   LoadedRecording out{read_csv(text, path, format, config), format};
+  if (const auto w = timestamp_warning(out.recording, text, format, o.strict_timestamps))
+    std::cerr << "pdrbench: warning: " + *w + "\n";
   if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
   return out;
 }
