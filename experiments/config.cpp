@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "datasets/input_error.hpp"
+#include "datasets/loader.hpp"
+#include "experiments/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "reports/atomic_file.hpp"
 
@@ -20,6 +22,7 @@ const char* dataset_kind_name(DatasetKind k) {
     case DatasetKind::kSimulated: return "simulated";
     case DatasetKind::kReal: return "real";
     case DatasetKind::kEmulated: return "emulated";
+    case DatasetKind::kFiles: return "files";
   }
   return "?";
 }
@@ -153,8 +156,40 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
       r.fail(n["path"] ? n["path"] : n, "data folder " + d.path + " does not exist" +
                                             (data_dir ? " (from --data)" : " (use --data DIR to point elsewhere)"));
     if (n["true_length"]) d.true_length_m = r.positive(n["true_length"], "true_length [m]");
+  } else if (kind == "files") {
+    d.kind = DatasetKind::kFiles;
+    r.keys(n, "a files dataset", {"kind", "format", "config", "files", "imus"});
+    const auto resolve = [&](const std::string& p) {
+      return fs::path(p).is_absolute() ? p : (root / p).lexically_normal().string();
+    };
+    if (n["format"]) {
+      d.format = r.as<std::string>(n["format"], "format");
+      if (!datasets::parse_file_format(d.format)) d.format = resolve(d.format);  // a description file
+      try {
+        datasets::LoadOptions probe;
+        select_format(d.format, probe);
+      } catch (const std::invalid_argument& e) {
+        r.fail(n["format"], e.what());
+      }
+    }
+    if (!n["config"]) r.fail(n, "a files dataset needs config: the configuration column its walks appear in (e.g. C33)");
+    const auto code = engine::parse_config_code(r.as<std::string>(n["config"], "config"));
+    if (!code) r.fail(n["config"], "config is C<a><g> with range indices 0..3, got " + n["config"].Scalar());
+    d.config = *code;
+    const auto& files = n["files"];
+    if (!files || !files.IsSequence() || files.size() == 0) r.fail(files ? files : n, "files must be a non-empty list of {path, true_length}");
+    for (const auto& f : files) {
+      r.keys(f, "a file entry", {"path", "true_length"});
+      if (!f["path"]) r.fail(f, "a file entry needs a path");
+      DatasetSpec::File e{resolve(r.as<std::string>(f["path"], "path")), std::nullopt};
+      if (data_dir) e.path = (fs::path(*data_dir) / fs::path(e.path).filename()).string();
+      std::error_code ec;
+      if (!fs::is_regular_file(e.path, ec)) r.fail(f["path"], "file " + e.path + " does not exist");
+      if (f["true_length"]) e.true_length_m = r.positive(f["true_length"], "true_length [m]");
+      d.files.push_back(std::move(e));
+    }
   } else {
-    r.fail(n["kind"], "unknown dataset kind '" + kind + "' (simulated, real, emulated)");
+    r.fail(n["kind"], "unknown dataset kind '" + kind + "' (simulated, real, emulated, files)");
   }
   d.imus = read_imus(r, n["imus"]);
   return d;

@@ -16,7 +16,7 @@
 
 namespace pdr::experiments {
 
-enum class DatasetKind { kSimulated, kReal, kEmulated };
+enum class DatasetKind { kSimulated, kReal, kEmulated, kFiles };
 const char* dataset_kind_name(DatasetKind k);
 
 struct DatasetSpec {
@@ -32,6 +32,14 @@ struct DatasetSpec {
   std::string path;               ///< resolved (absolute or relative to the working folder)
   std::optional<double> true_length_m;  ///< D_T override; 22.1 m otherwise
   bool strict_timestamps = false;       ///< time going back or jumping is an error (run --strict-time)
+  // files: listed recordings in any --format layout (e.g. the x-io walks), analysed as `config`
+  struct File {
+    std::string path;                     ///< resolved like `path`
+    std::optional<double> true_length_m;  ///< D_T of this walk [m]
+  };
+  std::vector<File> files;
+  std::string format = "auto";            ///< iez, xio, si, auto or a resolved description file
+  engine::RangeConfig config;             ///< the configuration column these walks appear in
 };
 
 struct AlgorithmSpec {

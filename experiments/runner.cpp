@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "datasets/iez_csv.hpp"
+#include "experiments/format_file.hpp"
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
@@ -148,12 +149,24 @@ std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
   for (std::size_t d = 0; d < c.datasets.size(); ++d) {
     const auto& ds = c.datasets[d];
     std::vector<std::string> files;
-    if (ds.kind != DatasetKind::kSimulated) files = prototype_files(ds.path);
+    if (ds.kind == DatasetKind::kReal || ds.kind == DatasetKind::kEmulated) files = prototype_files(ds.path);
     for (const auto target : c.configurations) {
       RecordingRef ref;
       ref.dataset = d;
       ref.kind = ds.kind;
       ref.config = target;
+      if (ds.kind == DatasetKind::kFiles) {  // listed walks, in their own configuration column only
+        if (!(ds.config == target)) continue;
+        for (std::size_t i = 0; i < ds.files.size(); ++i)
+          for (int imu : ds.imus) {
+            ref.walk_index = i;
+            ref.imu = imu;
+            ref.path = ds.files[i].path;
+            ref.id = fs::path(ref.path).filename().string() + (ds.imus.size() > 1 ? "#imu" + std::to_string(imu) : "");
+            refs.push_back(ref);
+          }
+        continue;
+      }
       if (ds.kind == DatasetKind::kSimulated) {
         for (std::size_t w = 0; w < ds.walks; ++w)
           for (int imu : ds.imus) {
@@ -208,6 +221,15 @@ datasets::Recording materialize(const SweepConfig& c, const RecordingRef& ref) {
       break;
     }
     case DatasetKind::kEmulated: rec = emulate_narrower(ref.path, ref.imu, ref.source_config, ref.config); break;
+    case DatasetKind::kFiles: {
+      datasets::LoadOptions o;
+      select_format(ds.format, o);
+      o.imu = ref.imu;
+      o.true_length_m = ds.files[ref.walk_index].true_length_m;
+      o.strict_timestamps = ds.strict_timestamps;
+      rec = datasets::load_recording(ref.path, o);
+      break;
+    }
   }
   if (ds.true_length_m) rec.true_length_m = *ds.true_length_m;
   return rec;
@@ -253,6 +275,10 @@ reports::SweepResults results_skeleton(const SweepConfig& c) {
                     d.walks, static_cast<unsigned long long>(d.seed), d.regime.c_str(), d.length_m);
       p.datasets.push_back(buf);
       p.seeds.push_back(d.seed);
+    } else if (d.kind == DatasetKind::kFiles) {
+      std::string s = "files (" + d.format + ", as " + engine::config_code(d.config) + "):";
+      for (const auto& f : d.files) s += " " + f.path;
+      p.datasets.push_back(s);
     } else {
       p.datasets.push_back(std::string(dataset_kind_name(d.kind)) + ": " + d.path);
     }

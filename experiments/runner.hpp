@@ -21,7 +21,7 @@ struct RecordingRef {
   DatasetKind kind = DatasetKind::kSimulated;
   engine::RangeConfig config;  ///< the configuration the recording is analysed as
   int imu = 1;
-  std::size_t walk_index = 0;  ///< simulated: 0 .. walks-1
+  std::size_t walk_index = 0;  ///< simulated: 0 .. walks-1; files: index into DatasetSpec::files
   std::string path;            ///< real and emulated: the prototype file
   engine::RangeConfig source_config;  ///< emulated: the file's own (wider) configuration
   std::string id;

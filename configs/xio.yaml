@@ -1,0 +1,33 @@
+# The two public x-io NGIMU walks (shared/datasets/xio, 400 Hz with uneven steps, deg/s and g,
+# normal walking speed) through the four algorithms. The NGIMU's ranges (+-2000 deg/s, +-16 g)
+# are those of the MPU-6050's widest setting, so the walks sit in column C33. The publisher
+# gives the loops as about 25 m and 60 m and reports 82 mm and 421 mm final displacement for its
+# own method; n = 1 per cell, so the statistics are not computable: read walks.csv.
+name: xio
+description: x-io Gait-Tracking short and long walks, four algorithms, timestamped integration
+datasets:
+  - kind: files
+    format: xio                    # iez, xio, si or a format description file
+    config: C33                    # the table column these walks appear in
+    files:
+      - {path: ../shared/datasets/xio/short_walk.csv, true_length: 25}   # m (publisher: about 25 m)
+      - {path: ../shared/datasets/xio/long_walk.csv, true_length: 60}    # m (publisher: about 60 m)
+# The xio format's defaults, written out: the runner applies only what is listed here.
+algorithms:
+  - label: 9IEZ
+    id: 9IEZ
+    parameters: &xio
+      dt: 0.0025                   # s (nominal 400 Hz)
+      time.use_timestamps: true    # bool
+      alignment.seconds: 2         # s
+      stance.window_s: 0.1         # s
+  - {label: 9IEZ+MAD, id: 9IEZ+MAD, parameters: *xio}
+  - {label: 15IEZ+ZARU, id: 15IEZ+ZARU, parameters: *xio}
+  - {label: 15IEZ+ZARU+MAD, id: 15IEZ+ZARU+MAD, parameters: *xio}
+configurations: [C33]
+statistics:
+  outliers: {rule: mean_sd, k: 3}  # k in standard deviations
+  alpha: 0.05
+  comparisons: [same_configuration]
+outputs:
+  dir: pdrbench-results/xio
