@@ -22,6 +22,7 @@ struct BlockTransition {
     int row = 0;  ///< first row of the block in F
     int col = 0;  ///< first column of the block in F
     Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+    bool scaled_identity = false;  ///< G = G(0,0) I: a scaled copy instead of a 3x3 product
   };
   std::array<Block, static_cast<std::size_t>(B)> blocks{};
 
@@ -56,15 +57,27 @@ struct ErrorStateEkf {
     P.diagonal() += q_diag;
   }
 
-  /// The same for F = I + G: F P F^T = T + T G^T with T = P + G P, one 3-row and one
-  /// 3-column product per block (18 N multiply-adds) instead of two dense N^3 products.
+  /// The same for F = I + G and a symmetric P: U = P F^T = P + P G^T, then F P F^T = U^T F^T,
+  /// two passes over 3 columns per block (18 N multiply-adds) instead of two dense N^3 products;
+  /// U^T = F P because P is symmetric. In place, block by block: a block must not read columns
+  /// that an earlier block of the list wrote (true for transition_blocks; checked in debug).
   template <int B>
   void predict(const BlockTransition<N, B>& F, const VecN<N>& q_diag) {
-    MatN<N> T = P;
-    for (const auto& b : F.blocks) T.template middleRows<3>(b.row).noalias() += b.G * P.template middleRows<3>(b.col);
-    P = T;
-    for (const auto& b : F.blocks)
-      P.template middleCols<3>(b.row).noalias() += T.template middleCols<3>(b.col) * b.G.transpose();
+#ifndef NDEBUG
+    for (std::size_t i = 0; i < F.blocks.size(); ++i)
+      for (std::size_t k = 0; k < i; ++k) eigen_assert(F.blocks[k].row != F.blocks[i].col);
+#endif
+    const auto times_Ft = [&] {  // P = P F^T, column blocks are contiguous in memory
+      for (const auto& b : F.blocks) {
+        if (b.scaled_identity)
+          P.template middleCols<3>(b.row) += b.G(0, 0) * P.template middleCols<3>(b.col);
+        else
+          P.template middleCols<3>(b.row) += P.template middleCols<3>(b.col) * b.G.transpose();
+      }
+    };
+    times_Ft();
+    P.transposeInPlace();
+    times_Ft();
     P.diagonal() += q_diag;
   }
 
@@ -79,28 +92,43 @@ struct ErrorStateEkf {
     return K * z;
   }
 
-  /// The same for a selection H: H P H^T = P(sel, sel), P H^T = P(:, sel), H P = P(sel, :),
-  /// so K = P(:, sel) S^-1 and (I - K H) P = P - K P(sel, :).
+  /// The same for a selection H and a symmetric P: H P H^T = P(sel, sel), (H P)^T = P(:, sel).
+  /// With S = L D L^T (L unit lower triangular, no square roots) and W = L^-1 H P:
+  /// K H P = W^T D^-1 W and dx = K z = W^T D^-1 L^-1 z: no K, no inverse; P stays symmetric
+  /// by construction.
   template <int M>
   VecN<N> update(const SelectionMeasurement<N, M>& m) {
-    Eigen::Matrix<double, N, M> PHt;
-    Eigen::Matrix<double, M, N> HP;
-    for (int j = 0; j < M; ++j) {
-      const int i = m.index[static_cast<std::size_t>(j)];
-      PHt.col(j) = P.col(i);
-      HP.row(j) = P.row(i);
-    }
+    Eigen::Matrix<double, N, M> Wt;  // (H P)^T, then W^T
+    for (int j = 0; j < M; ++j) Wt.col(j) = P.col(m.index[static_cast<std::size_t>(j)]);
     MatN<M> S;
-    for (int j = 0; j < M; ++j) S.col(j) = HP.col(m.index[static_cast<std::size_t>(j)]);
+    for (int i = 0; i < M; ++i) S.row(i) = Wt.row(m.index[static_cast<std::size_t>(i)]);
     S.diagonal() += m.r_diag;
-    Eigen::Matrix<double, N, M> K;
-    if constexpr (M <= 4) {
-      K.noalias() = PHt * S.inverse();  // closed-form inverse for small S
-    } else {
-      K.noalias() = S.llt().solve(PHt.transpose()).transpose();  // S symmetric positive definite
+    MatN<M> L = MatN<M>::Identity();  // S = L D L^T
+    VecN<M> D;
+    for (int j = 0; j < M; ++j) {
+      double d = S(j, j);
+      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D(k);
+      D(j) = d;
+      for (int i = j + 1; i < M; ++i) {
+        double v = S(i, j);
+        for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k) * D(k);
+        L(i, j) = v / d;
+      }
     }
-    P -= K.lazyProduct(HP);  // coefficient-wise: depth M is too small for a blocked GEMM
-    return K * m.z;
+    VecN<M> y = m.z;  // y = L^-1 z and W = L^-1 H P by forward substitution
+    for (int i = 0; i < M; ++i)
+      for (int k = 0; k < i; ++k) {
+        Wt.col(i) -= L(i, k) * Wt.col(k);
+        y(i) -= L(i, k) * y(k);
+      }
+    Eigen::Matrix<double, N, M> Vt;  // W^T D^-1
+    for (int i = 0; i < M; ++i) Vt.col(i) = Wt.col(i) * (1.0 / D(i));
+    // P -= W^T D^-1 W on the lower triangle (from an even row, which vectorises), then mirrored.
+    for (int col = 0; col < N; ++col)
+      for (int row = col & ~1; row < N; ++row) P(row, col) -= Wt.row(row).dot(Vt.row(col));
+    for (int col = 0; col < N; ++col)
+      for (int row = col + 1; row < N; ++row) P(col, row) = P(row, col);
+    return Vt.lazyProduct(y);
   }
 };
 

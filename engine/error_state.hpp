@@ -33,11 +33,11 @@ struct ErrorState15 {
 template <class L>
 BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> transition_blocks(const Vec3& n_f, const Mat3& C_nb, double dt) {
   BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> F;
-  F.blocks[0] = {L::kPos, L::kVel, dt * Mat3::Identity()};
-  F.blocks[1] = {L::kVel, L::kAtt, -dt * skew(n_f)};
+  F.blocks[0] = {L::kPos, L::kVel, dt * Mat3::Identity(), true};
+  F.blocks[1] = {L::kVel, L::kAtt, -dt * skew(n_f), false};
   if constexpr (L::kHasBiases) {
-    F.blocks[2] = {L::kAtt, L::kGyroBias, dt * C_nb};
-    F.blocks[3] = {L::kVel, L::kAccelBias, dt * C_nb};
+    F.blocks[2] = {L::kAtt, L::kGyroBias, dt * C_nb, false};
+    F.blocks[3] = {L::kVel, L::kAccelBias, dt * C_nb, false};
   }
   return F;
 }
