@@ -16,7 +16,8 @@ using engine::Mat3;
 using engine::Vec3;
 
 /// u^a (1-u)^b on a window [u0, u1] of the stride fraction: a bump (peak 1) and its
-/// normalised integral (a smooth step 0 -> 1). a, b >= 3 keep position C2 and rate C1.
+/// normalised integral (a smooth step 0 -> 1). a, b >= 2 keep position C2 (theta'' enters
+/// the acceleration through the lever arm).
 class BetaShape {
  public:
   constexpr BetaShape(int a, int b, double u0, double u1) : u0_(u0), u1_(u1), n_(a + b + 1) {
@@ -63,16 +64,17 @@ class BetaShape {
 
 // Phase windows as fractions of the motion window (simulator.md gyro-y timing: toe-off peak at
 // 0.19 s, mid-swing minimum at 0.48 s, loading peak at 0.75 s, foot-flat at 0.88 s).
-const BetaShape kHeelOff(6, 3, 0.00, 0.31);   // theta rises to toe_off_pitch
-const BetaShape kSwing(4, 3, 0.27, 0.76);     // theta falls to -heel_strike_pitch
-const BetaShape kLoading(3, 4, 0.72, 1.00);   // theta back to 0
+const BetaShape kHeelOff(5, 3, 0.00, 0.38);   // theta rises to toe_off_pitch
+const BetaShape kSwing(2, 2, 0.27, 0.86);     // theta falls to -heel_strike_pitch
+const BetaShape kLoading(2, 3, 0.72, 1.00);   // theta back to 0
 const BetaShape kRollOut(3, 3, 0.05, 0.50);
 const BetaShape kRollIn(3, 3, 0.40, 0.95);
-const BetaShape kSwingYaw(3, 3, 0.10, 0.90);
+const BetaShape kYawOut(3, 3, 0.20, 0.60);
+const BetaShape kYawIn(3, 3, 0.55, 0.95);
 const BetaShape kLever(3, 3, 0.35, 0.65);     // rho_toe -> rho_heel
-const BetaShape kForward(3, 3, 0.02, 0.97);
+const BetaShape kForward(3, 3, 0.08, 0.93);
 const BetaShape kLift(3, 3, 0.15, 0.85);
-constexpr double kHeelStrike = 0.74;          // impact centre (fraction)
+constexpr double kHeelStrike = 0.80;          // impact centre (fraction)
 
 using JVec = std::array<Jet, 3>;
 using JMat = std::array<std::array<Jet, 3>, 3>;
@@ -110,7 +112,7 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
                     sh.heel_strike_pitch * kLoading.step(tau);
   const Jet phi = sh.roll * (kRollOut.bump(tau) - kRollIn.bump(tau));
   const BetaShape turn(3, 3, sh.turn_start, sh.turn_end);
-  const Jet psi = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau) + sh.swing_yaw * kSwingYaw.bump(tau);
+  const Jet psi = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau) + sh.swing_yaw * (kYawOut.bump(tau) - kYawIn.bump(tau));
 
   // O: stance point moving between footprints, lifted in swing, shaken at heel strike.
   const Jet fwd = kForward.step(tau);

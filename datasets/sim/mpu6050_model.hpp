@@ -25,7 +25,7 @@ struct DeviceSettings {
 
 struct SensorSettings {
   // Box on the foot (simulator.md: pitched about 30 deg toe-down in stance, yawed about 15 deg).
-  Triple box_rpy_deg{6.3, 27.4, 15.0};   ///< mean roll, pitch, yaw of the box on the foot [deg]
+  Triple box_rpy_deg{6.3, 27.4, 12.0};   ///< mean roll, pitch, yaw of the box on the foot [deg]
   Triple box_rpy_sd_deg{1.0, 1.5, 2.5};  ///< walk-to-walk spread (re-strapping) [deg]
   // The two IMUs' tilts differ by about 8 deg; rest readings of the real files set the rest.
   std::array<DeviceSettings, 2> device{
@@ -38,8 +38,8 @@ struct SensorSettings {
   double cross_axis_sd = 0.0067;    ///< datasheet +-2 % [1]
   double gyro_g_sensitivity_sd_dps_per_g = 0.1;   ///< datasheet typ. 0.1 deg/s/g [deg/s/g]
   double gyro_drift_rw_dps_per_sqrt_s = 0.004;    ///< slow bias random walk [deg/s/sqrt(s)]
-  Triple accel_noise_mg{3.1, 3.1, 4.9};  ///< white noise per sample at DLPF_CFG 0 (real walks) [mg]
-  double gyro_noise_dps = 0.10;          ///< per sample at DLPF_CFG 0 (real walks) [deg/s]
+  Triple accel_noise_mg{3.4, 3.45, 5.0};  ///< white noise per sample at DLPF_CFG 0 (real walks) [mg]
+  double gyro_noise_dps = 0.105;         ///< per sample at DLPF_CFG 0 (real walks) [deg/s]
   int dlpf_cfg = 0;                      ///< register 26 DLPF_CFG, 0..6
   double sample_period_ms = 10.0;        ///< ESP-32 timer period [ms]
   double late_step_probability = 0.0015; ///< steps that come late (real: 0.15 %)

@@ -46,11 +46,14 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
   struct Footprint { Vec3 pos; double yaw; };
   std::vector<Footprint> prints{{Vec3::Zero(), rng.normal(0.0, g.toe_jitter_sd) * kDeg}};
   Vec3 corner = Vec3::Zero();
+  const bool short_first = rng.uniform() < g.short_first_probability, short_last = rng.uniform() < g.short_last_probability;
   for (int j = 0; j < 4; ++j) {
     const double heading = -90.0 * kDeg * j;
     const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
-    const double first = j == 0 ? rng.uniform(g.end_stride_min, g.end_stride_max) : 0.0;
-    const double last = j == 3 ? rng.uniform(g.end_stride_min, g.end_stride_max) : rng.uniform(g.turn_stride_min, g.turn_stride_max);
+    const double end_stride = rng.uniform(g.end_stride_min, g.end_stride_max);
+    const double first = j == 0 && short_first ? end_stride : 0.0;
+    const double turn_stride = rng.uniform(g.turn_stride_min, g.turn_stride_max);
+    const double last = j < 3 ? turn_stride : short_last ? end_stride : 0.0;
     const auto lengths = side_strides(sides[static_cast<std::size_t>(j)], first, last, target, g.stride_length_jitter, rng);
     double along = 0.0;
     for (std::size_t i = 0; i < lengths.size(); ++i) {
@@ -102,8 +105,8 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     s.shape.impact_sigma = g.impact_sigma;
     // Large heading changes (corners) are done quickly in mid-swing.
     const bool turning = std::abs(s.yaw_to - s.yaw_from) > 20.0 * kDeg;
-    s.shape.turn_start = turning ? 0.30 : 0.15;
-    s.shape.turn_end = turning ? 0.80 : 0.90;
+    s.shape.turn_start = turning ? 0.10 : 0.15;
+    s.shape.turn_end = turning ? 0.95 : 0.90;
     // The foot leaves the ground (motion window) after the foot-flat share of the stride.
     const double flat_time = T * flat;
     s.t_start = t;

@@ -17,9 +17,9 @@ Regime parse_regime(const std::string& name);
 
 struct RegimeSettings {
   double speed_min = 0.82;         ///< walking speed range [m/s]
-  double speed_max = 0.98;
-  double stride_min = 1.24;        ///< straight stride length range, per walk [m]
-  double stride_max = 1.36;
+  double speed_max = 0.96;
+  double stride_min = 1.19;        ///< straight stride length range, per walk [m]
+  double stride_max = 1.29;
   double amplitude_per_speed = 1.0;  ///< relative growth of rotation amplitudes per m/s above 0.9
 };
 inline constexpr RegimeSettings kSeedRegime{};
@@ -27,30 +27,33 @@ inline constexpr RegimeSettings kNormalRegime{1.2, 1.4, 1.42, 1.58, 1.0};
 
 /// Every gait parameter, with the simulator.md figure it comes from.
 struct GaitSettings {
-  double width = 2.0;                  ///< short side of the rectangle [m] (ZUPT paths: about 2.0)
-  double end_stride_min = 0.45;        ///< first and last strides [m] (real 0.42-0.67)
+  double width = 2.05;                 ///< short side of the rectangle [m] (real ZUPT paths 2.15-2.36, wider than the footprints)
+  double end_stride_min = 0.45;        ///< a short first or last stride [m] (real 0.42-0.67)
   double end_stride_max = 0.65;
+  double short_first_probability = 0.5;  ///< else a full first stride (real: 6 of 14 files short)
+  double short_last_probability = 0.8;   ///< (real: 11 of 14 short)
   double turn_stride_min = 0.62;       ///< stride into each corner [m] (real 0.6-0.85)
   double turn_stride_max = 0.82;
   double stride_length_jitter = 0.03;  ///< per-stride relative sd
   double stride_time_jitter = 0.03;    ///< per-stride relative sd
   double short_stride_time = 0.80;     ///< stride time of a zero-length stride relative to a full one
-  double flat_fraction = 0.325;        ///< foot-flat share of a stride (real detector: 0.327)
+  double flat_fraction = 0.29;         ///< foot-flat share of a stride (the detector adds the slow
+                                       ///< edges of the motion: real detector stance 0.327)
   double flat_fraction_sd = 0.008;
   double stand_start_min = 2.3;        ///< standing before the walk [s] (real 2.2-4.5)
   double stand_start_max = 4.4;
   double stand_end_min = 0.85;         ///< standing after [s] (real 0.8-1.3)
   double stand_end_max = 1.25;
-  double turn_share_min = 0.30;        ///< share of a corner's heading change in the stride into it
-  double turn_share_max = 0.45;
+  double turn_share_min = 0.62;        ///< share of a corner's heading change in the stride into it
+  double turn_share_max = 0.74;
   double turn_angle_sd = 3.0;          ///< foot heading deviation at a corner [deg]
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
-  double toe_off_pitch = 34.0;         ///< [deg] at 0.9 m/s
-  double heel_strike_pitch = 20.0;     ///< [deg]
-  double roll = 9.0;                   ///< swing roll amplitude [deg]
-  double swing_yaw = 6.0;              ///< swing yaw excursion [deg]
-  double lift = 0.05;                  ///< stance-point lift in swing [m]
-  double impact = 14.0;                ///< heel-strike transient [m/s^2]
+  double toe_off_pitch = 50.0;         ///< [deg] at 0.9 m/s
+  double heel_strike_pitch = 28.0;     ///< [deg]
+  double roll = 13.0;                   ///< swing roll amplitude [deg]
+  double swing_yaw = 16.0;              ///< swing yaw excursion [deg]
+  double lift = 0.015;                 ///< stance-point lift in swing [m]
+  double impact = 26.0;                ///< heel-strike transient [m/s^2]
   double impact_hz = 30.0;             ///< [Hz]
   double impact_sigma = 0.012;         ///< [s]
   double shape_jitter = 0.06;          ///< per-stride relative sd of the shape amplitudes

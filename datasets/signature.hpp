@@ -1,0 +1,31 @@
+#pragma once
+// The quantities of simulator.md's table "What the real walks look like", measured the same way
+// on any recording (real or simulated): stance from the paper's detector (algorithms.md s.3),
+// strides from one foot-flat to the next, positions from 9IEZ (the ZUPT solution).
+#include <string>
+#include <vector>
+
+#include "datasets/recording.hpp"
+
+namespace pdr::datasets {
+
+struct SignatureQuantity {
+  std::string key;   ///< e.g. "stride_time_median_s"
+  std::string unit;
+  std::string doc;   ///< the simulator.md row it measures
+};
+
+/// Every quantity measured, in table order.
+const std::vector<SignatureQuantity>& signature_quantities();
+
+/// One value per signature_quantities() entry (NaN where a recording cannot give it).
+std::vector<double> measure_signature(const Recording& rec);
+
+/// Median, min and max over recordings, NaNs skipped (count = values used).
+struct SignatureSummary {
+  std::vector<double> median, min, max;
+  std::vector<std::size_t> count;
+};
+SignatureSummary summarize_signatures(const std::vector<std::vector<double>>& per_recording);
+
+}  // namespace pdr::datasets
