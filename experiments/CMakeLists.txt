@@ -19,3 +19,7 @@ set_target_properties(pdrbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BI
 if(PDR_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+if(PDR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

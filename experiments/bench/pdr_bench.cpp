@@ -1,0 +1,144 @@
+// Throughput of every stage of pdrbench (issue 7), with Google Benchmark. Rates are per core
+// (CPU time of the benchmark thread) except the whole sweep, which is wall time:
+//   algorithm/real/<id>   samples/s on a real walk (IMU 1 of the C33 recording)
+//   algorithm/sim/<id>    samples/s on a simulated walk (seed 1, walk 1, C33, IMU 1)
+//   loader                MB/s of the prototype CSV loader
+//   simulator             simulated walks/s (both IMUs)
+//   statistics/16_cells   statistics of the paper sweep (4 algorithms x 4 configurations x 30 walks)
+//   paper_sweep/threads:N configs/paper.yaml end to end (simulation, runs, statistics, reports)
+// A benchmark whose input is missing reports an error naming the file and is skipped.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "datasets/loader.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
+#include "engine/registry.hpp"
+#include "experiments/config.hpp"
+#include "experiments/results.hpp"
+#include "experiments/runner.hpp"
+#include "reports/outputs.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace pdr;
+
+const std::string kRealWalk = std::string(PDR_SHARED_DIR) + "/datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv";
+const std::string kPaperConfig = std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml";
+
+// Loaded once; empty (with the reason in `error`) when the file is missing or bad.
+struct Walks {
+  engine::ImuSeries real, sim;
+  std::string real_error;
+  Walks() {
+    try {
+      if (!fs::exists(kRealWalk)) throw std::runtime_error("missing " + kRealWalk + " (set PDR_SHARED_DIR)");
+      real = datasets::load_recording(kRealWalk).samples;
+    } catch (const std::exception& e) {
+      real_error = e.what();
+    }
+    const auto walk = datasets::sim::simulate_walk(datasets::sim::SimulationRequest{}, 1);
+    sim = datasets::sim::to_recording(walk, 1, engine::RangeConfig{3, 3}).samples;
+  }
+};
+const Walks& walks() {
+  static const Walks w;
+  return w;
+}
+
+void run_algorithm(benchmark::State& state, const std::string& id, bool real) {
+  const auto& w = walks();
+  if (real && w.real.empty()) {
+    state.SkipWithError(("real walk not available: " + w.real_error).c_str());
+    return;
+  }
+  const auto& imu = real ? w.real : w.sim;
+  const auto algorithm = engine::make_algorithm(id);
+  if (!algorithm->run(imu).ok()) {
+    state.SkipWithError((id + " fails on this walk").c_str());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(algorithm->run(imu));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(imu.size()));
+  state.counters["samples"] = static_cast<double>(imu.size());
+}
+
+void BM_loader(benchmark::State& state) {
+  if (!fs::exists(kRealWalk)) {
+    state.SkipWithError(("missing " + kRealWalk).c_str());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(datasets::load_recording(kRealWalk));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(fs::file_size(kRealWalk)));
+}
+BENCHMARK(BM_loader)->Name("loader")->Unit(benchmark::kMillisecond);
+
+void BM_simulator(benchmark::State& state) {
+  const datasets::sim::SimulationRequest request;
+  int index = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(datasets::sim::simulate_walk(request, index++));
+  state.SetItemsProcessed(state.iterations());  // walks/s
+}
+BENCHMARK(BM_simulator)->Name("simulator")->Unit(benchmark::kMillisecond);
+
+// Walk records of the paper sweep, made once (the statistics benchmark times only the statistics).
+const reports::SweepResults& paper_records() {
+  static const reports::SweepResults r = [] {
+    const auto config = experiments::load_sweep_config(kPaperConfig);
+    return experiments::run_sweep(config, experiments::RunOptions{});
+  }();
+  return r;
+}
+
+void BM_statistics(benchmark::State& state) {
+  if (!fs::exists(kPaperConfig)) {
+    state.SkipWithError(("missing " + kPaperConfig).c_str());
+    return;
+  }
+  const auto& records = paper_records();
+  for (auto _ : state) {
+    auto r = records;
+    experiments::compute_statistics(r);
+    benchmark::DoNotOptimize(r.cells.data());
+  }
+  state.counters["cells"] = static_cast<double>(records.algorithms.size() * records.configurations.size());
+  state.counters["walks"] = static_cast<double>(records.walks.size());
+}
+BENCHMARK(BM_statistics)->Name("statistics/16_cells")->Unit(benchmark::kMillisecond);
+
+void BM_paper_sweep(benchmark::State& state) {
+  if (!fs::exists(kPaperConfig)) {
+    state.SkipWithError(("missing " + kPaperConfig).c_str());
+    return;
+  }
+  const auto out = fs::temp_directory_path() / "pdr_bench_paper";
+  experiments::RunOptions o;
+  o.threads = static_cast<std::size_t>(state.range(0));
+  std::size_t runs = 0;
+  for (auto _ : state) {
+    const auto config = experiments::load_sweep_config(kPaperConfig);
+    auto r = experiments::run_sweep(config, o);
+    runs = r.walks.size();
+    experiments::compute_statistics(r);
+    reports::write_outputs(out.string(), r, {config.outputs.figures, false});
+  }
+  fs::remove_all(out);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(runs));  // walk runs/s
+}
+BENCHMARK(BM_paper_sweep)->Name("paper_sweep")->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One benchmark per registered algorithm and walk kind.
+const bool registered = [] {
+  for (auto make : engine::algorithm_factories()) {
+    const std::string id = make()->id();
+    benchmark::RegisterBenchmark(("algorithm/real/" + id).c_str(), run_algorithm, id, true)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("algorithm/sim/" + id).c_str(), run_algorithm, id, false)->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();
