@@ -1,8 +1,12 @@
 #include "experiments/format_file.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "datasets/input_error.hpp"
+#include "support/pdrbench_exe.hpp"
+#include "support/shared_data.hpp"
 
 using namespace pdr::datasets;
 using pdr::experiments::parse_format_yaml;
@@ -84,4 +88,62 @@ TEST_CASE("format descriptions: errors name file and line", "[experiments][forma
   CHECK_THAT(error_of(base + "delimiter: ab\n"), Catch::Contains("my.yaml:4") && Catch::Contains("one character"));
   CHECK_THAT(error_of("time: [1\n"), Catch::Contains("my.yaml:"));
   CHECK_THAT(error_of("accel: {columns: [2, 3, 4], unit: g}\n"), Catch::Contains("missing time"));
+}
+
+TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's description", "[experiments][format_file][shared]") {
+  const auto walk = pdr::test::shared_file("datasets/xio/short_walk.csv");
+  pdr::test::TempDir d;
+  const auto run = pdr::test::run_pdrbench(d, {"walk", walk, "--format", "xio", "-a", "15IEZ+ZARU", "--true-length", "25"});
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exit_code == 0);
+  const auto j = nlohmann::json::parse(run.out);
+  CHECK(j["samples"] == 16539);
+  CHECK(j["format"] == "xio");
+  // The file's own irregularities (python check of the CSV): 205 duplicated rows, 25 steps > 10 ms.
+  CHECK(j["time_steps"]["use_timestamps"] == true);
+  CHECK(j["time_steps"]["zero_steps"] == 205);
+  CHECK(j["time_steps"]["gaps"] == 25);
+  CHECK_THAT(run.err, Catch::Contains("25 time steps longer than 10 ms"));
+  const double d2 = j["displacement_2d_m"], d3 = j["displacement_3d_m"], dist = j["distance_m"];
+  // Measured 13:20 UTC: 2D 0.182 m, 3D 0.356 m (vertical drift 0.31 m), path 24.38 m against the
+  // publisher's "about 25 m". Bounds leave room for filter retuning, not for a broken time base
+  // (fixed 0.01 s steps give metres).
+  CHECK(std::isfinite(d2));
+  CHECK(d2 < 0.25);
+  CHECK(d3 < 0.45);
+  CHECK(dist > 23.0);
+  CHECK(dist < 27.0);
+  CHECK(j["true_length_m"] == 25.0);
+
+  // The same layout described by a user in a few lines (columns by number), same result.
+  const auto yaml = d.write("ngimu.yaml",
+                            "header: true\n"
+                            "time: {column: 1, unit: s}\n"
+                            "gyro: {columns: [2, 3, 4], unit: deg/s}\n"
+                            "accel: {columns: [5, 6, 7], unit: g}\n"
+                            "nominal_rate: 400 # Hz\n"
+                            "algorithm:\n"
+                            "  dt: 0.0025 # s\n"
+                            "  time.use_timestamps: true\n"
+                            "  alignment.seconds: 2 # s\n"
+                            "  stance.window_s: 0.1 # s\n");
+  const auto mine = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "15IEZ+ZARU", "--true-length", "25"});
+  INFO("stderr: " << mine.err);
+  REQUIRE(mine.exit_code == 0);
+  const auto k = nlohmann::json::parse(mine.out);
+  CHECK(k["format"] == "ngimu");
+  CHECK(k["displacement_2d_m"] == j["displacement_2d_m"]);
+  CHECK(k["displacement_3d_m"] == j["displacement_3d_m"]);
+}
+
+TEST_CASE("--format: unknown names and bad description files exit 2 naming file:line", "[experiments][format_file]") {
+  pdr::test::TempDir d;
+  const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n");
+  const auto bad = pdr::test::run_pdrbench(d, {"walk", csv, "--format", "nope"});
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("unknown --format 'nope'"));
+  const auto yaml = d.write("f.yaml", "time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\nrate: 1\n");
+  const auto r = pdr::test::run_pdrbench(d, {"walk", csv, "--format", yaml});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(yaml + ":4: unknown key 'rate'"));
 }
