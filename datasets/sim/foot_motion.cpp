@@ -67,8 +67,8 @@ class BetaShape {
 const BetaShape kHeelOff(5, 3, 0.00, 0.38);   // theta rises to toe_off_pitch
 const BetaShape kSwing(2, 2, 0.27, 0.86);     // theta falls to -heel_strike_pitch
 const BetaShape kLoading(2, 3, 0.72, 1.00);   // theta back to 0
-const BetaShape kRollOut(3, 3, 0.05, 0.50);
-const BetaShape kRollIn(3, 3, 0.40, 0.95);
+const BetaShape kRollOut(3, 3, 0.22, 0.52);
+const BetaShape kRollIn(3, 3, 0.58, 0.98);
 const BetaShape kYawOut(3, 3, 0.20, 0.60);
 const BetaShape kYawIn(3, 3, 0.55, 0.95);
 const BetaShape kLever(3, 3, 0.35, 0.65);     // rho_toe -> rho_heel

@@ -34,8 +34,11 @@ struct SensorSettings {
   std::array<double, 2> accel_offset_sd_mg{7.0, 2.0};  ///< turn-on offset spread per walk [mg]
   double gyro_bias_sd_dps = 0.25;   ///< turn-on bias spread per walk [deg/s]
   double accel_scale_sd = 0.01;     ///< datasheet +-3 % [1]
-  double gyro_scale_sd = 0.01;      ///< datasheet +-3 % [1]
-  double cross_axis_sd = 0.0067;    ///< datasheet +-2 % [1]
+  // The prototype's gyros are much better than the datasheet's +-3 % scale and +-2 % cross-axis
+  // (as 3 sigma: 0.01 and 0.0067): with those, 9IEZ on simulated C33 walks gives EP median 0.011
+  // and p90 0.034, against 0.005 and 0.012 on the real walks; these values give 0.004 and 0.011.
+  double gyro_scale_sd = 0.002;     ///< [1]
+  double cross_axis_sd = 0.0015;    ///< [1], accelerometer and gyroscope
   double gyro_g_sensitivity_sd_dps_per_g = 0.1;   ///< datasheet typ. 0.1 deg/s/g [deg/s/g]
   double gyro_drift_rw_dps_per_sqrt_s = 0.004;    ///< slow bias random walk [deg/s/sqrt(s)]
   Triple accel_noise_mg{3.4, 3.45, 5.0};  ///< white noise per sample at DLPF_CFG 0 (real walks) [mg]

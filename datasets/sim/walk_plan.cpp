@@ -103,9 +103,9 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     s.shape.impact = g.impact * size * jit();
     s.shape.impact_hz = g.impact_hz;
     s.shape.impact_sigma = g.impact_sigma;
-    // Large heading changes (corners) are done quickly in mid-swing.
+    // Corners: the heading change spreads over the whole swing (real turn strides: 170-290 deg/s).
     const bool turning = std::abs(s.yaw_to - s.yaw_from) > 20.0 * kDeg;
-    s.shape.turn_start = turning ? 0.10 : 0.15;
+    s.shape.turn_start = turning ? 0.05 : 0.15;
     s.shape.turn_end = turning ? 0.95 : 0.90;
     // The foot leaves the ground (motion window) after the foot-flat share of the stride.
     const double flat_time = T * flat;
