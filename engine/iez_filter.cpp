@@ -67,6 +67,15 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
     diag.b_accel[0] = b_accel;
   }
 
+  // Without feedback and bias states (and with the fixed step), Madgwick's q does not depend on
+  // the filter: step k+1's quaternion is computed at step k before the EKF algebra, so the
+  // square roots and divisions of eq. (26) overlap that work instead of stalling it (issue 7).
+  // Same function, same inputs: the same numbers.
+  const bool q_ahead = orientation == Orientation::kMadgwick && !s.madgwick.feedback && !L::kHasBiases &&
+                       !s.time.use_timestamps;
+  Vec4 q_next = q;
+  if (q_ahead) q_next = madgwick_update(q, imu[1].b_omega - b_gyro, imu[1].b_f - b_accel, s.madgwick.beta, dt);
+
   for (std::size_t k = 1; k < n; ++k) {
     if (s.time.use_timestamps && steps.dt[k] != dt) {
       dt = steps.dt[k];
@@ -85,8 +94,10 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
     const Vec3 f = imu[k].b_f - b_accel;
     Mat3 C_new;
     if (orientation == Orientation::kMadgwick) {
-      q = madgwick_update(q, w, f, s.madgwick.beta, dt);  // eq. (26)
-      C_new = quat_to_C_nb(q);                          // eq. (25)
+      q = q_ahead ? q_next : madgwick_update(q, w, f, s.madgwick.beta, dt);  // eq. (26)
+      if (q_ahead && k + 1 < n)
+        q_next = madgwick_update(q, imu[k + 1].b_omega - b_gyro, imu[k + 1].b_f - b_accel, s.madgwick.beta, dt);
+      C_new = quat_to_C_nb(q);  // eq. (25)
     } else {
       C_new = rotation_update(nav.C_nb, w, dt);  // eq. (5)
     }
