@@ -295,7 +295,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   for (const auto& a : c.algorithms) algorithms.push_back(build_algorithm(a));
   const std::size_t n_alg = algorithms.size();
   const std::size_t total = refs.size() * n_alg;
-  const auto [begin, end] = shard_range(total, o.shard);
+  const auto range = shard_range(total, o.shard);  // no structured binding: clang 14 cannot capture one
+  const std::size_t begin = range.first, end = range.second;
   auto& walks = results.walks;
   walks.resize(end - begin);
   const std::size_t first_rec = begin / n_alg, last_rec = end == begin ? first_rec : (end - 1) / n_alg + 1;
@@ -342,8 +343,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   const int threads = o.threads > 0 ? static_cast<int>(o.threads) : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(first_rec, last_rec, 1), [&](const auto& range) {
-      for (std::size_t r = range.begin(); r != range.end(); ++r) run_recording(r);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first_rec, last_rec, 1), [&](const auto& block) {
+      for (std::size_t r = block.begin(); r != block.end(); ++r) run_recording(r);
     });
   });
   const auto t2 = clock::now();

@@ -1,0 +1,88 @@
+#include "experiments/config.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "datasets/input_error.hpp"
+
+using pdr::datasets::InputError;
+using pdr::experiments::DatasetKind;
+using pdr::experiments::parse_sweep_config;
+
+namespace {
+const std::string kHead =
+    "datasets:\n"
+    "  - kind: simulated\n"
+    "    walks: 3\n"
+    "algorithms:\n"
+    "  - {label: A, id: 9IEZ}\n";
+
+/// The line of the InputError a config raises (0 when it raised none).
+std::size_t error_line(const std::string& text, std::string* message = nullptr) {
+  try {
+    parse_sweep_config(text, "t.yaml");
+  } catch (const InputError& e) {
+    if (message) *message = e.what();
+    return e.line();
+  }
+  return 0;
+}
+}  // namespace
+
+TEST_CASE("config: the paper's experiment as configs/paper.yaml states it") {
+  const auto c = pdr::experiments::load_sweep_config(std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml");
+  REQUIRE(c.algorithms.size() == 4);
+  CHECK(c.algorithms[3].label == "15IEZ+ZARU+MAD");
+  REQUIRE(c.configurations.size() == 4);
+  CHECK(pdr::engine::config_code(c.configurations[1]) == "C03");
+  REQUIRE(c.datasets.size() == 1);
+  CHECK(c.datasets[0].kind == DatasetKind::kSimulated);
+  CHECK(c.datasets[0].walks == 30);
+  CHECK(c.datasets[0].length_m == 22.1);
+  CHECK(c.statistics.outlier_k == 3.0);
+  CHECK(c.statistics.comparison_pairs.size() == 1);
+}
+
+TEST_CASE("config: parameters in field units, validated once") {
+  const auto c = parse_sweep_config(kHead + "  - {label: B, id: 9IEZ, parameters: {stance.gyro_threshold: 0.3}}\nconfigurations: [C33]\n", "t.yaml");
+  REQUIRE(c.algorithms.size() == 2);
+  const auto alg = pdr::experiments::build_algorithm(c.algorithms[1]);
+  for (const auto& p : alg->parameters())
+    if (p.key == "stance.gyro_threshold") CHECK(p.si_value == Approx(0.3 * p.to_si));
+}
+
+TEST_CASE("config: errors name the line") {
+  std::string msg;
+  CHECK(error_line(kHead + "configurations: [C33]\nbogus: 1\n", &msg) == 7);
+  CHECK_THAT(msg, Catch::Contains("unknown key 'bogus'"));
+  CHECK(error_line("datasets:\n  - kind: simulated\n    wlaks: 3\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n") == 3);
+  CHECK(error_line(kHead + "configurations: [C33, C44]\n", &msg) == 6);
+  CHECK_THAT(msg, Catch::Contains("C44"));
+  CHECK(error_line("datasets: [{kind: simulated}]\nalgorithms:\n  - {id: 10IEZ}\nconfigurations: [C33]\n", &msg) == 3);
+  CHECK_THAT(msg, Catch::Contains("registered"));
+  CHECK(error_line(kHead + "  - {label: B, id: 9IEZ, parameters: {stance.gyro_threshold: -0.6}}\nconfigurations: [C33]\n", &msg) == 6);
+  CHECK_THAT(msg, Catch::Contains("negative"));
+  CHECK(error_line(kHead + "configurations: [C33]\nstatistics: {alpha: 1.5}\n", &msg) == 7);
+  CHECK_THAT(msg, Catch::Contains("(0, 1)"));
+  CHECK(error_line(kHead + "  - {label: A, id: 9IEZ+MAD}\nconfigurations: [C33]\n", &msg) == 6);
+  CHECK_THAT(msg, Catch::Contains("twice"));
+  CHECK(error_line("datasets:\n  - kind: real\n    path: /nonexistent/walks\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n", &msg) == 3);
+  CHECK_THAT(msg, Catch::Contains("/nonexistent/walks"));
+  CHECK(error_line(kHead + "configurations: [C33]\nstatistics: {outliers: {k: -3}}\n") == 7);
+  CHECK(error_line(kHead + "configurations: [C33]\nstatistics:\n  comparisons: [{a: A@C33, b: A@C00}]\n", &msg) == 8);
+  CHECK_THAT(msg, Catch::Contains("C00"));
+  CHECK(error_line("datasets: [\n") > 0);
+}
+
+TEST_CASE("config: a unit written beside a parameter must be its unit") {
+  std::string msg;
+  const std::string alg = "  - label: B\n    id: 9IEZ\n    parameters:\n      stance.gyro_threshold: 0.6 # ";
+  CHECK(error_line(kHead + alg + "rad/s\nconfigurations: [C33]\n") == 0);
+  CHECK(error_line(kHead + alg + "deg/s\nconfigurations: [C33]\n", &msg) == 9);
+  CHECK_THAT(msg, Catch::Contains("rad/s"));
+}
+
+TEST_CASE("config: --data replaces the folder of real walks", "[shared]") {
+  const auto c = parse_sweep_config("datasets: [{kind: real, path: /nonexistent}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n",
+                                    "t.yaml", std::string(PDR_SHARED_DIR) + "/datasets/iez");
+  CHECK(c.datasets[0].path == std::string(PDR_SHARED_DIR) + "/datasets/iez");
+}

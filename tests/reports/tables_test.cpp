@@ -1,0 +1,61 @@
+#include "reports/tables.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "stats/descriptive.hpp"
+
+using namespace pdr::reports;
+
+namespace {
+/// 9IEZ on C00 with 10 walks around `mean` (sd ~ 0.003).
+SweepResults cell(double mean) {
+  SweepResults r;
+  r.algorithms = {{"9IEZ", "9IEZ", {}}};
+  r.configurations = {"C00"};
+  for (std::size_t k = 0; k < 10; ++k) {
+    WalkRecord w;
+    w.job = k;
+    w.algorithm = w.algorithm_id = "9IEZ";
+    w.config = "C00";
+    w.walk = "w" + std::to_string(k);
+    w.EP = mean + (static_cast<double>(k) - 4.5) * 0.001;
+    w.ED = 0.21927;
+    r.walks.push_back(w);
+  }
+  Cell c;
+  c.algorithm = "9IEZ";
+  c.config = "C00";
+  c.n_walks = 10;
+  for (Metric m : kMetrics) {
+    auto& s = c.metric[metric_index(m)];
+    for (const auto& w : r.walks) s.kept.push_back(m == Metric::kEP ? w.EP : std::abs(w.ED));
+    s.n_valid = s.kept.size();
+    s.summary = pdr::stats::describe(s.kept);
+  }
+  r.cells.push_back(c);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("tables: the paper's value beside ours, flagged when outside our 95 % CI") {
+  const auto near = to_markdown(main_table(cell(0.02477), Metric::kEP));
+  CHECK_THAT(near, Catch::Contains("| 9IEZ | 0.02477 (0.02477) |"));
+  const auto far = to_markdown(main_table(cell(0.05), Metric::kEP));
+  CHECK_THAT(far, Catch::Contains("| 9IEZ | 0.05000 (0.02477) * |"));
+  CHECK_THAT(far, Catch::Contains("1 of 1 cells"));
+}
+
+TEST_CASE("tables: a parameter variant has no paper value") {
+  auto r = cell(0.03);
+  r.algorithms[0].parameters = {{"stance.gyro_threshold", "0.3"}};
+  CHECK_THAT(to_markdown(main_table(r, Metric::kEP)), Catch::Contains("| 9IEZ | 0.03000 |"));
+}
+
+TEST_CASE("tables: per-cell statistics and markdown escaping") {
+  const auto md = tables_markdown(cell(0.03));
+  CHECK_THAT(md, Catch::Contains("Table III") && Catch::Contains("Table IV") && Catch::Contains("| 10/10 |"));
+  TextTable t{"t", {"a|b"}, {{"x"}}, {}};
+  CHECK_THAT(to_markdown(t), Catch::Contains("a\\|b"));
+  CHECK_THAT(to_html(TextTable{"<t>", {"h"}, {{"x&y"}}, {}}), Catch::Contains("&lt;t&gt;") && Catch::Contains("x&amp;y"));
+}
