@@ -50,7 +50,7 @@ struct GaitSettings {
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
   double toe_off_pitch = 50.0;         ///< [deg] at 0.9 m/s
   double heel_strike_pitch = 28.0;     ///< [deg]
-  double roll = 18.0;                   ///< swing roll amplitude [deg]
+  double roll = 14.0;                   ///< swing roll amplitude [deg]
   double swing_yaw = 16.0;              ///< swing yaw excursion [deg]
   double lift = 0.015;                 ///< stance-point lift in swing [m]
   double impact = 22.0;                ///< heel-strike transient [m/s^2]
