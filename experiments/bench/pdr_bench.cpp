@@ -114,6 +114,7 @@ void BM_paper_sweep(benchmark::State& state) {
     return;
   }
   const auto out = fs::temp_directory_path() / "pdr_bench_paper";
+  fs::create_directories(out);
   experiments::RunOptions o;
   o.threads = static_cast<std::size_t>(state.range(0));
   std::size_t runs = 0;
