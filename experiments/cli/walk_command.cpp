@@ -7,6 +7,7 @@
 #include "engine/metrics.hpp"
 #include "engine/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
+#include "experiments/algorithm_params.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/format_file.hpp"
 
@@ -21,7 +22,9 @@ struct WalkOptions {
   std::string format = "auto";
   std::string trajectory;
   std::vector<std::string> settings;
+  std::string params;  ///< parameter file (configs/algorithms.yaml layout)
   double true_length = 22.1;
+  bool strict_time = false;
 };
 
 /// The algorithm's time settings, read back through its parameters (time_step.hpp).
@@ -65,6 +68,7 @@ int run_walk(const WalkOptions& o) {
   datasets::LoadOptions load;
   load.imu = o.imu;
   load.true_length_m = o.true_length;
+  load.strict_timestamps = o.strict_time;
   experiments::select_format(o.format, load);
   if (!o.config.empty()) {
     load.config = engine::parse_config_code(o.config);
@@ -80,6 +84,7 @@ int run_walk(const WalkOptions& o) {
       throw std::invalid_argument("format " + loaded.format.name + ": " + e.what());
     }
   }
+  if (!o.params.empty()) experiments::apply_algorithm_params(*algorithm, experiments::load_algorithm_params(o.params));
   for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
   const auto time_steps = time_report(o.file, rec, *algorithm);
   const auto result = algorithm->run(rec.samples);
@@ -132,9 +137,11 @@ void add_walk_command(CLI::App& app, int& exit_code) {
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--config,-c", o->config, "Range configuration C<a><g>, overriding the file name");
   sub->add_option("--format", o->format, "File format: auto, iez, xio, si, or a format description (YAML) file");
+  sub->add_option("--params", o->params, "Algorithm parameter file in field units (e.g. configs/algorithms.yaml)");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);
   sub->add_option("--trajectory", o->trajectory, "Write t,x,y,z per sample to this CSV");
+  sub->add_flag("--strict-time", o->strict_time, "Timestamps going back or jumping are an error, not a warning");
   sub->callback([o, &exit_code] { exit_code = run_walk(*o); });
 }
 
