@@ -1,6 +1,7 @@
 #include "reports/figures.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -19,6 +20,13 @@ std::string f1(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", x);
   return buf;
+}
+
+/// Appends x with one decimal (pixels: 0.1 px is finer than any screen).
+void append_fixed1(std::string& out, double x) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, 1);
+  out.append(buf, res.ptr);
 }
 
 std::string tick_text(double x, double step) {
@@ -128,7 +136,12 @@ Figure trajectory_figure(const SweepResults& r, const std::string& conf) {
       if (w.config != conf || w.algorithm != label || w.trajectory.empty()) continue;
       body += "<polyline fill=\"none\" stroke=\"" + std::string(color(a)) +
               "\" stroke-opacity=\"0.45\" stroke-width=\"1\" points=\"";
-      for (const auto& p : w.trajectory) body += f1(f.px(p[0])) + "," + f1(f.py(p[1])) + " ";
+      for (const auto& p : w.trajectory) {  // the bulk of the figure: formatted without temporaries
+        append_fixed1(body, f.px(p[0]));
+        body += ',';
+        append_fixed1(body, f.py(p[1]));
+        body += ' ';
+      }
       body += "\"/>\n";
       const auto& s = w.trajectory.front();
       const auto& e = w.trajectory.back();
