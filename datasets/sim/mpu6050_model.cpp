@@ -102,43 +102,48 @@ std::vector<std::int64_t> draw_timestamps(const SensorSettings& s, double durati
   return t;
 }
 
-engine::ImuSeries sense(const FootPath& path, const std::vector<double>& t_s, const ImuErrors& e,
-                        const SensorSettings& s, Rng& rng) {
+MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s) {
   if (s.dlpf_cfg < 0 || s.dlpf_cfg > 6) throw std::invalid_argument("DLPF_CFG must be 0..6");
   const auto cfg = static_cast<std::size_t>(s.dlpf_cfg);
-  const Mat3 C_bf = e.C_fb.transpose();
-  auto body = [&](double t, Vec3& f, Vec3& w) {
-    const FootKinematics k = evaluate(path, t);
-    f = C_bf * k.f_force;
-    w = C_bf * k.f_omega;
-  };
+  MotionSamples m;
+  m.f_force.resize(t_s.size());
+  m.f_omega.resize(t_s.size());
+  m.n_pos.resize(t_s.size());
   // DLPF_CFG 0 (the prototype's): 260/256 Hz is flat over the foot's band; the gyro's 0.98 ms
   // delay remains, so the readings are point samples of the motion (gyro 0.98 ms earlier).
   // Higher settings: the filter on a 1 kHz grid of the motion.
-  std::vector<Vec3> f_true(t_s.size()), w_true(t_s.size());
   if (cfg == 0) {
     const double gyro_delay = s.errors ? kGyroDelayMs[0] * 1e-3 : 0.0;
     for (std::size_t k = 0; k < t_s.size(); ++k) {
-      Vec3 unused;
-      body(t_s[k], f_true[k], unused);
-      body(t_s[k] - gyro_delay, unused, w_true[k]);
+      const FootKinematics a = evaluate(path, t_s[k]);
+      m.f_force[k] = a.f_force;
+      m.n_pos[k] = a.n_pos;
+      m.f_omega[k] = gyro_delay > 0.0 ? evaluate(path, t_s[k] - gyro_delay).f_omega : a.f_omega;
     }
-  } else {
-    TwoPole fa(kAccelBandwidth[cfg]), fg(kGyroBandwidth[cfg]);
-    Vec3 fy = Vec3::Zero(), wy = Vec3::Zero();
-    long ms = -1;
-    for (std::size_t k = 0; k < t_s.size(); ++k) {
-      const long target = std::lround(t_s[k] * 1e3);
-      for (; ms < target; ++ms) {
-        Vec3 f, w;
-        body(static_cast<double>(ms + 1) * 1e-3, f, w);
-        fy = fa(f);
-        wy = fg(w);
-      }
-      f_true[k] = fy;
-      w_true[k] = wy;
-    }
+    return m;
   }
+  TwoPole fa(kAccelBandwidth[cfg]), fg(kGyroBandwidth[cfg]);
+  Vec3 fy = Vec3::Zero(), wy = Vec3::Zero(), py = Vec3::Zero();
+  long ms = -1;
+  for (std::size_t k = 0; k < t_s.size(); ++k) {
+    const long target = std::lround(t_s[k] * 1e3);
+    for (; ms < target; ++ms) {
+      const FootKinematics a = evaluate(path, static_cast<double>(ms + 1) * 1e-3);
+      fy = fa(a.f_force);
+      wy = fg(a.f_omega);
+      py = a.n_pos;
+    }
+    m.f_force[k] = fy;
+    m.f_omega[k] = wy;
+    m.n_pos[k] = py;
+  }
+  return m;
+}
+
+engine::ImuSeries sense(const MotionSamples& m, const std::vector<double>& t_s, const ImuErrors& e,
+                        const SensorSettings& /*s: the errors are already in e*/, Rng& rng) {
+  if (m.f_force.size() != t_s.size()) throw std::invalid_argument("motion samples and times differ in length");
+  const Mat3 C_bf = e.C_fb.transpose();
   engine::ImuSeries out(t_s.size());
   Vec3 drift = Vec3::Zero();
   for (std::size_t k = 0; k < t_s.size(); ++k) {
@@ -151,9 +156,10 @@ engine::ImuSeries sense(const FootPath& path, const std::vector<double>& t_s, co
       na[i] = e.accel_noise[i] * rng.normal();
       ng[i] = e.gyro_noise * rng.normal();
     }
+    const Vec3 f = C_bf * m.f_force[k], w = C_bf * m.f_omega[k];
     out[k].t_s = t_s[k];
-    out[k].b_f = e.accel_matrix * f_true[k] + e.accel_offset + na;
-    out[k].b_omega = e.gyro_matrix * w_true[k] + e.gyro_bias + drift + e.gyro_g_sensitivity * f_true[k] + ng;
+    out[k].b_f = e.accel_matrix * f + e.accel_offset + na;
+    out[k].b_omega = e.gyro_matrix * w + e.gyro_bias + drift + e.gyro_g_sensitivity * f + ng;
   }
   return out;
 }

@@ -74,10 +74,22 @@ ImuErrors draw_errors(const SensorSettings& s, const engine::Mat3& C_f_box, int 
 /// Timestamps of the polled samples: 10 ms steps, a few late ones, no catch-up [ms].
 std::vector<std::int64_t> draw_timestamps(const SensorSettings& s, double duration_s, Rng& rng);
 
+/// The foot's specific force and rate as the sensor's DLPF delivers them at the sample times
+/// (foot frame), and the true position there; shared by the two IMUs of a box.
+struct MotionSamples {
+  std::vector<engine::Vec3> f_force, f_omega, n_pos;
+};
+/// With s.errors false there is no gyro group delay at DLPF_CFG 0 (ideal sensor).
+MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s);
+
 /// Readings of one IMU at the given times (seconds from the start of the motion), in SI,
 /// before quantisation. `rng` drives the noise and the bias drift.
-engine::ImuSeries sense(const FootPath& path, const std::vector<double>& t_s, const ImuErrors& e,
+engine::ImuSeries sense(const MotionSamples& m, const std::vector<double>& t_s, const ImuErrors& e,
                         const SensorSettings& s, Rng& rng);
+inline engine::ImuSeries sense(const FootPath& path, const std::vector<double>& t_s, const ImuErrors& e,
+                               const SensorSettings& s, Rng& rng) {
+  return sense(sample_motion(path, t_s, s), t_s, e, s, rng);
+}
 
 /// SI reading to raw counts with the configuration's LSB (algorithms.md s.1), clipped last.
 std::array<std::int32_t, 6> to_counts(const engine::ImuSample& x, engine::RangeConfig config);

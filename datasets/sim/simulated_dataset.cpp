@@ -40,8 +40,9 @@ SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
   for (std::size_t k = 0; k < stamps.size(); ++k) t_s[k] = static_cast<double>(stamps[k] - stamps.front()) * 1e-3;
 
   Rng n1 = stream(kNoise1), n2 = stream(kNoise2);
-  const auto imu1 = sense(w.path, t_s, w.errors[0], set.sensor, n1);
-  const auto imu2 = sense(w.path, t_s, w.errors[1], set.sensor, n2);
+  const MotionSamples motion = sample_motion(w.path, t_s, set.sensor);  // one box, one motion
+  const auto imu1 = sense(motion, t_s, w.errors[0], set.sensor, n1);
+  const auto imu2 = sense(motion, t_s, w.errors[1], set.sensor, n2);
   w.rows.resize(stamps.size());
   for (std::size_t k = 0; k < stamps.size(); ++k) {
     auto& row = w.rows[k];
@@ -59,8 +60,7 @@ SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
   tr.walking_time_s = last.t_start + last.duration - w.path.strides.front().t_start;
   tr.speed_mps = r.length_m / tr.walking_time_s;
   tr.t_s = t_s;
-  tr.n_pos.reserve(t_s.size());
-  for (double t : t_s) tr.n_pos.push_back(evaluate(w.path, t).n_pos);
+  tr.n_pos = motion.n_pos;
   for (std::size_t k = 1; k < tr.n_pos.size(); ++k) tr.path_length_m += (tr.n_pos[k] - tr.n_pos[k - 1]).head<2>().norm();
   tr.start = tr.n_pos.front();
   tr.end = tr.n_pos.back();
