@@ -37,7 +37,7 @@ struct GaitSettings {
   double stride_length_jitter = 0.03;  ///< per-stride relative sd
   double stride_time_jitter = 0.03;    ///< per-stride relative sd
   double short_stride_time = 0.80;     ///< stride time of a zero-length stride relative to a full one
-  double flat_fraction = 0.29;         ///< foot-flat share of a stride (the detector adds the slow
+  double flat_fraction = 0.27;         ///< foot-flat share of a stride (the detector adds the slow
                                        ///< edges of the motion: real detector stance 0.327)
   double flat_fraction_sd = 0.008;
   double stand_start_min = 2.3;        ///< standing before the walk [s] (real 2.2-4.5)
@@ -49,7 +49,7 @@ struct GaitSettings {
   double turn_angle_sd = 3.0;          ///< foot heading deviation at a corner [deg]
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
   double toe_off_pitch = 50.0;         ///< [deg] at 0.9 m/s
-  double heel_strike_pitch = 28.0;     ///< [deg]
+  double heel_strike_pitch = 31.0;     ///< [deg]
   double roll = 14.0;                   ///< swing roll amplitude [deg]
   double swing_yaw = 16.0;              ///< swing yaw excursion [deg]
   double lift = 0.015;                 ///< stance-point lift in swing [m]
