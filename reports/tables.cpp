@@ -206,9 +206,30 @@ std::string main_tables_markdown(const SweepResults& r) {
   return to_markdown(main_table(r, Metric::kEP)) + to_markdown(main_table(r, Metric::kAbsED));
 }
 
+std::string pairs_paragraph(const SweepResults& r) {
+  std::string s;
+  for (const auto& [sa, sb] : r.statistics.comparison_pairs) {
+    for (const auto& t : r.comparisons) {
+      const auto name = [&](std::size_t i) { return r.cells[i].algorithm + "@" + r.cells[i].config; };
+      if (!((name(t.a) == sa && name(t.b) == sb) || (name(t.a) == sb && name(t.b) == sa))) continue;
+      s += "- " + sa + " vs " + sb + ", " + metric_title(t.metric) + ": ";
+      if (!t.welch) {
+        s += "not computed (" + t.note + ")\n";
+        continue;
+      }
+      const bool sig = t.p_holm && *t.p_holm < r.statistics.alpha;
+      s += fixed(t.welch->mean_a, 5) + " vs " + fixed(t.welch->mean_b, 5) + ", Welch p = " + p_text(t.welch->p) +
+           (t.p_holm ? ", Holm " + p_text(*t.p_holm) : "") + (sig ? ": different" : ": not significantly different") +
+           " at alpha " + fixed(r.statistics.alpha, 3) + "\n";
+    }
+  }
+  return s.empty() ? s : "### Named pairs\n\n" + s + "\n";
+}
+
 std::string tables_markdown(const SweepResults& r) {
   std::string s = "# " + r.provenance.config_name + ": Tables III and IV\n\n" + summary_paragraph(r) + "\n\n";
   s += main_tables_markdown(r);
+  s += pairs_paragraph(r);
   for (Metric m : kMetrics) s += to_markdown(comparisons_table(r, m));
   for (Metric m : kMetrics) s += to_markdown(cell_statistics_table(r, m));
   return s;

@@ -29,6 +29,9 @@ std::string summary_paragraph(const SweepResults& r);
 std::string to_markdown(const TextTable& t);
 std::string to_html(const TextTable& t);
 
+/// The explicitly named pairs of the config (e.g. the paper's 15IEZ+ZARU@C03 vs @C33), as a list.
+std::string pairs_paragraph(const SweepResults& r);
+
 /// Tables III and IV only (what `pdrbench run` prints on stdout).
 std::string main_tables_markdown(const SweepResults& r);
 /// The whole tables.md.

@@ -59,3 +59,23 @@ TEST_CASE("tables: per-cell statistics and markdown escaping") {
   CHECK_THAT(to_markdown(t), Catch::Contains("a\\|b"));
   CHECK_THAT(to_html(TextTable{"<t>", {"h"}, {{"x&y"}}, {}}), Catch::Contains("&lt;t&gt;") && Catch::Contains("x&amp;y"));
 }
+
+TEST_CASE("tables: the config's named pairs are listed with their verdict") {
+  auto r = cell(0.03);
+  r.cells.push_back(r.cells[0]);
+  r.cells[1].config = "C33";
+  r.configurations.push_back("C33");
+  r.statistics.comparison_pairs = {{"9IEZ@C00", "9IEZ@C33"}};
+  PairTest t;
+  t.a = 0;
+  t.b = 1;
+  t.welch = pdr::stats::WelchResult{};
+  t.welch->mean_a = 0.03;
+  t.welch->mean_b = 0.01;
+  t.welch->p = 0.001;
+  t.p_holm = 0.002;
+  r.comparisons.push_back(t);
+  CHECK_THAT(pairs_paragraph(r), Catch::Contains("- 9IEZ@C00 vs 9IEZ@C33, EP: 0.03000 vs 0.01000, Welch p = 0.0010, Holm 0.0020: different"));
+  r.comparisons[0].p_holm = 0.2;
+  CHECK_THAT(pairs_paragraph(r), Catch::Contains("not significantly different"));
+}
