@@ -65,7 +65,8 @@ struct ErrorStateEkf {
   void predict(const BlockTransition<N, B>& F, const VecN<N>& q_diag) {
 #ifndef NDEBUG
     for (std::size_t i = 0; i < F.blocks.size(); ++i)
-      for (std::size_t k = 0; k < i; ++k) eigen_assert(F.blocks[k].row != F.blocks[i].col);
+      for (std::size_t k = 0; k < i; ++k)
+        eigen_assert(F.blocks[k].row + 3 <= F.blocks[i].col || F.blocks[i].col + 3 <= F.blocks[k].row);
 #endif
     const auto times_Ft = [&] {  // P = P F^T, column blocks are contiguous in memory
       for (const auto& b : F.blocks) {
