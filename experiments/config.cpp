@@ -57,7 +57,7 @@ class Reader {
   void keys(const YAML::Node& n, const std::string& what, std::initializer_list<const char*> allowed) const {
     if (!n.IsMap()) fail(n, what + " must be a map of key: value");
     for (const auto& kv : n) {
-      const auto key = kv.first.as<std::string>();
+      const auto key = as<std::string>(kv.first, what + ": a key");  // a map or list as a key is refused, not thrown
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
@@ -214,7 +214,7 @@ AlgorithmSpec read_algorithm(const Reader& r, const YAML::Node& n) {
     if (!p.IsMap()) r.fail(p, "parameters must be a map of key: value # unit");
     const auto infos = alg->parameters();
     for (const auto& kv : p) {
-      const auto key = kv.first.as<std::string>();
+      const auto key = r.as<std::string>(kv.first, "a parameter name");
       if (!kv.second.IsScalar()) r.fail(kv.second, "parameter " + key + " needs one value");
       const auto value = kv.second.Scalar();
       try {
@@ -273,7 +273,9 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
       r.keys(e, "a comparison", {"a", "b"});
       if (!e["a"] || !e["b"]) r.fail(e, "a comparison needs a and b");
       for (const auto& side : {e["a"], e["b"]}) {
-        const auto [label, code] = split_cell(r, side);
+        const auto cell = split_cell(r, side);  // not a structured binding: clang 14 cannot capture one
+        const std::string& label = cell.first;
+        const std::string& code = cell.second;
         if (std::none_of(c.algorithms.begin(), c.algorithms.end(), [&](const auto& a) { return a.label == label; }))
           r.fail(side, "comparison names algorithm label '" + label + "', which the config does not define");
         const auto rc = engine::parse_config_code(code);

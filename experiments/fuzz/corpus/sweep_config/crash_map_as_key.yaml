@@ -1,0 +1,4 @@
+datasets:
+  - kind: real
+?    imus: /tl}]
+configurations: Ÿ““ú
