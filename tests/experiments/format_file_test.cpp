@@ -136,7 +136,7 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
   CHECK(k["displacement_3d_m"] == j["displacement_3d_m"]);
 }
 
-TEST_CASE("--format: unknown names and bad description files exit 2 naming file:line", "[experiments][format_file]") {
+TEST_CASE("walk --format: unknown names and bad description files exit 2 naming file:line", "[experiments][format_file]") {
   pdr::test::TempDir d;
   const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n");
   const auto bad = pdr::test::run_pdrbench(d, {"walk", csv, "--format", "nope"});
