@@ -8,26 +8,27 @@
 #include "datasets/input_error.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
+#include "experiments/yaml_reader.hpp"
 
 namespace pdr::experiments {
 
 namespace {
 using datasets::InputError;
 
-std::size_t line_of(const YAML::Node& n) { return static_cast<std::size_t>(n.Mark().line + 1); }
+std::size_t line_of(const YAML::Node& n) { return YamlReader::line_of(n); }
 
 // Nested maps flatten to dotted keys: {stance: {window: 10}} == {stance.window: 10}.
-void flatten(const YAML::Node& node, const std::string& prefix, const std::string& path,
+void flatten(const YamlReader& r, const YAML::Node& node, const std::string& prefix,
              std::vector<ParamAssignment>& out) {
-  if (!node.IsMap()) throw InputError(path, line_of(node), "expected a map of parameter: value");
+  if (!node.IsMap()) r.fail(node, "expected a map of parameter: value");
   for (const auto& kv : node) {
-    const std::string key = prefix + kv.first.as<std::string>();
+    const std::string key = prefix + r.as<std::string>(kv.first, "a parameter key");
     if (kv.second.IsMap()) {
-      flatten(kv.second, key + ".", path, out);
+      flatten(r, kv.second, key + ".", out);
     } else if (kv.second.IsScalar()) {
       out.push_back({key, kv.second.Scalar(), line_of(kv.first)});
     } else {
-      throw InputError(path, line_of(kv.second), "parameter " + key + " needs a single value");
+      r.fail(kv.second, "parameter " + key + " needs a single value");
     }
   }
 }
@@ -48,20 +49,16 @@ bool has_key(const engine::Algorithm& a, const std::string& key) {
 }  // namespace
 
 AlgorithmParamFile parse_algorithm_params(const std::string& text, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, static_cast<std::size_t>(e.mark.line + 1), "YAML syntax: " + e.msg);
-  }
+  const YamlReader r(path);
+  const YAML::Node root = r.load(text);
   AlgorithmParamFile file;
   file.path = path;
   if (root.IsNull()) return file;
   if (!root.IsMap()) throw InputError(path, line_of(root), "expected a map of algorithm ids");
   for (const auto& kv : root) {
-    const std::string id = kv.first.as<std::string>();
+    const std::string id = r.as<std::string>(kv.first, "an algorithm id");
     std::vector<ParamAssignment> params;
-    if (!kv.second.IsNull()) flatten(kv.second, "", path, params);
+    if (!kv.second.IsNull()) flatten(r, kv.second, "", params);
     if (id == "common") {
       for (const auto& p : params) {  // a common key must mean something to some algorithm
         bool used = false;

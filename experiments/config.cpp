@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "datasets/input_error.hpp"
+#include "experiments/yaml_reader.hpp"
 #include "datasets/loader.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
@@ -37,66 +38,7 @@ std::string fnv1a_hex(std::string_view text) {
 
 namespace {
 
-/// Everything a validation message needs: the file and its lines (for unit comments).
-class Reader {
- public:
-  Reader(std::string file, const std::string& text) : file_(std::move(file)) {
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) lines_.push_back(l);
-  }
-  static std::size_t line_of(const YAML::Node& n) {
-    return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0;
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& problem) const {
-    throw datasets::InputError(file_, line_of(n), problem);
-  }
-  [[noreturn]] void fail_line(std::size_t line, const std::string& problem) const {
-    throw datasets::InputError(file_, line, problem);
-  }
-  /// Rejects keys outside `allowed`; requires a map.
-  void keys(const YAML::Node& n, const std::string& what, std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) fail(n, what + " must be a map of key: value");
-    for (const auto& kv : n) {
-      const auto key = as<std::string>(kv.first, what + ": a key");  // a map or list as a key is refused, not thrown
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (allowed: " + list + ")");
-      }
-    }
-  }
-  template <class T>
-  T as(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + " must be a single value");
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": cannot read '" + n.Scalar() + "'");
-    }
-  }
-  double positive(const YAML::Node& n, const std::string& what) const {
-    const auto v = as<double>(n, what);
-    if (!(v > 0.0) || !std::isfinite(v)) fail(n, what + " must be a positive number, got " + n.Scalar());
-    return v;
-  }
-  /// The unit written in the comment of the value's line ("0.6 # rad/s" -> "rad/s"), if any.
-  std::string unit_comment(const YAML::Node& n) const {
-    const auto line = line_of(n);
-    if (line == 0 || line > lines_.size()) return {};
-    const auto& l = lines_[line - 1];
-    const auto hash = l.find(" #");
-    if (hash == std::string::npos) return {};
-    std::istringstream rest(l.substr(hash + 2));
-    std::string unit;
-    rest >> unit;
-    return unit;
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-  std::vector<std::string> lines_;
-};
+using Reader = YamlReader;
 
 std::vector<int> read_imus(const Reader& r, const YAML::Node& n) {
   if (!n) return {1};
@@ -291,14 +233,8 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
 
 SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
                                const std::optional<std::string>& data_dir) {
-  Reader r(path, text);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw datasets::InputError(path, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                               "not valid YAML: " + e.msg);
-  }
+  const Reader r(path, text);
+  const YAML::Node root = r.load(text);
   if (!root.IsMap()) r.fail_line(1, "a sweep config is a map with datasets, algorithms, configurations, ...");
   r.keys(root, "the sweep config", {"name", "description", "datasets", "algorithms", "configurations", "statistics", "outputs"});
   SweepConfig c;

@@ -10,6 +10,7 @@
 
 #include "datasets/csv_text.hpp"
 #include "datasets/input_error.hpp"
+#include "experiments/yaml_reader.hpp"
 
 namespace pdr::experiments {
 
@@ -17,58 +18,21 @@ namespace {
 
 using datasets::SensorUnit;
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  static std::size_t line_of(const YAML::Node& n) {
-    return n.Mark().line >= 0 ? static_cast<std::size_t>(n.Mark().line) + 1 : 0;
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& problem) const {
-    throw datasets::InputError(file_, line_of(n), problem);
-  }
-  void keys(const YAML::Node& n, const std::string& what, std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) fail(n, what + " must be a map of key: value");
-    for (const auto& kv : n) {
-      const auto key = kv.first.as<std::string>();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (allowed: " + list + ")");
-      }
-    }
-  }
-  template <class T>
-  T as(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + " must be a single value");
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": cannot read '" + n.Scalar() + "'");
-    }
-  }
-  std::size_t count(const YAML::Node& n, const std::string& what) const {
-    const auto v = as<long long>(n, what);
-    if (v < 0) fail(n, what + " must not be negative");
-    return static_cast<std::size_t>(v);
-  }
-  /// A 1-based column number, or a header name for anything that is not a whole number.
-  datasets::Column column(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + ": a column is a 1-based number or a header name");
-    datasets::Column c;
-    long long number = 0;
-    if (YAML::convert<long long>::decode(n, number)) {
-      if (number < 1) fail(n, what + ": column numbers start at 1, got " + n.Scalar());
-      c.number = static_cast<std::size_t>(number);
-    } else {
-      c.name = n.Scalar();
-    }
-    return c;
-  }
-  const std::string& file() const { return file_; }
+using Reader = YamlReader;
 
- private:
-  std::string file_;
-};
+/// A 1-based column number, or a header name for anything that is not a whole number.
+datasets::Column column(const YamlReader& r, const YAML::Node& n, const std::string& what) {
+  if (!n.IsScalar()) r.fail(n, what + ": a column is a 1-based number or a header name");
+  datasets::Column c;
+  long long number = 0;
+  if (YAML::convert<long long>::decode(n, number)) {
+    if (number < 1) r.fail(n, what + ": column numbers start at 1, got " + n.Scalar());
+    c.number = static_cast<std::size_t>(number);
+  } else {
+    c.name = n.Scalar();
+  }
+  return c;
+}
 
 SensorUnit sensor_unit(const Reader& r, const YAML::Node& n, bool accel) {
   const auto u = r.as<std::string>(n, "unit");
@@ -89,7 +53,7 @@ void read_axes(const Reader& r, const YAML::Node& n, bool accel, datasets::CsvFo
   auto& g = accel ? f.accel : f.gyro;
   const auto& cols = n["columns"];
   if (!cols || !cols.IsSequence() || cols.size() != 3) r.fail(cols ? cols : n, what + ".columns must list 3 columns (x, y, z)");
-  for (std::size_t i = 0; i < 3; ++i) g.axes[i] = r.column(cols[i], what + ".columns");
+  for (std::size_t i = 0; i < 3; ++i) g.axes[i] = column(r, cols[i], what + ".columns");
   if (!n["unit"]) r.fail(n, what + " needs a unit");
   g.unit = sensor_unit(r, n["unit"], accel);
   if (const auto& signs = n["signs"]) {
@@ -115,13 +79,8 @@ void read_axes(const Reader& r, const YAML::Node& n, bool accel, datasets::CsvFo
 }  // namespace
 
 datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw datasets::InputError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
-  }
-  const Reader r(file);
+  const Reader r(file, text);
+  const YAML::Node root = r.load(text);
   if (!root.IsMap()) throw datasets::InputError(file, 1, "a format description is a map with time, accel, gyro, ...");
   r.keys(root, "the format description", {"name", "delimiter", "skip_lines", "header", "columns", "time", "accel",
                                           "gyro", "imu", "nominal_rate", "algorithm"});
@@ -139,7 +98,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   if (!t) throw datasets::InputError(file, 1, "missing time: {column: ..., unit: s|ms|us}");
   r.keys(t, "time", {"column", "unit"});
   if (!t["column"]) r.fail(t, "time needs a column");
-  f.time = r.column(t["column"], "time.column");
+  f.time = column(r, t["column"], "time.column");
   if (const auto& u = t["unit"]) {
     const auto s = r.as<std::string>(u, "time.unit");
     if (s == "s") f.time_unit = datasets::TimeUnit::kSeconds;
@@ -157,7 +116,10 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   }
   if (const auto& a = root["algorithm"]) {
     if (!a.IsMap()) r.fail(a, "algorithm must be a map of parameter: value (field units)");
-    for (const auto& kv : a) f.algorithm_settings.emplace_back(kv.first.as<std::string>(), r.as<std::string>(kv.second, kv.first.as<std::string>()));
+    for (const auto& kv : a) {
+      const auto key = r.as<std::string>(kv.first, "algorithm: a key");
+      f.algorithm_settings.emplace_back(key, r.as<std::string>(kv.second, key));
+    }
   }
   if (const auto p = datasets::format_problem(f); !p.empty()) throw datasets::InputError(file, 1, p);
   return f;
