@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/parameter_info.hpp"
 #include "engine/types.hpp"
 
 namespace pdr::engine {
@@ -28,16 +29,6 @@ struct RunResult {
   Mat3 C_nb_final = Mat3::Identity();
   RunDiagnostics diag;
   bool ok() const { return diag.failure.empty(); }
-};
-
-/// A tunable parameter as the config layer sees it. Values inside the engine are SI; the
-/// config files use `unit` and multiply by `to_si` in their one loader.
-struct ParameterInfo {
-  std::string key;    ///< e.g. "stance.gyro_threshold"
-  std::string unit;   ///< field unit written in configs, e.g. "deg/s"
-  double to_si = 1.0; ///< SI value = field value * to_si
-  std::string doc;
-  double si_value = 0.0;  ///< current value [SI]
 };
 
 class Algorithm {

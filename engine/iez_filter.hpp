@@ -41,10 +41,7 @@ void visit_parameters(IezSettings& s, F&& f) {
   constexpr double mg = kReferenceGravity * 1e-3;
   f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
   f(ParameterInfo{"alignment.gyro_bias_from_rest", "bool", 1.0, "initial gyro bias = mean rate at rest"}, s.alignment.gyro_bias_from_rest);
-  f(ParameterInfo{"stance.gyro_threshold", "rad/s", 1.0, "stance if |w| is below"}, s.stance.gyro_threshold);
-  f(ParameterInfo{"stance.accel_low", "m/s^2", 1.0, "stance if |f| is above"}, s.stance.accel_low);
-  f(ParameterInfo{"stance.accel_high", "m/s^2", 1.0, "stance if |f| is below"}, s.stance.accel_high);
-  f(ParameterInfo{"stance.window", "samples", 1.0, "window W of the two in-place passes"}, s.stance.window);
+  visit_parameters(s.stance, f);
   f(ParameterInfo{"dt", "s", 1.0, "fixed integration step (nominal step with time.use_timestamps)"}, s.dt);
   f(ParameterInfo{"alignment.seconds", "s", 1.0, "alignment length when > 0 (replaces alignment.samples)"}, s.alignment_s);
   f(ParameterInfo{"stance.window_s", "s", 1.0, "detector window when > 0 (replaces stance.window)"}, s.stance_window_s);

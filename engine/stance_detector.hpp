@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/parameter_info.hpp"
 #include "engine/types.hpp"
 
 namespace pdr::engine {
@@ -14,6 +15,15 @@ struct StanceDetectorSettings {
   int window = 10;              ///< W of the two in-place window passes [samples]
 };
 inline constexpr StanceDetectorSettings kDefaultStanceDetector{};
+
+/// The detector's tunable fields, for an algorithm's visit_parameters (engine/algorithm.hpp).
+template <class F>
+void visit_parameters(StanceDetectorSettings& s, F&& f) {
+  f(ParameterInfo{"stance.gyro_threshold", "rad/s", 1.0, "stance if |w| is below"}, s.gyro_threshold);
+  f(ParameterInfo{"stance.accel_low", "m/s^2", 1.0, "stance if |f| is above"}, s.accel_low);
+  f(ParameterInfo{"stance.accel_high", "m/s^2", 1.0, "stance if |f| is below"}, s.accel_high);
+  f(ParameterInfo{"stance.window", "samples", 1.0, "window W of the two in-place passes"}, s.window);
+}
 
 /// numpy's around(x, 4): rint(x * 1e4) / 1e4 with round-half-to-even.
 double round4(double x);

@@ -20,10 +20,7 @@ inline constexpr ZvrSettings kDefaultZvr{};
 template <class F>
 void visit_parameters(ZvrSettings& s, F&& f) {
   f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
-  f(ParameterInfo{"stance.gyro_threshold", "rad/s", 1.0, "stance if |w| is below"}, s.stance.gyro_threshold);
-  f(ParameterInfo{"stance.accel_low", "m/s^2", 1.0, "stance if |f| is above"}, s.stance.accel_low);
-  f(ParameterInfo{"stance.accel_high", "m/s^2", 1.0, "stance if |f| is below"}, s.stance.accel_high);
-  f(ParameterInfo{"stance.window", "samples", 1.0, "window W of the two in-place passes"}, s.stance.window);
+  visit_parameters(s.stance, f);
   f(ParameterInfo{"dt", "s", 1.0, "fixed integration step"}, s.dt);
   f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed in the navigation frame"}, s.gravity);
 }
