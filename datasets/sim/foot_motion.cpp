@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "datasets/sim/gait_template.hpp"
 #include "datasets/sim/jet.hpp"
 #include "engine/mpu6050.hpp"
 
@@ -62,19 +63,13 @@ class BetaShape {
   int n_;
 };
 
-// Phase windows as fractions of the motion window (simulator.md gyro-y timing: toe-off peak at
-// 0.19 s, mid-swing minimum at 0.48 s, loading peak at 0.75 s, foot-flat at 0.88 s).
-const BetaShape kHeelOff(5, 3, 0.00, 0.38);   // theta rises to toe_off_pitch
-const BetaShape kSwing(2, 2, 0.27, 0.86);     // theta falls to -heel_strike_pitch
-const BetaShape kLoading(2, 3, 0.72, 1.00);   // theta back to 0
-const BetaShape kRollOut(3, 3, 0.22, 0.52);
-const BetaShape kRollIn(3, 3, 0.58, 0.98);
-const BetaShape kYawOut(3, 3, 0.20, 0.60);
-const BetaShape kYawIn(3, 3, 0.55, 0.95);
-const BetaShape kLever(3, 3, 0.35, 0.65);     // rho_toe -> rho_heel
-const BetaShape kForward(3, 3, 0.08, 0.93);
-const BetaShape kLift(3, 3, 0.15, 0.85);
-constexpr double kHeelStrike = 0.80;          // impact centre (fraction)
+// Phase windows as fractions of the stride (gait_template.hpp: toe-off peak at 0.45, heel
+// strike at about 0.83).
+const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel over the swing (slowly: the switch costs no spike)
+const BetaShape kLift(3, 4, 0.46, 0.80);     // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
+constexpr double kHeelStrike = 0.85;          // impact centre (fraction)
+constexpr double kToeOff = 0.505;             // toe leaves the ground: the push-off snap
+constexpr double kDeg = engine::kPi / 180.0;
 
 using JVec = std::array<Jet, 3>;
 using JMat = std::array<std::array<Jet, 3>, 3>;
@@ -106,20 +101,30 @@ FootKinematics at_rest(const Vec3& pos, double yaw, double g) {
 
 FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   const StrideShape& sh = s.shape;
+  const GaitTemplate& g = kRealGaitTemplate;
   const Jet tau{(t - s.t_start) / s.duration, 1.0 / s.duration, 0.0};
-  const Jet theta = sh.toe_off_pitch * kHeelOff.step(tau) -
-                    (sh.toe_off_pitch + sh.heel_strike_pitch) * kSwing.step(tau) +
-                    sh.heel_strike_pitch * kLoading.step(tau);
-  const Jet phi = sh.roll * (kRollOut.bump(tau) - kRollIn.bump(tau));
-  const BetaShape turn(3, 3, sh.turn_start, sh.turn_end);
-  const Jet psi = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau) + sh.swing_yaw * (kYawOut.bump(tau) - kYawIn.bump(tau));
 
-  // O: stance point moving between footprints, lifted in swing, shaken at heel strike.
-  const Jet fwd = kForward.step(tau);
-  const Jet lift = sh.lift * kLift.bump(tau);
-  const Jet dt_hs = Jet{t - (s.t_start + kHeelStrike * s.duration), 1.0, 0.0};
+  // Transients: a damped 30 Hz shake of the stance point (and of the foot's roll and yaw) at heel strike,
+  // and a smaller one when the toe leaves the ground (real walks: 3-4 g spikes at both).
   const double w = 2.0 * engine::kPi * sh.impact_hz;
-  const Jet shake = (sh.impact / (w * w)) * exp(-(1.0 / (sh.impact_sigma * sh.impact_sigma)) * (dt_hs * dt_hs)) * sin(w * dt_hs);
+  auto ring_at = [&](double fraction, double phase) {
+    const Jet dt{t - (s.t_start + fraction * s.duration), 1.0, 0.0};
+    return exp(-(1.0 / (sh.impact_sigma * sh.impact_sigma)) * (dt * dt)) * sin(w * dt + Jet{phase});
+  };
+  const Jet ring = ring_at(kHeelStrike, 0.0);
+  const Jet shake = (sh.impact / (w * w)) * ring;
+  const Jet snap = (sh.toe_snap / (w * w)) * ring_at(kToeOff, 0.0);
+
+  const Jet theta = (sh.pitch_scale * kDeg) * bspline(g.pitch_deg, tau);
+  const Jet phi = (sh.roll_scale * kDeg) * bspline(g.roll_deg, tau) + sh.impact_roll * ring;
+  // The shoe also wobbles in yaw, a quarter period behind the roll (a coning motion).
+  const Jet psi = (sh.yaw_scale * kDeg) * bspline(g.yaw_deg, tau) + sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
+  const BetaShape turn(3, 3, sh.turn_start, sh.turn_end);
+  const Jet heading = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau);
+
+  // O: stance point moving between footprints, lifted in swing, shaken at toe-off and heel strike.
+  const Jet fwd = bspline(g.progression, tau);
+  const Jet lift = sh.lift * kLift.bump(tau);
   const Vec3 step = s.to - s.from;
   const Vec3 dir = step.norm() > 0.0 ? Vec3(step.normalized()) : Vec3::UnitX();
   JVec O{};
@@ -127,15 +132,18 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
     const auto e = static_cast<Eigen::Index>(i);
     O[i] = Jet{s.from[e]} + step[e] * fwd - 0.5 * dir[e] * shake;
   }
-  O[2] += lift + shake;
+  O[2] += lift + shake + snap;
 
   const Jet blend = kLever.step(tau);
   JVec rho{};
   for (std::size_t i = 0; i < 3; ++i) rho[i] = Jet{path.lever_toe[i]} + (path.lever_heel[i] - path.lever_toe[i]) * blend;
 
-  const JMat Rz = rot_z(psi);
-  const JMat M = mul(rot_y(theta), rot_x(phi));
-  JVec lever = mul(M, rho);
+  const JMat Rz = rot_z(heading);
+  const JMat A = rot_z(Jet{path.template_yaw}), A_inv = rot_z(Jet{-path.template_yaw});
+  const JMat M = mul(mul(A, mul(rot_z(psi), mul(rot_y(theta), rot_x(phi)))), A_inv);
+  // Only the pitch swings the sensor about the toe or heel: the foot's yaw and roll turn it about
+  // axes near the sensor (a toe pivot for them gives 1-2 g of lateral force the real walks lack).
+  JVec lever = mul(mul(A, mul(rot_y(theta), A_inv)), rho);
   for (std::size_t i = 0; i < 3; ++i) lever[i] = lever[i] - rho[i];
   const JVec swing = mul(Rz, lever);
   const JMat C = mul(Rz, M);

@@ -4,14 +4,15 @@
 // over Jet, so velocity, acceleration and angular rate are exact derivatives of the pose.
 //
 // Foot frame f: x forward along the foot, y left, z up; with the foot flat on level ground
-// C_nf = Rz(yaw). A stride's motion window runs from the end of one foot-flat to the start of
-// the next; inside it the foot pose is
-//   C_nf = Rz(psi) Ry(theta) Rx(phi),
-//   n_pos = O + Rz(psi) (Ry(theta) Rx(phi) - I) rho,
-// where O moves the stance point from one footprint to the next (plus lift and the heel-strike
-// impact), theta > 0 is toe-down (heel-off about the toe, lever rho_toe), theta < 0 toe-up
-// (heel strike and loading about the heel, lever rho_heel), rho blends from toe to heel in
-// mid-swing.
+// C_nf = Rz(yaw). A stride runs from one foot flat to the next (stride phase u in [0, 1]); the
+// foot's attitude relative to foot-flat follows the real walks' median stride (gait_template.hpp)
+// with per-stride amplitudes:
+//   M = Rz(a) Rz(psi) Ry(theta) Rx(phi) Rz(-a),   C_nf = Rz(heading) M,
+//   n_pos = O + Rz(heading) (M - I) rho,
+// where a is the yaw of the frame the template was measured in (the sensor box's mean yaw on the
+// foot), O moves the stance point from one footprint to the next (plus lift and the heel-strike
+// impact), and rho is the sensor point minus the pivot: the toe from heel-off to mid-swing, the
+// heel from mid-swing through heel strike and loading.
 #include <array>
 #include <vector>
 
@@ -19,24 +20,25 @@
 
 namespace pdr::datasets::sim {
 
-/// Shape of one stride's motion window; times are fractions of the window.
+/// Shape of one stride; times are fractions of the stride.
 struct StrideShape {
-  double toe_off_pitch = 0.0;      ///< toe-down pitch reached at toe-off [rad]
-  double heel_strike_pitch = 0.0;  ///< toe-up pitch at heel strike [rad]
-  double roll = 0.0;               ///< swing roll amplitude [rad]
-  double swing_yaw = 0.0;          ///< swing yaw excursion [rad]
+  double pitch_scale = 1.0;        ///< multiplies the template's pitch [1]
+  double roll_scale = 1.0;         ///< ... roll [1]
+  double yaw_scale = 1.0;          ///< ... yaw [1]
   double lift = 0.0;               ///< extra lift of the stance point in swing [m]
   double impact = 0.0;             ///< heel-strike transient acceleration amplitude [m/s^2]
+  double impact_roll = 0.0;        ///< heel-strike transient roll amplitude [rad]
+  double toe_snap = 0.0;           ///< toe-off transient vertical acceleration amplitude [m/s^2]
   double impact_hz = 30.0;         ///< transient frequency [Hz]
   double impact_sigma = 0.01;      ///< transient Gaussian width [s]
-  double turn_start = 0.2;         ///< heading change window start (fraction)
+  double turn_start = 0.5;         ///< heading change window start (fraction)
   double turn_end = 0.9;           ///< heading change window end (fraction)
 };
 
-/// One stride: motion window [t_start, t_start + duration], then foot-flat at `to`.
+/// One stride: [t_start, t_start + duration] from foot flat to foot flat, then at rest at `to`.
 struct Stride {
   double t_start = 0.0;   ///< [s]
-  double duration = 0.0;  ///< motion window [s]
+  double duration = 0.0;  ///< stride time [s]
   engine::Vec3 from = engine::Vec3::Zero();  ///< stance position of the sensor point before [m]
   engine::Vec3 to = engine::Vec3::Zero();    ///< ... and after [m]
   double yaw_from = 0.0;  ///< foot heading during the foot-flat before [rad]
@@ -49,8 +51,11 @@ struct FootPath {
   std::vector<Stride> strides;     ///< in time order, non-overlapping
   double duration = 0.0;           ///< total recording time, standing included [s]
   double gravity = 9.81;           ///< g of the truth [m/s^2]
-  std::array<double, 3> lever_toe{-0.15, 0.0, 0.07};   ///< sensor point minus toe, foot frame [m]
-  std::array<double, 3> lever_heel{0.10, 0.0, 0.07};   ///< sensor point minus heel [m]
+  // The sensor sits on the forefoot: the real ZUPT path does not rise before the toe-off peak
+  // (a short lever to the toe joint).
+  std::array<double, 3> lever_toe{-0.06, 0.0, 0.05};   ///< sensor point minus toe joint, foot frame [m]
+  std::array<double, 3> lever_heel{0.10, 0.0, 0.05};   ///< sensor point minus heel [m]
+  double template_yaw = 0.157;     ///< yaw of the template's frame on the foot, a above [rad]
 };
 
 /// Exact kinematics of the sensor point at one instant.

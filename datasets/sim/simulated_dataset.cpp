@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "datasets/sim/gait_template.hpp"
+
 namespace pdr::datasets::sim {
 
 namespace {
@@ -57,7 +59,10 @@ SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
   tr.length_m = r.length_m;
   tr.strides = static_cast<int>(w.path.strides.size());
   const auto& last = w.path.strides.back();
-  tr.walking_time_s = last.t_start + last.duration - w.path.strides.front().t_start;
+  // Walking starts at the first heel-off proper: before it the foot rolls slower than the
+  // detector's 0.6 rad/s, as in every stance.
+  const auto& first = w.path.strides.front();
+  tr.walking_time_s = last.t_start + last.duration - (first.t_start + kHeelOffPhase * first.duration);
   tr.speed_mps = r.length_m / tr.walking_time_s;
   tr.t_s = t_s;
   tr.n_pos = motion.n_pos;

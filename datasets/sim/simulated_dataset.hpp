@@ -43,7 +43,7 @@ struct WalkTruth {
   double length_m = 0.0;             ///< footprint-polygon perimeter, the walk's D_T [m]
   double path_length_m = 0.0;        ///< horizontal path of the sensor point at 100 Hz [m]
   double speed_mps = 0.0;            ///< length / walking time
-  double walking_time_s = 0.0;
+  double walking_time_s = 0.0;      ///< first heel-off to last foot-flat [s]
   int strides = 0;
   engine::Vec3 start = engine::Vec3::Zero(), end = engine::Vec3::Zero();
   std::vector<double> t_s;           ///< at the samples [s from the first sample]

@@ -80,10 +80,10 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
   const double walking_time = length / speed;
   const double amp = 1.0 + r.amplitude_per_speed * (speed - 0.9);
   const double walk_shape = std::max(0.7, rng.normal(1.0, g.walk_shape_sd));
-  const double flat = std::clamp(rng.normal(g.flat_fraction, g.flat_fraction_sd), 0.2, 0.45);
 
   FootPath path;
   path.gravity = g.gravity;
+  path.template_yaw = g.template_yaw * kDeg;
   double t = rng.uniform(g.stand_start_min, g.stand_start_max);
   for (std::size_t k = 0; k < n; ++k) {
     const double T = walking_time * weight[k] / weight_sum;
@@ -95,27 +95,24 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     const double len = (s.to - s.from).norm();
     const double size = amp * walk_shape * std::clamp(0.55 + 0.45 * len / target, 0.6, 1.1);
     auto jit = [&] { return std::max(0.5, rng.normal(1.0, g.shape_jitter)); };
-    s.shape.toe_off_pitch = g.toe_off_pitch * kDeg * size * jit();
-    s.shape.heel_strike_pitch = g.heel_strike_pitch * kDeg * size * jit();
-    s.shape.roll = g.roll * kDeg * size * jit();
-    s.shape.swing_yaw = g.swing_yaw * kDeg * size * jit();
+    s.shape.pitch_scale = g.pitch_scale * size * jit();
+    s.shape.roll_scale = g.roll_scale * size * jit();
+    s.shape.yaw_scale = g.yaw_scale * size * jit();
     s.shape.lift = g.lift * jit();
     s.shape.impact = g.impact * size * jit();
+    s.shape.impact_roll = g.impact_roll * kDeg * size * jit();
+    s.shape.toe_snap = g.toe_snap * size * jit();
     s.shape.impact_hz = g.impact_hz;
     s.shape.impact_sigma = g.impact_sigma;
-    // Corners: the heading change spreads over the whole swing (real turn strides: 170-290 deg/s).
+    // Corners: the heading change spreads over heel-off and swing (real turn strides: 170-290 deg/s).
     const bool turning = std::abs(s.yaw_to - s.yaw_from) > 20.0 * kDeg;
-    s.shape.turn_start = turning ? 0.05 : 0.15;
-    s.shape.turn_end = turning ? 0.95 : 0.90;
-    // The foot leaves the ground (motion window) after the foot-flat share of the stride.
-    const double flat_time = T * flat;
+    s.shape.turn_start = turning ? 0.42 : 0.50;
+    s.shape.turn_end = turning ? 0.92 : 0.90;
     s.t_start = t;
-    s.duration = T - flat_time;
-    t += s.duration + flat_time;
+    s.duration = T * (1.0 - g.still_fraction);  // then a moment nearly still at the next foot-flat
+    t += T;
     path.strides.push_back(s);
   }
-  // The last stride's foot-flat is part of the final standing.
-  t -= walking_time * weight[n - 1] / weight_sum * flat;
   path.duration = t + rng.uniform(g.stand_end_min, g.stand_end_max);
   return path;
 }

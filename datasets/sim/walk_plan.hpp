@@ -18,42 +18,44 @@ Regime parse_regime(const std::string& name);
 struct RegimeSettings {
   double speed_min = 0.82;         ///< walking speed range [m/s]
   double speed_max = 0.96;
-  double stride_min = 1.19;        ///< straight stride length range, per walk [m]
-  double stride_max = 1.29;
+  double stride_min = 1.205;       ///< straight stride length range, per walk [m] (real ZUPT
+                                   ///< lengths 1.18-1.29)
+  double stride_max = 1.305;
   double amplitude_per_speed = 1.0;  ///< relative growth of rotation amplitudes per m/s above 0.9
 };
 inline constexpr RegimeSettings kSeedRegime{};
-inline constexpr RegimeSettings kNormalRegime{1.2, 1.4, 1.42, 1.58, 1.0};
+inline constexpr RegimeSettings kNormalRegime{1.2, 1.4, 1.43, 1.59, 1.0};
 
 /// Every gait parameter, with the simulator.md figure it comes from.
 struct GaitSettings {
-  double width = 2.05;                 ///< short side of the rectangle [m] (real ZUPT paths 2.15-2.36, wider than the footprints)
+  double width = 2.2;                  ///< short side of the rectangle [m] (real ZUPT paths 2.07-2.37)
   double end_stride_min = 0.45;        ///< a short first or last stride [m] (real 0.42-0.67)
   double end_stride_max = 0.65;
-  double short_first_probability = 0.5;  ///< else a full first stride (real: 6 of 14 files short)
+  double short_first_probability = 0.4;  ///< else a full first stride (real: 6 of 14 files short)
   double short_last_probability = 0.8;   ///< (real: 11 of 14 short)
-  double turn_stride_min = 0.62;       ///< stride into each corner [m] (real 0.6-0.85)
-  double turn_stride_max = 0.82;
+  double turn_stride_min = 0.66;       ///< stride into each corner [m] (real turn strides 0.6-0.85)
+  double turn_stride_max = 0.86;
   double stride_length_jitter = 0.03;  ///< per-stride relative sd
-  double stride_time_jitter = 0.03;    ///< per-stride relative sd
+  double stride_time_jitter = 0.04;    ///< per-stride relative sd
   double short_stride_time = 0.80;     ///< stride time of a zero-length stride relative to a full one
-  double flat_fraction = 0.27;         ///< foot-flat share of a stride (the detector adds the slow
-                                       ///< edges of the motion: real detector stance 0.327)
-  double flat_fraction_sd = 0.008;
-  double stand_start_min = 2.3;        ///< standing before the walk [s] (real 2.2-4.5)
-  double stand_start_max = 4.4;
+  double still_fraction = 0.0;         ///< share of a stride the foot is still between loading and
+                                       ///< heel-off (real detector stance 0.327 of the walking time)
+  double stand_start_min = 1.9;        ///< still before the first stride [s] (real standing 2.2-4.5;
+  double stand_start_max = 3.9;        ///< the detector adds the first stride's slow heel-off)
   double stand_end_min = 0.85;         ///< standing after [s] (real 0.8-1.3)
   double stand_end_max = 1.25;
-  double turn_share_min = 0.50;        ///< share of a corner's heading change in the stride into it
-  double turn_share_max = 0.62;
+  double turn_share_min = 0.68;        ///< share of a corner's heading change in the stride into it
+  double turn_share_max = 0.80;
   double turn_angle_sd = 3.0;          ///< foot heading deviation at a corner [deg]
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
-  double toe_off_pitch = 50.0;         ///< [deg] at 0.9 m/s
-  double heel_strike_pitch = 31.0;     ///< [deg]
-  double roll = 14.0;                   ///< swing roll amplitude [deg]
-  double swing_yaw = 16.0;              ///< swing yaw excursion [deg]
-  double lift = 0.015;                 ///< stance-point lift in swing [m]
+  double pitch_scale = 1.0;            ///< template pitch at 0.9 m/s on a straight stride [1]
+  double roll_scale = 0.9;             ///< template roll [1]
+  double yaw_scale = 1.0;              ///< template yaw [1]
+  double template_yaw = 9.0;           ///< the template's frame on the foot: the box's mean yaw [deg]
+  double lift = 0.05;                  ///< stance-point lift as the toe leaves [m] (real ZUPT path 5-6 cm)
   double impact = 22.0;                ///< heel-strike transient [m/s^2]
+  double toe_snap = 8.0;              ///< toe-off transient [m/s^2] (real: 3-4 g on z as the toe leaves)
+  double impact_roll = 0.4;            ///< heel-strike roll transient [deg] (real: 100-250 deg/s spikes on x)
   double impact_hz = 30.0;             ///< [Hz]
   double impact_sigma = 0.012;         ///< [s]
   double shape_jitter = 0.06;          ///< per-stride relative sd of the shape amplitudes

@@ -21,20 +21,22 @@ TEST_CASE("check: the paper sweep matches its committed baseline") {
   CHECK_THAT(r.out, Catch::Contains("32 cell means compared") && Catch::Contains(", 0 significantly worse"));
 }
 
-TEST_CASE("check: a degraded ZUPT fails the gate") {
-  // Halving stance.gyro_threshold (0.6 -> 0.3 rad/s) moves no simulated cell by 1 %: the
-  // simulator's foot-flat rates are far below both. A ZUPT 30 times less trusted
-  // (ekf.sigma_zupt 0.01 -> 0.3 m/s) is a degradation the gate must catch.
+TEST_CASE("check: a degraded stance detector or ZUPT fails the gate") {
+  // Halving stance.gyro_threshold (0.6 -> 0.3 rad/s) drops the slow stance roll the simulated
+  // foot shares with the real one (on real walks it triples |ED|); a ZUPT 30 times less trusted
+  // (ekf.sigma_zupt 0.01 -> 0.3 m/s) loses the zero-velocity fix. The gate must catch both.
+  const std::string parameters = GENERATE(as<std::string>{}, "{stance.gyro_threshold: 0.3}}  # rad/s",
+                                          "{ekf.sigma_zupt: 0.3}}  # m/s");
   TempDir dir;
   std::string text = pdr::test::slurp(kPaper);
   const std::string from = "{label: 9IEZ, id: 9IEZ}";
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), "{label: 9IEZ, id: 9IEZ, parameters: {ekf.sigma_zupt: 0.3}}  # m/s");
+  text.replace(at, from.size(), "{label: 9IEZ, id: 9IEZ, parameters: " + parameters);
   const auto cfg = dir.write("degraded.yaml", text);
   REQUIRE(run_pdrbench(dir, {"run", cfg, "--out", dir.file("run")}).exit_code == 0);
   const auto r = run_pdrbench(dir, {"check", dir.file("run"), "--baseline", kBaseline});
-  INFO(r.out << r.err);
+  INFO(parameters << "\n" << r.out << r.err);
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.out, Catch::Contains("WORSE      9IEZ               C33  EP"));
 }
