@@ -21,12 +21,12 @@ const GaitTemplate kRealGaitTemplate{
      -20.68, -14.90, -9.48, -4.59, 0.43, 4.48, 8.45, 11.61, 13.14, 11.80, 3.73, 3.82, 3.03, 1.45,
      0.00, 0.00, 0.00},
     // progression [1]: the real median 9IEZ (ZUPT) horizontal path along the step, less the
-    // heel and toe levers' part, held at 0 until toe-off; from point 32 on the landing is eased
+    // heel and toe levers' part, held at 0 until toe-off; from point 29 on the landing is eased
     // by hand (the ZUPT path's sharp stop gave twice the real walks' -2 g clipping in late swing)
     {0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000,
      0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0050, 0.0251,
-     0.0739, 0.1351, 0.2006, 0.2757, 0.3596, 0.4502, 0.5419, 0.6336, 0.7233, 0.8094, 0.8800,
-     0.9300, 0.9620, 0.9800, 0.9900, 0.9955, 0.9985, 1.0000, 1.0000, 1.0000, 1.0000},
+     0.0739, 0.1351, 0.2006, 0.2757, 0.3596, 0.4502, 0.5419, 0.6318, 0.7192, 0.8022, 0.8725,
+     0.9250, 0.9600, 0.9800, 0.9905, 0.9958, 0.9988, 1.0000, 1.0000, 1.0000, 1.0000},
 };
 
 }  // namespace pdr::datasets::sim

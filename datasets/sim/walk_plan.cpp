@@ -67,6 +67,7 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     corner += dir * sides[static_cast<std::size_t>(j)];
   }
   prints.back().pos = Vec3::Zero();  // closes exactly (the corner sum is rounded)
+  prints.back().yaw += rng.normal(g.end_yaw_mean, g.end_yaw_sd) * kDeg;
 
   // Stride times: nearly constant, a bit shorter for short strides, scaled to the speed.
   const std::size_t n = prints.size() - 1;

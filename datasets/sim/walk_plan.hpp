@@ -18,9 +18,9 @@ Regime parse_regime(const std::string& name);
 struct RegimeSettings {
   double speed_min = 0.82;         ///< walking speed range [m/s]
   double speed_max = 0.96;
-  double stride_min = 1.205;       ///< straight stride length range, per walk [m] (real ZUPT
+  double stride_min = 1.20;        ///< straight stride length range, per walk [m] (real ZUPT
                                    ///< lengths 1.18-1.29)
-  double stride_max = 1.305;
+  double stride_max = 1.30; 
   double amplitude_per_speed = 1.0;  ///< relative growth of rotation amplitudes per m/s above 0.9
 };
 inline constexpr RegimeSettings kSeedRegime{};
@@ -48,14 +48,16 @@ struct GaitSettings {
   double turn_share_max = 0.80;
   double turn_angle_sd = 3.0;          ///< foot heading deviation at a corner [deg]
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
+  double end_yaw_mean = -4.0;          ///< the last footprint turned further clockwise [deg] (real
+  double end_yaw_sd = 2.5;             ///< heading change foot-flat to foot-flat: -268 to -293, median -275)
   double pitch_scale = 1.0;            ///< template pitch at 0.9 m/s on a straight stride [1]
   double roll_scale = 0.9;             ///< template roll [1]
   double yaw_scale = 1.0;              ///< template yaw [1]
   double template_yaw = 9.0;           ///< the template's frame on the foot: the box's mean yaw [deg]
   double lift = 0.05;                  ///< stance-point lift as the toe leaves [m] (real ZUPT path 5-6 cm)
   double impact = 22.0;                ///< heel-strike transient [m/s^2]
-  double toe_snap = 8.0;              ///< toe-off transient [m/s^2] (real: 3-4 g on z as the toe leaves)
-  double impact_roll = 0.4;            ///< heel-strike roll transient [deg] (real: 100-250 deg/s spikes on x)
+  double toe_snap = 10.0;             ///< toe-off transient [m/s^2] (real: 3-4 g on z as the toe leaves)
+  double impact_roll = 0.6;            ///< heel-strike roll transient [deg] (real: 100-250 deg/s spikes on x)
   double impact_hz = 30.0;             ///< [Hz]
   double impact_sigma = 0.012;         ///< [s]
   double shape_jitter = 0.06;          ///< per-stride relative sd of the shape amplitudes
