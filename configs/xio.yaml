@@ -12,18 +12,13 @@ datasets:
     files:
       - {path: ../shared/datasets/xio/short_walk.csv, true_length: 25}   # m (publisher: about 25 m)
       - {path: ../shared/datasets/xio/long_walk.csv, true_length: 60}    # m (publisher: about 60 m)
-# The xio format's defaults, written out: the runner applies only what is listed here.
+# The xio format's defaults (0.0025 s step, timestamped integration, 2 s alignment, 0.1 s
+# detector window) apply first; parameters given here would go over them.
 algorithms:
-  - label: 9IEZ
-    id: 9IEZ
-    parameters: &xio
-      dt: 0.0025                   # s (nominal 400 Hz)
-      time.use_timestamps: true    # bool
-      alignment.seconds: 2         # s
-      stance.window_s: 0.1         # s
-  - {label: 9IEZ+MAD, id: 9IEZ+MAD, parameters: *xio}
-  - {label: 15IEZ+ZARU, id: 15IEZ+ZARU, parameters: *xio}
-  - {label: 15IEZ+ZARU+MAD, id: 15IEZ+ZARU+MAD, parameters: *xio}
+  - {label: 9IEZ, id: 9IEZ}
+  - {label: 9IEZ+MAD, id: 9IEZ+MAD}
+  - {label: 15IEZ+ZARU, id: 15IEZ+ZARU}
+  - {label: 15IEZ+ZARU+MAD, id: 15IEZ+ZARU+MAD}
 configurations: [C33]
 statistics:
   outliers: {rule: mean_sd, k: 3}  # k in standard deviations

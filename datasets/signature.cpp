@@ -6,7 +6,6 @@
 
 #include "engine/alignment.hpp"
 #include "engine/registry.hpp"
-#include "engine/stance_detector.hpp"
 #include "engine/strapdown.hpp"
 
 namespace pdr::datasets {
@@ -92,7 +91,7 @@ const std::vector<SignatureQuantity> kQuantities{
     {"gyro_bias_min_dps", "deg/s", "turn-on gyro bias at rest, smallest axis"},
     {"gyro_bias_max_dps", "deg/s", "... largest axis"},
     {"accel_norm_rest_mps2", "m/s^2", "norm of a at rest"},
-    {"late_steps_fraction", "1", "timestamp steps above 10 ms"},
+    {"late_steps_fraction", "1", "timestamp steps above 1.05 x the median step (10 ms)"},
     {"max_step_ms", "ms", "largest timestamp step"},
     {"path_long_m", "m", "ZUPT path extent along the first side"},
     {"path_short_m", "m", "... across it"},
@@ -103,15 +102,21 @@ const std::vector<SignatureQuantity> kQuantities{
 
 const std::vector<SignatureQuantity>& signature_quantities() { return kQuantities; }
 
-std::vector<double> measure_signature(const Recording& rec) {
+std::vector<double> measure_signature(const Recording& rec) { return measure_signature(rec, *engine::make_algorithm("9IEZ")); }
+
+std::vector<double> measure_signature(const Recording& rec, const engine::Algorithm& zupt) {
   std::vector<double> out;
   out.reserve(kQuantities.size());
   const auto& x = rec.samples;
-  const auto result = engine::make_algorithm("9IEZ")->run(x);
-  const auto runs = stance_runs(engine::detect_stance(x, engine::kDefaultStanceDetector));
-  if (!result.ok() || runs.size() < 4 || x.size() < 300) return std::vector<double>(kQuantities.size(), kNaN);
+  const auto result = zupt.run(x);
+  if (!result.ok() || x.size() < 300) return std::vector<double>(kQuantities.size(), kNaN);
+  const auto runs = stance_runs(result.diag.stance);
+  if (runs.size() < 4) return std::vector<double>(kQuantities.size(), kNaN);
   const auto& p = result.n_pos;
   const std::size_t R = runs.size();
+  std::vector<double> steps_ms;
+  for (std::size_t i = 1; i < x.size(); ++i) steps_ms.push_back((x[i].t_s - x[i - 1].t_s) * 1e3);
+  const double step_ms = median(steps_ms);
   auto t = [&](std::size_t k) { return x[std::min(k, x.size() - 1)].t_s; };
 
   // Per stride k (0 .. R-2): motion [runs[k].end, runs[k+1].begin).
@@ -154,7 +159,8 @@ std::vector<double> measure_signature(const Recording& rec) {
       s.yaw_rate = std::max(s.yaw_rate, std::abs((C[i] * (w - align.b_gyro)).z()));
       s.a = std::max(s.a, x[i].b_f.norm());
       s.a_axis = std::max(s.a_axis, x[i].b_f.cwiseAbs().maxCoeff());
-      if (i > b) s.speed = std::max(s.speed, (p[i] - p[i - 1]).head<2>().norm() / std::max(dt, 1e-3));
+      if (i > b && dt * 1e3 > 0.5 * step_ms)  // not over x-io's duplicated rows
+        s.speed = std::max(s.speed, (p[i] - p[i - 1]).head<2>().norm() / dt);
       s.rise = std::max(s.rise, p[i].z() - P[k].z());
       if (i < b + (e - b) * 45 / 100 && w.y() > gmax) gmax = w.y(), imax = i;
     }
@@ -253,11 +259,11 @@ std::vector<double> measure_signature(const Recording& rec) {
   out.push_back(w_mean.minCoeff() * kDeg);
   out.push_back(w_mean.maxCoeff() * kDeg);
   out.push_back(a_mean.norm());
+  const double late_ms = 1.05 * step_ms;
   std::size_t late = 0;
   double max_step = 0.0;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    const double step = std::round((x[i].t_s - x[i - 1].t_s) * 1e3);
-    late += step > 10.0;
+  for (double step : steps_ms) {
+    late += step > late_ms;
     max_step = std::max(max_step, step);
   }
   out.push_back(static_cast<double>(late) / static_cast<double>(x.size() - 1));

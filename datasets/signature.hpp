@@ -2,10 +2,12 @@
 // The quantities of simulator.md's table "What the real walks look like", measured the same way
 // on any recording (real or simulated): stance from the paper's detector (algorithms.md s.3),
 // strides from one foot-flat to the next, positions from 9IEZ (the ZUPT solution).
+// Late timestamp steps are those above 1.05 times the median step (10 ms files: above 10 ms).
 #include <string>
 #include <vector>
 
 #include "datasets/recording.hpp"
+#include "engine/algorithm.hpp"
 
 namespace pdr::datasets {
 
@@ -18,7 +20,10 @@ struct SignatureQuantity {
 /// Every quantity measured, in table order.
 const std::vector<SignatureQuantity>& signature_quantities();
 
-/// One value per signature_quantities() entry (NaN where a recording cannot give it).
+/// One value per signature_quantities() entry (NaN where a recording cannot give it). Stance
+/// and positions come from `zupt` (9IEZ, set up for the recording's format: another rate
+/// needs the format's detector window and alignment length); the default is 9IEZ as the paper.
+std::vector<double> measure_signature(const Recording& rec, const engine::Algorithm& zupt);
 std::vector<double> measure_signature(const Recording& rec);
 
 /// Median, min and max over recordings, NaNs skipped (count = values used).

@@ -39,6 +39,16 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
   throw std::invalid_argument("unknown parameter '" + std::string(key) + "' for " + a.id() + " (known: " + keys + ")");
 }
 
+void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format) {
+  for (const auto& [key, value] : format.algorithm_settings) {
+    try {
+      set_field_parameter(a, key, value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("format " + format.name + ": " + e.what());
+    }
+  }
+}
+
 void apply_assignment(engine::Algorithm& a, std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)

@@ -301,8 +301,9 @@ SweepConfig load_sweep_config(const std::string& path, const std::optional<std::
   return parse_sweep_config(text, path, data_dir);
 }
 
-std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec) {
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format) {
   auto a = make_algorithm_or_throw(spec.id);
+  if (format) apply_format_settings(*a, *format);
   for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v);
   return a;
 }

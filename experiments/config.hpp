@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "datasets/csv_format.hpp"
 #include "engine/algorithm.hpp"
 #include "engine/mpu6050.hpp"
 #include "reports/sweep.hpp"
@@ -75,8 +76,9 @@ SweepConfig load_sweep_config(const std::string& path, const std::optional<std::
 SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
                                const std::optional<std::string>& data_dir = {});
 
-/// A configured instance of an algorithm entry (already validated by the loader).
-std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec);
+/// A configured instance of an algorithm entry (already validated by the loader), with a file
+/// format's algorithm defaults applied first when given.
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format = nullptr);
 
 /// FNV-1a 64-bit hash as 16 hex digits (config provenance).
 std::string fnv1a_hex(std::string_view text);

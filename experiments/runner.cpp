@@ -206,11 +206,12 @@ std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
   return refs;
 }
 
-datasets::Recording materialize(const SweepConfig& c, const RecordingRef& ref) {
+Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
   const auto& ds = c.datasets[ref.dataset];
-  datasets::Recording rec;
+  Materialized m;
+  auto& rec = m.recording;
   switch (ref.kind) {
-    case DatasetKind::kSimulated: return materialize_simulated(c, ref);
+    case DatasetKind::kSimulated: m.recording = materialize_simulated(c, ref); return m;
     case DatasetKind::kReal: {
       datasets::LoadOptions o;
       o.format = datasets::FileFormat::kIez;
@@ -227,12 +228,14 @@ datasets::Recording materialize(const SweepConfig& c, const RecordingRef& ref) {
       o.imu = ref.imu;
       o.true_length_m = ds.files[ref.walk_index].true_length_m;
       o.strict_timestamps = ds.strict_timestamps;
-      rec = datasets::load_recording(ref.path, o);
+      auto loaded = datasets::load_with_format(ref.path, o);
+      rec = std::move(loaded.recording);
+      m.format = std::move(loaded.format);
       break;
     }
   }
   if (ds.true_length_m) rec.true_length_m = *ds.true_length_m;
-  return rec;
+  return m;
 }
 
 Shard parse_shard(const std::string& text) {
@@ -306,7 +309,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   const auto run_recording = [&](std::size_t r) {
     const auto& ref = refs[r];
     // Materialised inside the job: only a few recordings are alive at once.
-    const auto rec = materialize(c, ref);
+    const auto [rec, format] = materialize(c, ref);
     const std::size_t a0 = std::max(begin, r * n_alg) - r * n_alg;
     const std::size_t a1 = std::min(end, (r + 1) * n_alg) - r * n_alg;
     for (std::size_t a = a0; a < a1; ++a) {
@@ -323,7 +326,9 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.true_length_m = rec.true_length_m;
       w.clipped_accel = rec.clipped.accel_samples;
       w.clipped_gyro = rec.clipped.gyro_samples;
-      const auto run = algorithms[a]->run(rec.samples);
+      // A format's defaults come first, the sweep's parameters over them (a fresh algorithm per job).
+      const bool own = format && !format->algorithm_settings.empty();
+      const auto run = own ? build_algorithm(c.algorithms[a], &*format)->run(rec.samples) : algorithms[a]->run(rec.samples);
       if (!run.ok()) {
         w.failure = run.diag.failure;
       } else {

@@ -30,7 +30,13 @@ struct RecordingRef {
 /// Deterministic: datasets in config order, then configurations in config order, then walks or
 /// files (sorted by name), then IMUs.
 std::vector<RecordingRef> list_recordings(const SweepConfig& c);
-datasets::Recording materialize(const SweepConfig& c, const RecordingRef& ref);
+/// The recording, and for files datasets the format it was read in (its algorithm defaults, an
+/// x-io file's 400 Hz timing, apply before the sweep's own parameters).
+struct Materialized {
+  datasets::Recording recording;
+  std::optional<datasets::CsvFormat> format;
+};
+Materialized materialize(const SweepConfig& c, const RecordingRef& ref);
 
 /// Range emulation (real walks re-quantised to a narrower configuration): counts are
 /// re-expressed in the target LSB, rounded, clipped at the int16 limits; a reading saturated in

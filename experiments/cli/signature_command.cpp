@@ -6,7 +6,9 @@
 
 #include "datasets/loader.hpp"
 #include "datasets/signature.hpp"
+#include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/format_file.hpp"
 
 namespace pdr::cli {
 
@@ -14,19 +16,23 @@ namespace {
 struct SignatureOptions {
   std::vector<std::string> files, vs;
   int imu = 0;  // 0: both
-  std::string json;
+  std::string format = "auto", json;
 };
 
-std::vector<std::vector<double>> measure_set(const std::vector<std::string>& files, int imu) {
+// The ZUPT solution is 9IEZ with the file format's defaults (an x-io file's 400 Hz timing).
+std::vector<std::vector<double>> measure_set(const std::vector<std::string>& files, const SignatureOptions& o) {
   std::vector<std::vector<double>> out;
   for (const auto& f : files)
     for (int i = 1; i <= 2; ++i) {
-      if (imu != 0 && imu != i) continue;
+      if (o.imu != 0 && o.imu != i) continue;
       datasets::LoadOptions load;
       load.imu = i;
-      const auto rec = datasets::load_recording(f, load);
-      out.push_back(datasets::measure_signature(rec));
-      if (rec.imu != i) break;  // SI files hold one IMU
+      experiments::select_format(o.format, load);
+      const auto loaded = datasets::load_with_format(f, load);
+      auto zupt = experiments::make_algorithm_or_throw("9IEZ");
+      experiments::apply_format_settings(*zupt, loaded.format);
+      out.push_back(datasets::measure_signature(loaded.recording, *zupt));
+      if (loaded.recording.imu != i) break;  // single-IMU formats
     }
   return out;
 }
@@ -51,10 +57,10 @@ nlohmann::json to_json(const datasets::SignatureSummary& s, const std::vector<st
 }
 
 int run_signature(const SignatureOptions& o) {
-  const auto a = datasets::summarize_signatures(measure_set(o.files, o.imu));
+  const auto a = datasets::summarize_signatures(measure_set(o.files, o));
   const bool two = !o.vs.empty();
   datasets::SignatureSummary b;
-  if (two) b = datasets::summarize_signatures(measure_set(o.vs, o.imu));
+  if (two) b = datasets::summarize_signatures(measure_set(o.vs, o));
   const auto& q = datasets::signature_quantities();
   std::printf("%-26s %-10s %-32s %s\n", "quantity", "unit", "FILES median [min, max]", two ? "--vs median [min, max]" : "");
   for (std::size_t k = 0; k < q.size(); ++k)
@@ -75,9 +81,10 @@ int run_signature(const SignatureOptions& o) {
 void add_signature_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SignatureOptions>();
   auto* sub = app.add_subcommand("signature", "Measure the simulator.md walk quantities on recordings, side by side with another set");
-  sub->add_option("FILES", o->files, "Recordings (prototype CSV or SI CSV)")->required();
+  sub->add_option("FILES", o->files, "Recordings (a CSV in one of the --format layouts)")->required();
   sub->add_option("--vs", o->vs, "Second set of recordings to compare with");
   sub->add_option("--imu", o->imu, "IMU of prototype files (1 or 2; default both)")->check(CLI::Range(1, 2));
+  sub->add_option("--format", o->format, "File format of both sets: auto, iez, xio, si, or a format description (YAML) file");
   sub->add_option("--json", o->json, "Also write the summaries as JSON to this file");
   sub->callback([o, &exit_code] { exit_code = run_signature(*o); });
 }

@@ -77,13 +77,7 @@ int run_walk(const WalkOptions& o) {
   auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);
   const auto loaded = datasets::load_with_format(o.file, load);
   const auto& rec = loaded.recording;
-  for (const auto& [key, value] : loaded.format.algorithm_settings) {  // the format's defaults first
-    try {
-      experiments::set_field_parameter(*algorithm, key, value);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("format " + loaded.format.name + ": " + e.what());
-    }
-  }
+  experiments::apply_format_settings(*algorithm, loaded.format);  // the format's defaults first
   if (!o.params.empty()) experiments::apply_algorithm_params(*algorithm, experiments::load_algorithm_params(o.params));
   for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
   const auto time_steps = time_report(o.file, rec, *algorithm);

@@ -92,3 +92,24 @@ TEST_CASE("runner: real walks grouped by configuration; results do not depend on
   REQUIRE(s.walks.size() == end - begin);
   for (std::size_t i = 0; i < s.walks.size(); ++i) CHECK(s.walks[i].EP == a.walks[begin + i].EP);
 }
+
+TEST_CASE("runner: a file format's algorithm defaults apply first, the sweep's parameters over them", "[shared]") {
+  // The x-io format sets a 0.0025 s step, timestamped integration, 2 s alignment and a 0.1 s
+  // detector window; listing them again must change nothing, overriding one must.
+  const std::string file = pdr::test::shared_file("datasets/xio/short_walk.csv");
+  const std::string head = "datasets: [{kind: files, format: xio, config: C33, files: [{path: " + file +
+                           ", true_length: 25}]}]\nconfigurations: [C33]\nalgorithms:\n";
+  const auto run = [&](const std::string& algorithms) {
+    const auto c = parse_sweep_config(head + algorithms, std::string(PDR_SOURCE_DIR) + "/configs/t.yaml");
+    return run_sweep(c, RunOptions{}).walks.at(0);
+  };
+  const auto plain = run("  - {id: 9IEZ}\n");
+  const auto listed = run("  - {id: 9IEZ, parameters: {dt: 0.0025, time.use_timestamps: true, alignment.seconds: 2, "
+                          "stance.window_s: 0.1}}\n");
+  const auto fixed_step = run("  - {id: 9IEZ, parameters: {time.use_timestamps: false}}\n");
+  REQUIRE(plain.failure.empty());
+  CHECK(plain.EP == listed.EP);
+  CHECK(plain.ED == listed.ED);
+  CHECK(plain.EP < 0.02);  // the x-io short walk closes within 0.5 m with the format's timing
+  CHECK(fixed_step.ED != plain.ED);
+}
