@@ -1,0 +1,54 @@
+// End to end: pdrbench signature measures real and simulated sets side by side, as a table and JSON.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "support/pdrbench_exe.hpp"
+#include "support/shared_data.hpp"
+
+using pdr::test::run_pdrbench;
+using pdr::test::slurp;
+using pdr::test::TempDir;
+
+TEST_CASE("signature: a real walk beside simulated ones, table and JSON", "[shared]") {
+  TempDir dir;
+  REQUIRE(run_pdrbench(dir, {"simulate", "-c", "C33", "-n", "3", "--seed", "1", "-o", dir.file("sim")}).exit_code == 0);
+  const std::string real = pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv");
+  const auto r = run_pdrbench(dir, {"signature", real, "--vs", dir.file("sim/conf-3333-sim1-01.csv"),
+                                    dir.file("sim/conf-3333-sim1-02.csv"), dir.file("sim/conf-3333-sim1-03.csv"),
+                                    "--json", dir.file("sig.json")});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("stance_fraction") && Catch::Contains("--vs median"));
+  const auto j = nlohmann::json::parse(slurp(dir.file("sig.json")));
+  const auto& a = j["files"]["quantities"];
+  const auto& b = j["vs"]["quantities"];
+  CHECK(a["strides"]["recordings"] == 2);  // both IMUs of the real file
+  CHECK(b["strides"]["recordings"] == 6);
+  // simulator.md: stance 0.314-0.336 of the walking time, toe-off gyro-y peak 283-442 deg/s.
+  for (const auto* q : {&a, &b}) {
+    CHECK((*q)["stance_fraction"]["median"].get<double>() == Approx(0.326).margin(0.02));
+    CHECK((*q)["gy_toe_off_dps"]["median"].get<double>() > 283.0);
+    CHECK((*q)["gy_toe_off_dps"]["median"].get<double>() < 442.0);
+  }
+}
+
+TEST_CASE("signature: x-io walks measured with the format's 400 Hz settings", "[shared]") {
+  TempDir dir;
+  const auto r = run_pdrbench(dir, {"signature", pdr::test::shared_file("datasets/xio/short_walk.csv"), "--format",
+                                    "xio", "--json", dir.file("sig.json")});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto q = nlohmann::json::parse(slurp(dir.file("sig.json")))["files"]["quantities"];
+  // Walking at normal speed: 1.4-1.6 m strides about 1.2 s apart, swing peaks of about 4 m/s.
+  CHECK(q["stride_straight_m"]["median"].get<double>() == Approx(1.5).margin(0.1));
+  CHECK(q["stride_time_median_s"]["median"].get<double>() == Approx(1.2).margin(0.1));
+  CHECK(q["swing_speed_mps"]["median"].get<double>() == Approx(4.3).margin(0.5));
+}
+
+TEST_CASE("signature: a malformed file exits 2 naming it") {
+  TempDir dir;
+  const auto bad = dir.write("conf-3333-bad.csv", "1,2,3\n");
+  const auto r = run_pdrbench(dir, {"signature", bad});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("conf-3333-bad.csv"));
+}
