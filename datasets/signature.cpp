@@ -13,7 +13,6 @@ namespace pdr::datasets {
 namespace {
 using engine::Vec3;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDeg = 180.0 / engine::kPi;
 constexpr double kG = engine::kReferenceGravity;
 
 double median(std::vector<double> v) {
@@ -170,7 +169,7 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
     std::size_t iload = imin;
     for (std::size_t i = imin; i < e; ++i)
       if (x[i].b_omega.y() > gload) gload = x[i].b_omega.y(), iload = i;
-    const double gyv[7] = {gmax * kDeg, t(imax) - t(b), gmin * kDeg, t(imin) - t(b), gload * kDeg, t(iload) - t(b), t(e) - t(b)};
+    const double gyv[7] = {gmax * engine::kDegPerRad, t(imax) - t(b), gmin * engine::kDegPerRad, t(imin) - t(b), gload * engine::kDegPerRad, t(iload) - t(b), t(e) - t(b)};
     std::copy(std::begin(gyv), std::end(gyv), s.gy);
     st.push_back(s);
   }
@@ -183,8 +182,8 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   };
   auto all = [](std::size_t) { return true; };
   auto inner = [&](std::size_t k) { return k > 0 && k + 1 < n; };
-  auto is_turn = [&](std::size_t k) { return std::abs(st[k].yaw) > 25.0 / kDeg; };
-  auto straight = [&](std::size_t k) { return inner(k) && std::abs(st[k].yaw) < 10.0 / kDeg; };
+  auto is_turn = [&](std::size_t k) { return std::abs(st[k].yaw) > 25.0 / engine::kDegPerRad; };
+  auto straight = [&](std::size_t k) { return inner(k) && std::abs(st[k].yaw) < 10.0 / engine::kDegPerRad; };
 
   double heading = 0.0;
   for (const auto& s : st) heading += s.yaw;
@@ -198,7 +197,7 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   const double t_med = median(times);
 
   out.push_back(static_cast<double>(n));
-  out.push_back(heading * kDeg);
+  out.push_back(heading * engine::kDegPerRad);
   out.push_back(rec.true_length_m / walking);
   out.push_back(t_med);
   out.push_back(tsd);
@@ -227,14 +226,14 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   std::size_t first_turn = 1;
   while (first_turn < n && !is_turn(first_turn)) ++first_turn;
   const Vec3 side = P[first_turn] - P[0];
-  out.push_back(std::abs(std::atan2(side.y(), side.x())) * kDeg);
+  out.push_back(std::abs(std::atan2(side.y(), side.x())) * engine::kDegPerRad);
   for (int j = 0; j < 7; ++j) out.push_back(median(collect([j](const S& s) { return s.gy[j]; }, inner)));
-  out.push_back(median(collect([](const S& s) { return s.peak_w * kDeg; }, all)));
-  out.push_back(median(collect([](const S& s) { return s.peak_wx * kDeg; }, straight)));
-  out.push_back(median(collect([](const S& s) { return s.peak_wz * kDeg; }, straight)));
-  out.push_back(median(collect([](const S& s) { return s.yaw_rate * kDeg; }, [&](std::size_t k) { return is_turn(k); })));
-  out.push_back(median(collect([](const S& s) { return s.pmin * kDeg; }, inner)));
-  out.push_back(median(collect([](const S& s) { return s.pmax * kDeg; }, inner)));
+  out.push_back(median(collect([](const S& s) { return s.peak_w * engine::kDegPerRad; }, all)));
+  out.push_back(median(collect([](const S& s) { return s.peak_wx * engine::kDegPerRad; }, straight)));
+  out.push_back(median(collect([](const S& s) { return s.peak_wz * engine::kDegPerRad; }, straight)));
+  out.push_back(median(collect([](const S& s) { return s.yaw_rate * engine::kDegPerRad; }, [&](std::size_t k) { return is_turn(k); })));
+  out.push_back(median(collect([](const S& s) { return s.pmin * engine::kDegPerRad; }, inner)));
+  out.push_back(median(collect([](const S& s) { return s.pmax * engine::kDegPerRad; }, inner)));
   const auto peak_a = collect([](const S& s) { return s.a / kG; }, all);
   out.push_back(median(peak_a));
   out.push_back(quantile(peak_a, 0.9));
@@ -255,9 +254,9 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   }
   const double m = 2.0 * static_cast<double>(rest - 1);
   for (int i = 0; i < 3; ++i) out.push_back(std::sqrt(da2[i] / m) / kG * 1e3);
-  out.push_back((dw2 / m).cwiseSqrt().mean() * kDeg);
-  out.push_back(w_mean.minCoeff() * kDeg);
-  out.push_back(w_mean.maxCoeff() * kDeg);
+  out.push_back((dw2 / m).cwiseSqrt().mean() * engine::kDegPerRad);
+  out.push_back(w_mean.minCoeff() * engine::kDegPerRad);
+  out.push_back(w_mean.maxCoeff() * engine::kDegPerRad);
   out.push_back(a_mean.norm());
   const double late_ms = 1.05 * step_ms;
   std::size_t late = 0;

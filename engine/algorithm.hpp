@@ -38,7 +38,7 @@ class Algorithm {
   virtual std::string description() const = 0;
   virtual std::vector<ParameterInfo> parameters() const = 0;
   /// Sets one parameter by key in SI units; returns false when the key is unknown.
-  virtual bool set_parameter(std::string_view key, double si_value) = 0;
+  virtual bool set_parameter(std::string_view key, double value_si) = 0;
   /// Runs over one recording. Data problems (too short, never at rest, divergence) come back
   /// as diag.failure, never as an exception or a crash.
   virtual RunResult run(const ImuSeries& imu) const = 0;
@@ -56,19 +56,19 @@ class AlgorithmWith : public Algorithm {
     std::vector<ParameterInfo> out;
     Settings copy = settings_;
     visit_parameters(copy, [&](ParameterInfo info, auto& value) {
-      info.si_value = static_cast<double>(value);
+      info.value_si = static_cast<double>(value);
       out.push_back(std::move(info));
     });
     return out;
   }
-  bool set_parameter(std::string_view key, double si_value) override {
+  bool set_parameter(std::string_view key, double value_si) override {
     bool found = false;
     visit_parameters(settings_, [&](const ParameterInfo& info, auto& value) {
       if (info.key == key) {
         using T = std::decay_t<decltype(value)>;
-        if constexpr (std::is_same_v<T, bool>) value = si_value != 0.0;
-        else if constexpr (std::is_integral_v<T>) value = static_cast<T>(std::lround(si_value));
-        else value = si_value;
+        if constexpr (std::is_same_v<T, bool>) value = value_si != 0.0;
+        else if constexpr (std::is_integral_v<T>) value = static_cast<T>(std::lround(value_si));
+        else value = value_si;
         found = true;
       }
     });

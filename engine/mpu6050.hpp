@@ -11,6 +11,8 @@ namespace pdr::engine {
 /// g used by the reference implementation to turn counts into m/s^2 (exactly 9.81).
 inline constexpr double kReferenceGravity = 9.81;  // m/s^2
 inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kRadPerDeg = kPi / 180.0;  ///< one degree in radians
+inline constexpr double kDegPerRad = 180.0 / kPi;
 
 inline constexpr std::array<double, 4> kAccelLsbPerG{16384.0, 8192.0, 4096.0, 2048.0};
 inline constexpr std::array<double, 4> kGyroLsbPerDps{131.0, 65.5, 32.8, 16.4};

@@ -11,7 +11,7 @@ struct ParameterInfo {
   std::string unit;   ///< field unit written in configs, e.g. "deg/s"
   double to_si = 1.0; ///< SI value = field value * to_si
   std::string doc;
-  double si_value = 0.0;  ///< current value [SI]
+  double value_si = 0.0;  ///< current value [SI]
 };
 
 }  // namespace pdr::engine

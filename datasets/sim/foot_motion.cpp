@@ -69,7 +69,6 @@ const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel over the sw
 const BetaShape kLift(3, 4, 0.46, 0.80);     // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
 constexpr double kHeelStrike = 0.85;          // impact centre (fraction)
 constexpr double kToeOff = 0.505;             // toe leaves the ground: the push-off snap
-constexpr double kDeg = engine::kPi / 180.0;
 
 using JVec = std::array<Jet, 3>;
 using JMat = std::array<std::array<Jet, 3>, 3>;
@@ -115,10 +114,10 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   const Jet shake = (sh.impact / (w * w)) * ring;
   const Jet snap = (sh.toe_snap / (w * w)) * ring_at(kToeOff, 0.0);
 
-  const Jet theta = (sh.pitch_scale * kDeg) * bspline(g.pitch_deg, tau);
-  const Jet phi = (sh.roll_scale * kDeg) * bspline(g.roll_deg, tau) + sh.impact_roll * ring;
+  const Jet theta = (sh.pitch_scale * engine::kRadPerDeg) * bspline(g.pitch_deg, tau);
+  const Jet phi = (sh.roll_scale * engine::kRadPerDeg) * bspline(g.roll_deg, tau) + sh.impact_roll * ring;
   // The shoe also wobbles in yaw, a quarter period behind the roll (a coning motion).
-  const Jet psi = (sh.yaw_scale * kDeg) * bspline(g.yaw_deg, tau) + sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
+  const Jet psi = (sh.yaw_scale * engine::kRadPerDeg) * bspline(g.yaw_deg, tau) + sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
   const BetaShape turn(3, 3, sh.turn_start, sh.turn_end);
   const Jet heading = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau);
 

@@ -11,12 +11,11 @@ namespace pdr::datasets::sim {
 namespace {
 using engine::Mat3;
 using engine::Vec3;
-constexpr double kDeg = engine::kPi / 180.0;
 constexpr double kMg = 9.81e-3;  // m/s^2 per mg, with the g of the counts->SI conversion
 
 Mat3 rpy(const Triple& deg) {
-  return (Eigen::AngleAxisd(deg[2] * kDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(deg[1] * kDeg, Vec3::UnitY()) *
-          Eigen::AngleAxisd(deg[0] * kDeg, Vec3::UnitX())).toRotationMatrix();
+  return (Eigen::AngleAxisd(deg[2] * engine::kRadPerDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(deg[1] * engine::kRadPerDeg, Vec3::UnitY()) *
+          Eigen::AngleAxisd(deg[0] * engine::kRadPerDeg, Vec3::UnitX())).toRotationMatrix();
 }
 
 /// I + diag(scale) + off-diagonal cross-axis terms.
@@ -69,8 +68,8 @@ ImuErrors draw_errors(const SensorSettings& s, const Mat3& C_f_box, int imu, Rng
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
     off[i] = rng.normal(d.accel_offset_mg[k], s.accel_offset_sd_mg[idx]) * kMg;
-    bias[i] = rng.normal(d.gyro_bias_dps[k], s.gyro_bias_sd_dps) * kDeg;
-    gsens[i] = rng.normal(0.0, s.gyro_g_sensitivity_sd_dps_per_g) * kDeg / 9.81;
+    bias[i] = rng.normal(d.gyro_bias_dps[k], s.gyro_bias_sd_dps) * engine::kRadPerDeg;
+    gsens[i] = rng.normal(0.0, s.gyro_g_sensitivity_sd_dps_per_g) * engine::kRadPerDeg / 9.81;
   }
   if (!s.errors) return e;
   e.accel_matrix = am;
@@ -78,12 +77,12 @@ ImuErrors draw_errors(const SensorSettings& s, const Mat3& C_f_box, int imu, Rng
   e.accel_offset = off;
   e.gyro_bias = bias;
   e.gyro_g_sensitivity = gsens.asDiagonal();
-  e.gyro_drift_rw = s.gyro_drift_rw_dps_per_sqrt_s * kDeg;
+  e.gyro_drift_rw = s.gyro_drift_rw_dps_per_sqrt_s * engine::kRadPerDeg;
   const auto cfg = static_cast<std::size_t>(std::clamp(s.dlpf_cfg, 0, 6));
   const double accel_bw = std::sqrt(kAccelBandwidth[cfg] / kAccelBandwidth[0]);
   const double gyro_bw = std::sqrt(kGyroBandwidth[cfg] / kGyroBandwidth[0]);
   for (int i = 0; i < 3; ++i) e.accel_noise[i] = s.accel_noise_mg[static_cast<std::size_t>(i)] * kMg * accel_bw;
-  e.gyro_noise = s.gyro_noise_dps * kDeg * gyro_bw;
+  e.gyro_noise = s.gyro_noise_dps * engine::kRadPerDeg * gyro_bw;
   return e;
 }
 

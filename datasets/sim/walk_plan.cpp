@@ -8,7 +8,6 @@ namespace pdr::datasets::sim {
 
 namespace {
 using engine::Vec3;
-constexpr double kDeg = engine::kPi / 180.0;
 
 /// Stride lengths along one side: fixed special strides at its ends, the rest of the side in
 /// n near-equal strides of about `target` (jittered, normalised to fill the side exactly).
@@ -44,11 +43,11 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
   // Footprints: the corners are footprints, so the footprint polygon is the rectangle and its
   // perimeter is the true length exactly. Headings turn clockwise (z up: negative yaw).
   struct Footprint { Vec3 pos; double yaw; };
-  std::vector<Footprint> prints{{Vec3::Zero(), rng.normal(0.0, g.toe_jitter_sd) * kDeg}};
+  std::vector<Footprint> prints{{Vec3::Zero(), rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg}};
   Vec3 corner = Vec3::Zero();
   const bool short_first = rng.uniform() < g.short_first_probability, short_last = rng.uniform() < g.short_last_probability;
   for (int j = 0; j < 4; ++j) {
-    const double heading = -90.0 * kDeg * j;
+    const double heading = -90.0 * engine::kRadPerDeg * j;
     const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
     const double end_stride = rng.uniform(g.end_stride_min, g.end_stride_max);
     const double first = j == 0 && short_first ? end_stride : 0.0;
@@ -59,15 +58,15 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     for (std::size_t i = 0; i < lengths.size(); ++i) {
       along += lengths[i];
       const bool at_corner = i + 1 == lengths.size();
-      double yaw = heading + rng.normal(0.0, g.toe_jitter_sd) * kDeg;
+      double yaw = heading + rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg;
       if (at_corner && j < 3)  // part of the corner's turn happens in the stride into it
-        yaw = heading - rng.uniform(g.turn_share_min, g.turn_share_max) * (90.0 + rng.normal(0.0, g.turn_angle_sd)) * kDeg;
+        yaw = heading - rng.uniform(g.turn_share_min, g.turn_share_max) * (90.0 + rng.normal(0.0, g.turn_angle_sd)) * engine::kRadPerDeg;
       prints.push_back({corner + dir * (at_corner ? sides[static_cast<std::size_t>(j)] : along), yaw});
     }
     corner += dir * sides[static_cast<std::size_t>(j)];
   }
   prints.back().pos = Vec3::Zero();  // closes exactly (the corner sum is rounded)
-  prints.back().yaw += rng.normal(g.end_yaw_mean, g.end_yaw_sd) * kDeg;
+  prints.back().yaw += rng.normal(g.end_yaw_mean, g.end_yaw_sd) * engine::kRadPerDeg;
 
   // Stride times: nearly constant, a bit shorter for short strides, scaled to the speed.
   const std::size_t n = prints.size() - 1;
@@ -84,7 +83,7 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
 
   FootPath path;
   path.gravity = g.gravity;
-  path.template_yaw = g.template_yaw * kDeg;
+  path.template_yaw = g.template_yaw * engine::kRadPerDeg;
   double t = rng.uniform(g.stand_start_min, g.stand_start_max);
   for (std::size_t k = 0; k < n; ++k) {
     const double T = walking_time * weight[k] / weight_sum;
@@ -101,12 +100,12 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     s.shape.yaw_scale = g.yaw_scale * size * jit();
     s.shape.lift = g.lift * jit();
     s.shape.impact = g.impact * size * jit();
-    s.shape.impact_roll = g.impact_roll * kDeg * size * jit();
+    s.shape.impact_roll = g.impact_roll * engine::kRadPerDeg * size * jit();
     s.shape.toe_snap = g.toe_snap * size * jit();
     s.shape.impact_hz = g.impact_hz;
     s.shape.impact_sigma = g.impact_sigma;
     // Corners: the heading change spreads over heel-off and swing (real turn strides: 170-290 deg/s).
-    const bool turning = std::abs(s.yaw_to - s.yaw_from) > 20.0 * kDeg;
+    const bool turning = std::abs(s.yaw_to - s.yaw_from) > 20.0 * engine::kRadPerDeg;
     s.shape.turn_start = turning ? 0.42 : 0.50;
     s.shape.turn_end = turning ? 0.92 : 0.90;
     s.t_start = t;

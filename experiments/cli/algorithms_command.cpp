@@ -15,7 +15,7 @@ void add_algorithms_command(CLI::App& app, int& exit_code) {
       std::cout << a->id() << "\t" << a->description() << "\n";
       if (*verbose)
         for (const auto& p : a->parameters())
-          std::cout << "    " << p.key << " = " << p.si_value / p.to_si << " " << p.unit << "\t" << p.doc << "\n";
+          std::cout << "    " << p.key << " = " << p.value_si / p.to_si << " " << p.unit << "\t" << p.doc << "\n";
     }
     exit_code = 0;
   });

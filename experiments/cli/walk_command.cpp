@@ -32,11 +32,11 @@ std::pair<double, engine::TimeStepSettings> time_settings(const engine::Algorith
   double dt = 0.01;
   engine::TimeStepSettings t;
   for (const auto& p : a.parameters()) {
-    if (p.key == "dt") dt = p.si_value;
-    else if (p.key == "time.use_timestamps") t.use_timestamps = p.si_value != 0.0;
-    else if (p.key == "time.bad_step_policy") t.bad_step_policy = static_cast<int>(p.si_value);
-    else if (p.key == "time.gap_steps") t.gap_steps = p.si_value;
-    else if (p.key == "time.gap_policy") t.gap_policy = static_cast<int>(p.si_value);
+    if (p.key == "dt") dt = p.value_si;
+    else if (p.key == "time.use_timestamps") t.use_timestamps = p.value_si != 0.0;
+    else if (p.key == "time.bad_step_policy") t.bad_step_policy = static_cast<int>(p.value_si);
+    else if (p.key == "time.gap_steps") t.gap_steps = p.value_si;
+    else if (p.key == "time.gap_policy") t.gap_policy = static_cast<int>(p.value_si);
   }
   return {dt, t};
 }

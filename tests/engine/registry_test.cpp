@@ -91,6 +91,6 @@ TEST_CASE("parameters are listed with units and can be set by key", "[engine][re
   CHECK(found);
   CHECK(a->set_parameter("stance.gyro_threshold", 0.3));
   for (const auto& p : a->parameters())
-    if (p.key == "stance.gyro_threshold") CHECK(p.si_value == 0.3);
+    if (p.key == "stance.gyro_threshold") CHECK(p.value_si == 0.3);
   CHECK_FALSE(a->set_parameter("stance.no_such_key", 1.0));
 }

@@ -31,7 +31,7 @@ TEST_CASE("configs/algorithms.yaml holds the compiled defaults of every algorith
     REQUIRE(a.size() == b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       INFO(a[i].key);
-      CHECK(b[i].si_value == Approx(a[i].si_value).epsilon(1e-12));
+      CHECK(b[i].value_si == Approx(a[i].value_si).epsilon(1e-12));
     }
   }
 }
@@ -59,7 +59,7 @@ TEST_CASE("field units are converted to SI once", "[experiments][params]") {
   const auto file = experiments::parse_algorithm_params("15IEZ+ZARU:\n  ekf.prior_accel_bias: 10 # mg\n", "t.yaml");
   auto a = engine::make_algorithm("15IEZ+ZARU");
   experiments::apply_algorithm_params(*a, file);
-  CHECK(find(a->parameters(), "ekf.prior_accel_bias")->si_value == Approx(10 * 9.81e-3));
+  CHECK(find(a->parameters(), "ekf.prior_accel_bias")->value_si == Approx(10 * 9.81e-3));
 }
 
 TEST_CASE("parameter files reject unknown ids, unknown keys and bad values with file:line", "[experiments][params]") {

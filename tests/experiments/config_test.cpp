@@ -47,7 +47,7 @@ TEST_CASE("config: parameters in field units, validated once") {
   REQUIRE(c.algorithms.size() == 2);
   const auto alg = pdr::experiments::build_algorithm(c.algorithms[1]);
   for (const auto& p : alg->parameters())
-    if (p.key == "stance.gyro_threshold") CHECK(p.si_value == Approx(0.3 * p.to_si));
+    if (p.key == "stance.gyro_threshold") CHECK(p.value_si == Approx(0.3 * p.to_si));
 }
 
 TEST_CASE("config: errors name the line") {
