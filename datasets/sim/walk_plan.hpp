@@ -48,7 +48,7 @@ struct GaitSettings {
   double turn_share_max = 0.80;
   double turn_angle_sd = 3.0;          ///< foot heading deviation at a corner [deg]
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
-  double end_yaw_mean = -4.0;          ///< the last footprint turned further clockwise [deg] (real
+  double end_yaw_mean = -5.5;          ///< the last footprint turned further clockwise [deg] (real
   double end_yaw_sd = 2.5;             ///< heading change foot-flat to foot-flat: -268 to -293, median -275)
   double pitch_scale = 1.0;            ///< template pitch at 0.9 m/s on a straight stride [1]
   double roll_scale = 0.9;             ///< template roll [1]
