@@ -10,10 +10,14 @@ namespace {
 using engine::Vec3;
 
 /// Stride lengths along one side: fixed special strides at its ends, the rest of the side in
-/// n near-equal strides of about `target` (jittered, normalised to fill the side exactly).
-std::vector<double> side_strides(double side, double first, double last, double target, double jitter, Rng& rng) {
+/// n near-equal strides of about `target` (jittered, normalised to fill the side exactly). The
+/// stride into the corner takes up to `give` metres of what n strides of `target` would leave
+/// over, so the straight strides stay nearer the walker's own length.
+std::vector<double> side_strides(double side, double first, double last, double target, double jitter, double give,
+                                 Rng& rng) {
+  const int n = std::max(1, static_cast<int>(std::lround((side - first - last) / target)));
+  if (last > 0.0) last += std::clamp(side - first - last - n * target, -give, give);
   const double rest = side - first - last;
-  const int n = std::max(1, static_cast<int>(std::lround(rest / target)));
   std::vector<double> w(static_cast<std::size_t>(n));
   double sum = 0.0;
   for (auto& x : w) sum += (x = std::max(0.5, rng.normal(1.0, jitter)));
@@ -53,7 +57,8 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     const double first = j == 0 && short_first ? end_stride : 0.0;
     const double turn_stride = rng.uniform(g.turn_stride_min, g.turn_stride_max);
     const double last = j < 3 ? turn_stride : short_last ? end_stride : 0.0;
-    const auto lengths = side_strides(sides[static_cast<std::size_t>(j)], first, last, target, g.stride_length_jitter, rng);
+    const auto lengths = side_strides(sides[static_cast<std::size_t>(j)], first, last, target, g.stride_length_jitter,
+                                      g.turn_stride_give, rng);
     double along = 0.0;
     for (std::size_t i = 0; i < lengths.size(); ++i) {
       along += lengths[i];

@@ -35,6 +35,7 @@ struct GaitSettings {
   double short_last_probability = 0.8;   ///< (real: 11 of 14 short)
   double turn_stride_min = 0.66;       ///< stride into each corner [m] (real turn strides 0.6-0.85)
   double turn_stride_max = 0.86;
+  double turn_stride_give = 0.15;      ///< the stride into a corner absorbs up to this of a side's remainder [m]
   double stride_length_jitter = 0.03;  ///< per-stride relative sd
   double stride_time_jitter = 0.04;    ///< per-stride relative sd
   double short_stride_time = 0.80;     ///< stride time of a zero-length stride relative to a full one
