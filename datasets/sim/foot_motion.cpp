@@ -65,7 +65,7 @@ class BetaShape {
 
 // Phase windows as fractions of the stride (gait_template.hpp: toe-off peak at 0.45, heel
 // strike at about 0.83).
-const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel over the swing (slowly: the switch costs no spike)
+const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel, slowly: the switch costs no spike
 const BetaShape kLift(3, 4, 0.46, 0.80);     // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
 constexpr double kHeelStrike = 0.85;          // impact centre (fraction)
 constexpr double kToeOff = 0.505;             // toe leaves the ground: the push-off snap
@@ -103,8 +103,8 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   const GaitTemplate& g = kRealGaitTemplate;
   const Jet tau{(t - s.t_start) / s.duration, 1.0 / s.duration, 0.0};
 
-  // Transients: a damped 30 Hz shake of the stance point (and of the foot's roll and yaw) at heel strike,
-  // and a smaller one when the toe leaves the ground (real walks: 3-4 g spikes at both).
+  // Transients: a damped 30 Hz shake of the stance point (and of the foot's roll and yaw) at
+  // heel strike, and a smaller one when the toe leaves the ground (real walks: 3-4 g spikes).
   const double w = 2.0 * engine::kPi * sh.impact_hz;
   auto ring_at = [&](double fraction, double phase) {
     const Jet dt{t - (s.t_start + fraction * s.duration), 1.0, 0.0};
@@ -117,7 +117,8 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   const Jet theta = (sh.pitch_scale * engine::kRadPerDeg) * bspline(g.pitch_deg, tau);
   const Jet phi = (sh.roll_scale * engine::kRadPerDeg) * bspline(g.roll_deg, tau) + sh.impact_roll * ring;
   // The shoe also wobbles in yaw, a quarter period behind the roll (a coning motion).
-  const Jet psi = (sh.yaw_scale * engine::kRadPerDeg) * bspline(g.yaw_deg, tau) + sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
+  const Jet psi = (sh.yaw_scale * engine::kRadPerDeg) * bspline(g.yaw_deg, tau) +
+                  sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
   const BetaShape turn(3, 3, sh.turn_start, sh.turn_end);
   const Jet heading = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau);
 

@@ -8,11 +8,12 @@
 // foot's attitude relative to foot-flat follows the real walks' median stride (gait_template.hpp)
 // with per-stride amplitudes:
 //   M = Rz(a) Rz(psi) Ry(theta) Rx(phi) Rz(-a),   C_nf = Rz(heading) M,
-//   n_pos = O + Rz(heading) (M - I) rho,
+//   n_pos = O + Rz(heading) (Rz(a) Ry(theta) Rz(-a) - I) rho,
 // where a is the yaw of the frame the template was measured in (the sensor box's mean yaw on the
 // foot), O moves the stance point from one footprint to the next (plus lift and the heel-strike
 // impact), and rho is the sensor point minus the pivot: the toe from heel-off to mid-swing, the
-// heel from mid-swing through heel strike and loading.
+// heel from mid-swing through heel strike and loading. Only the pitch swings the sensor about
+// the pivot; yaw and roll turn the foot about axes near the sensor.
 #include <array>
 #include <vector>
 
