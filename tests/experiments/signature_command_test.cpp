@@ -32,6 +32,25 @@ TEST_CASE("signature: a real walk beside simulated ones, table and JSON", "[shar
   }
 }
 
+TEST_CASE("signature --by-config: each configuration's medians against the first set's range", "[shared]") {
+  TempDir dir;
+  for (const std::string c : {"C03", "C30"})
+    REQUIRE(run_pdrbench(dir, {"simulate", "-c", c, "-n", "2", "--seed", "1", "-o", dir.file("sim")}).exit_code == 0);
+  const auto r = run_pdrbench(dir, {"signature", pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv"),
+                                    "--vs", dir.file("sim/conf-0303-sim1-01.csv"), dir.file("sim/conf-0303-sim1-02.csv"),
+                                    dir.file("sim/conf-3030-sim1-01.csv"), dir.file("sim/conf-3030-sim1-02.csv"),
+                                    "--by-config", "--json", dir.file("sig.json")});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("configuration medians outside the FILES range (2 configurations)"));
+  const auto by = nlohmann::json::parse(slurp(dir.file("sig.json")))["vs_medians_by_config"];
+  REQUIRE(by.contains("C03"));
+  REQUIRE(by.contains("C30"));
+  // +-250 deg/s clips the toe-off on every stride; +-2000 deg/s never does.
+  CHECK(by["C30"]["clipped_gyro_per_stride"].get<double>() > 5.0);
+  CHECK(by["C03"]["clipped_gyro_per_stride"].get<double>() == 0.0);
+}
+
 TEST_CASE("signature: x-io walks measured with the format's 400 Hz settings", "[shared]") {
   TempDir dir;
   const auto r = run_pdrbench(dir, {"signature", pdr::test::shared_file("datasets/xio/short_walk.csv"), "--format",
