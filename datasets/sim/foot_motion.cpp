@@ -139,7 +139,8 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   for (std::size_t i = 0; i < 3; ++i) rho[i] = Jet{path.lever_toe[i]} + (path.lever_heel[i] - path.lever_toe[i]) * blend;
 
   const JMat Rz = rot_z(heading);
-  const JMat A = rot_z(Jet{path.template_yaw}), A_inv = rot_z(Jet{-path.template_yaw});
+  constexpr double a = kTemplateYawDeg * engine::kRadPerDeg;
+  const JMat A = rot_z(Jet{a}), A_inv = rot_z(Jet{-a});
   const JMat M = mul(mul(A, mul(rot_z(psi), mul(rot_y(theta), rot_x(phi)))), A_inv);
   // Only the pitch swings the sensor about the toe or heel: the foot's yaw and roll turn it about
   // axes near the sensor (a toe pivot for them gives 1-2 g of lateral force the real walks lack).

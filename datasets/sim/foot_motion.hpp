@@ -9,9 +9,8 @@
 // with per-stride amplitudes:
 //   M = Rz(a) Rz(psi) Ry(theta) Rx(phi) Rz(-a),   C_nf = Rz(heading) M,
 //   n_pos = O + Rz(heading) (Rz(a) Ry(theta) Rz(-a) - I) rho,
-// where a is the yaw of the frame the template was measured in (the sensor box's mean yaw on the
-// foot), O moves the stance point from one footprint to the next (plus lift and the heel-strike
-// impact), and rho is the sensor point minus the pivot: the toe from heel-off to mid-swing, the
+// where a is the yaw of the frame the template was measured in (kTemplateYawDeg), O moves the
+// stance point from one footprint to the next (plus lift and the heel-strike impact), and rho is the sensor point minus the pivot: the toe from heel-off to mid-swing, the
 // heel from mid-swing through heel strike and loading. Only the pitch swings the sensor about
 // the pivot; yaw and roll turn the foot about axes near the sensor.
 #include <array>
@@ -56,7 +55,6 @@ struct FootPath {
   // (a short lever to the toe joint).
   std::array<double, 3> lever_toe{-0.06, 0.0, 0.05};   ///< sensor point minus toe joint, foot frame [m]
   std::array<double, 3> lever_heel{0.10, 0.0, 0.05};   ///< sensor point minus heel [m]
-  double template_yaw = 0.157;     ///< yaw of the template's frame on the foot, a above [rad]
 };
 
 /// Exact kinematics of the sensor point at one instant.

@@ -23,6 +23,11 @@ namespace pdr::datasets::sim {
 
 inline constexpr double kHeelOffPhase = 0.33;  ///< the rate passes the detector's 0.6 rad/s [stride fraction]
 
+/// The real walks' box sat yawed on the foot, so the template's attitudes are about axes turned by
+/// this much from the foot's; the simulated box's mean yaw is the same, so its levelled view of
+/// a simulated stride is the template again [deg].
+inline constexpr double kTemplateYawDeg = 9.0;
+
 using BSpline40 = std::array<double, 43>;  ///< 40 uniform segments on [0, 1]
 
 /// Value of a uniform cubic B-spline on [0, 1] at u (clamped), with u's derivatives.

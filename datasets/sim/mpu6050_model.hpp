@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "datasets/sim/foot_motion.hpp"
+#include "datasets/sim/gait_template.hpp"
 #include "datasets/sim/prng.hpp"
 #include "engine/mpu6050.hpp"
 
@@ -25,7 +26,7 @@ struct DeviceSettings {
 
 struct SensorSettings {
   // Box on the foot (simulator.md: pitched about 30 deg toe-down in stance, yawed about 15 deg).
-  Triple box_rpy_deg{6.3, 27.4, 9.0};    ///< mean roll, pitch, yaw of the box on the foot [deg]
+  Triple box_rpy_deg{6.3, 27.4, kTemplateYawDeg};  ///< mean roll, pitch, yaw of the box on the foot [deg]
   Triple box_rpy_sd_deg{1.0, 1.5, 2.5};  ///< walk-to-walk spread (re-strapping) [deg]
   // The two IMUs' tilts differ by about 8 deg; rest readings of the real files set the rest.
   std::array<DeviceSettings, 2> device{

@@ -88,7 +88,6 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
 
   FootPath path;
   path.gravity = g.gravity;
-  path.template_yaw = g.template_yaw * engine::kRadPerDeg;
   double t = rng.uniform(g.stand_start_min, g.stand_start_max);
   for (std::size_t k = 0; k < n; ++k) {
     const double T = walking_time * weight[k] / weight_sum;
@@ -114,7 +113,7 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     s.shape.turn_start = turning ? 0.42 : 0.50;
     s.shape.turn_end = turning ? 0.92 : 0.90;
     s.t_start = t;
-    s.duration = T * (1.0 - g.still_fraction);  // then a moment nearly still at the next foot-flat
+    s.duration = T;
     t += T;
     path.strides.push_back(s);
   }

@@ -39,8 +39,6 @@ struct GaitSettings {
   double stride_length_jitter = 0.03;  ///< per-stride relative sd
   double stride_time_jitter = 0.04;    ///< per-stride relative sd
   double short_stride_time = 0.80;     ///< stride time of a zero-length stride relative to a full one
-  double still_fraction = 0.0;         ///< share of a stride the foot is still between loading and
-                                       ///< heel-off (real detector stance 0.327 of the walking time)
   double stand_start_min = 1.9;        ///< still before the first stride [s] (real standing 2.2-4.5;
   double stand_start_max = 3.9;        ///< the detector adds the first stride's slow heel-off)
   double stand_end_min = 0.85;         ///< standing after [s] (real 0.8-1.3)
@@ -54,7 +52,6 @@ struct GaitSettings {
   double pitch_scale = 1.0;            ///< template pitch at 0.9 m/s on a straight stride [1]
   double roll_scale = 0.9;             ///< template roll [1]
   double yaw_scale = 1.0;              ///< template yaw [1]
-  double template_yaw = 9.0;           ///< the template's frame on the foot: the box's mean yaw [deg]
   double lift = 0.05;                  ///< stance-point lift as the toe leaves [m] (real ZUPT path 5-6 cm)
   double impact = 22.0;                ///< heel-strike transient [m/s^2]
   double toe_snap = 10.0;             ///< toe-off transient [m/s^2] (real: 3-4 g on z as the toe leaves)
