@@ -34,6 +34,8 @@ class BetaShape {
     const double peak = horner(bump_, us), total = horner(step_, 1.0);
     for (auto& c : bump_) c /= peak;
     for (auto& c : step_) c /= total;
+    for (std::size_t j = 0; j + 1 < ramp_.size(); ++j) ramp_[j + 1] = step_[j] / static_cast<double>(j + 1);
+    ramp_end_ = horner(ramp_, 1.0);
   }
   /// Bump of peak 1 at fraction tau (zero outside the window).
   Jet bump(Jet tau) const {
@@ -48,25 +50,34 @@ class BetaShape {
     if (u.v >= 1.0) return Jet{1.0};
     return horner(step_, u);
   }
+  /// Integral of the step from the window's start, in units of tau (slope 1 after the window).
+  Jet ramp(Jet tau) const {
+    const Jet u = window(tau);
+    if (u.v <= 0.0) return Jet{};
+    if (u.v >= 1.0) return (u1_ - u0_) * (Jet{ramp_end_} + u - Jet{1.0});
+    return (u1_ - u0_) * horner(ramp_, u);
+  }
 
  private:
   using Coeffs = std::array<double, 12>;
   Jet window(Jet tau) const { return (1.0 / (u1_ - u0_)) * (tau - Jet{u0_}); }
   template <class T>
   constexpr T horner(const Coeffs& c, T u) const {
-    T r = c[static_cast<std::size_t>(n_)];
-    for (int i = n_ - 1; i >= 0; --i) r = r * u + T{c[static_cast<std::size_t>(i)]};
+    T r = c[static_cast<std::size_t>(n_ + 1)];
+    for (int i = n_; i >= 0; --i) r = r * u + T{c[static_cast<std::size_t>(i)]};
     return r;
   }
-  Coeffs bump_{}, step_{};
+  Coeffs bump_{}, step_{}, ramp_{};
   double u0_, u1_;
   int n_;
+  double ramp_end_ = 0.0;
 };
 
 // Phase windows as fractions of the stride (gait_template.hpp: toe-off peak at 0.45, heel
 // strike at about 0.83).
 const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel, slowly: the switch costs no spike
 const BetaShape kLift(3, 4, 0.46, 0.80);     // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
+const BetaShape kPaceRamp(3, 3, 0.55, 0.70);  // the progression speeds up from mid-swing on
 constexpr double kHeelStrike = 0.85;          // impact centre (fraction)
 constexpr double kToeOff = 0.505;             // toe leaves the ground: the push-off snap
 
@@ -119,11 +130,12 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   // The shoe also wobbles in yaw, a quarter period behind the roll (a coning motion).
   const Jet psi = (sh.yaw_scale * engine::kRadPerDeg) * bspline(g.yaw_deg, tau) +
                   sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
-  const BetaShape turn(3, 3, sh.turn_start, sh.turn_end);
+  const BetaShape turn(2, 4, sh.turn_start, sh.turn_end);
   const Jet heading = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau);
 
   // O: stance point moving between footprints, lifted in swing, shaken at toe-off and heel strike.
-  const Jet fwd = bspline(g.progression, tau);
+  // Late swing runs faster than the template (its tail is flat at 1, so the landing only comes sooner).
+  const Jet fwd = bspline(g.progression, tau + (sh.swing_pace - 1.0) * kPaceRamp.ramp(tau));
   const Jet lift = sh.lift * kLift.bump(tau);
   const Vec3 step = s.to - s.from;
   const Vec3 dir = step.norm() > 0.0 ? Vec3(step.normalized()) : Vec3::UnitX();

@@ -26,6 +26,7 @@ struct StrideShape {
   double roll_scale = 1.0;         ///< ... roll [1]
   double yaw_scale = 1.0;          ///< ... yaw [1]
   double lift = 0.0;               ///< extra lift of the stance point in swing [m]
+  double swing_pace = 1.0;         ///< speed of the stance point's progression from mid-swing on, relative to the template [1]
   double impact = 0.0;             ///< heel-strike transient acceleration amplitude [m/s^2]
   double impact_roll = 0.0;        ///< heel-strike transient roll amplitude [rad]
   double toe_snap = 0.0;           ///< toe-off transient vertical acceleration amplitude [m/s^2]

@@ -34,14 +34,14 @@ struct SimulationRequest {
   int walks = 30;
   int first_index = 1;               ///< walks first_index .. first_index + walks - 1
   Regime regime = Regime::kSeed;
-  double length_m = 22.1;            ///< true length of the closed rectangle [m]
+  double length_m = 22.1;            ///< perimeter of the closed rectangular course [m]
   SimulatorSettings settings = kDefaultSimulator;
 };
 
 /// Truth of one walk.
 struct WalkTruth {
-  double length_m = 0.0;             ///< footprint-polygon perimeter, the walk's D_T [m]
-  double path_length_m = 0.0;        ///< horizontal path of the sensor point at 100 Hz [m]
+  double length_m = 0.0;             ///< the course perimeter, the walk's D_T as in the paper (the foot cuts the corners) [m]
+  double path_length_m = 0.0;        ///< horizontal path of the sensor point at 100 Hz (about 21.3 m of 22.1) [m]
   double speed_mps = 0.0;            ///< length / walking time
   double walking_time_s = 0.0;      ///< first heel-off to last foot-flat [s]
   int strides = 0;

@@ -9,23 +9,42 @@ namespace pdr::datasets::sim {
 namespace {
 using engine::Vec3;
 
-/// Stride lengths along one side: fixed special strides at its ends, the rest of the side in
-/// n near-equal strides of about `target` (jittered, normalised to fill the side exactly). The
-/// stride into the corner takes up to `give` metres of what n strides of `target` would leave
-/// over, so the straight strides stay nearer the walker's own length.
-std::vector<double> side_strides(double side, double first, double last, double target, double jitter, double give,
-                                 Rng& rng) {
-  const int n = std::max(1, static_cast<int>(std::lround((side - first - last) / target)));
-  if (last > 0.0) last += std::clamp(side - first - last - n * target, -give, give);
-  const double rest = side - first - last;
-  std::vector<double> w(static_cast<std::size_t>(n));
-  double sum = 0.0;
-  for (auto& x : w) sum += (x = std::max(0.5, rng.normal(1.0, jitter)));
-  std::vector<double> out;
-  if (first > 0.0) out.push_back(first);
-  for (double x : w) out.push_back(rest * x / sum);
-  if (last > 0.0) out.push_back(last);
-  return out;
+/// Per-stride jitter of the first n strides, their sum kept.
+void jitter(std::vector<double>& strides, std::size_t n, double sd, Rng& rng) {
+  double before = 0.0, after = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    before += strides[i];
+    after += (strides[i] *= std::max(0.5, rng.normal(1.0, sd)));
+  }
+  for (std::size_t i = 0; i < n; ++i) strides[i] *= before / after;
+}
+
+/// Strides along one side, from its first footprint to the corner cut `D` metres on: n strides of
+/// about `target` (jittered, their sum kept), then, where what is left exceeds the largest cut,
+/// one approach stride, so that the footprint before the corner lands in the cut range (where
+/// neither fits, the n strides stretch or shrink by a few percent).
+std::vector<double> side_run(double D, double target, const GaitSettings& g, Rng& rng) {
+  const int n = std::max(0, static_cast<int>(std::floor((D - g.corner_cut_min) / target)));
+  double rest = D - n * target;  // in [cut_min, cut_min + target)
+  std::vector<double> strides;
+  double stretch = 0.0;  // added to each of the n strides where what is left fits neither way
+  bool approach = false;
+  if (rest > g.corner_cut_max) {
+    const double shortest = g.approach_stride_min + g.corner_cut_min;
+    if (rest >= shortest || (n > 0 && rest - g.corner_cut_max > shortest - rest)) {
+      if (rest < shortest) stretch = -(shortest - rest) / std::max(1, n), rest = shortest;
+      const double cut_mid = 0.5 * (g.corner_cut_min + g.corner_cut_max);
+      const double len = std::clamp(rest - cut_mid, g.approach_stride_min, g.approach_stride_max);
+      strides.assign(static_cast<std::size_t>(n), target + stretch);
+      strides.push_back(len);
+      approach = true;
+    } else if (n > 0) {
+      stretch = (rest - g.corner_cut_max) / n;
+    }
+  }
+  if (!approach) strides.assign(static_cast<std::size_t>(n), target + stretch);
+  jitter(strides, static_cast<std::size_t>(n), g.stride_length_jitter, rng);
+  return strides;
 }
 }  // namespace
 
@@ -44,31 +63,37 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
   const double long_side = length / 2.0 - g.width;
   const std::array<double, 4> sides{long_side, g.width, long_side, g.width};
 
-  // Footprints: the corners are footprints, so the footprint polygon is the rectangle and its
-  // perimeter is the true length exactly. Headings turn clockwise (z up: negative yaw).
+  // Footprints on the course rectangle, clockwise (z up: negative yaw). Corners 1-3 are cut by
+  // one diagonal stride that carries most of the heading change; the walk ends where it began.
   struct Footprint { Vec3 pos; double yaw; };
   std::vector<Footprint> prints{{Vec3::Zero(), rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg}};
-  Vec3 corner = Vec3::Zero();
   const bool short_first = rng.uniform() < g.short_first_probability, short_last = rng.uniform() < g.short_last_probability;
+  Vec3 corner = Vec3::Zero();
+  double along = 0.0;  // distance of the current footprint from this side's first corner
+  auto step_to = [&](const Vec3& pos, double yaw) { prints.push_back({pos, yaw + rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg}); };
   for (int j = 0; j < 4; ++j) {
     const double heading = -90.0 * engine::kRadPerDeg * j;
     const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
-    const double end_stride = rng.uniform(g.end_stride_min, g.end_stride_max);
-    const double first = j == 0 && short_first ? end_stride : 0.0;
-    const double turn_stride = rng.uniform(g.turn_stride_min, g.turn_stride_max);
-    const double last = j < 3 ? turn_stride : short_last ? end_stride : 0.0;
-    const auto lengths = side_strides(sides[static_cast<std::size_t>(j)], first, last, target, g.stride_length_jitter,
-                                      g.turn_stride_give, rng);
-    double along = 0.0;
-    for (std::size_t i = 0; i < lengths.size(); ++i) {
-      along += lengths[i];
-      const bool at_corner = i + 1 == lengths.size();
-      double yaw = heading + rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg;
-      if (at_corner && j < 3)  // part of the corner's turn happens in the stride into it
-        yaw = heading - rng.uniform(g.turn_share_min, g.turn_share_max) * (90.0 + rng.normal(0.0, g.turn_angle_sd)) * engine::kRadPerDeg;
-      prints.push_back({corner + dir * (at_corner ? sides[static_cast<std::size_t>(j)] : along), yaw});
+    const double side = sides[static_cast<std::size_t>(j)];
+    if (j == 0 && short_first) step_to(dir * (along = rng.uniform(g.first_short_min, g.first_short_max)), heading);
+    if (j < 3) {
+      for (double len : side_run(side - along, target, g, rng)) step_to(corner + dir * (along += len), heading);
+      // The diagonal stride: onto the next side, turned by most of the corner's 90 deg.
+      const double next_heading = heading - 90.0 * engine::kRadPerDeg;
+      const Vec3 next_dir(std::cos(next_heading), std::sin(next_heading), 0.0);
+      along = rng.uniform(g.corner_cut_min, g.corner_cut_max);
+      corner += dir * side;
+      const double share = rng.uniform(g.turn_share_min, g.turn_share_max);
+      step_to(corner + next_dir * along, heading - share * (90.0 + rng.normal(0.0, g.turn_angle_sd)) * engine::kRadPerDeg);
+    } else {  // back to the start: strides of about the walker's length, the last one short
+      const double last = short_last ? rng.uniform(g.last_short_min, g.last_short_max) : 0.0;
+      const double rest = side - along - last;
+      // Without a short last stride the walker still takes two (real: 19 strides either way).
+      std::vector<double> mid(static_cast<std::size_t>(std::max(last > 0.0 ? 1L : 2L, std::lround(rest / target))), 0.0);
+      for (auto& len : mid) len = rest / static_cast<double>(mid.size());
+      if (last > 0.0) mid.push_back(last);
+      for (double len : mid) step_to(corner + dir * (along += len), heading);
     }
-    corner += dir * sides[static_cast<std::size_t>(j)];
   }
   prints.back().pos = Vec3::Zero();  // closes exactly (the corner sum is rounded)
   prints.back().yaw += rng.normal(g.end_yaw_mean, g.end_yaw_sd) * engine::kRadPerDeg;
@@ -103,6 +128,7 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     s.shape.roll_scale = g.roll_scale * size * jit();
     s.shape.yaw_scale = g.yaw_scale * size * jit();
     s.shape.lift = g.lift * jit();
+    s.shape.swing_pace = g.swing_pace;
     s.shape.impact = g.impact * size * jit();
     s.shape.impact_roll = g.impact_roll * engine::kRadPerDeg * size * jit();
     s.shape.toe_snap = g.toe_snap * size * jit();
@@ -110,8 +136,8 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
     s.shape.impact_sigma = g.impact_sigma;
     // Corners: the heading change spreads over heel-off and swing (real turn strides: 170-290 deg/s).
     const bool turning = std::abs(s.yaw_to - s.yaw_from) > 20.0 * engine::kRadPerDeg;
-    s.shape.turn_start = turning ? 0.42 : 0.50;
-    s.shape.turn_end = turning ? 0.92 : 0.90;
+    s.shape.turn_start = turning ? 0.43 : 0.50;
+    s.shape.turn_end = turning ? 0.95 : 0.90;
     s.t_start = t;
     s.duration = T;
     t += T;

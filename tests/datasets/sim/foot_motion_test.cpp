@@ -63,28 +63,58 @@ TEST_CASE("ideal signals integrated at 1 kHz reproduce the true trajectory withi
 }
 
 TEST_CASE("the walk is a closed clockwise rectangle, starting and ending at rest", "[sim]") {
-  const FootPath path = seeded_path(11);
-  const FootKinematics a = evaluate(path, 0.0), b = evaluate(path, path.duration);
-  CHECK((a.n_pos - b.n_pos).norm() < 1e-12);
-  CHECK(a.n_vel.norm() == 0.0);
-  CHECK(b.n_vel.norm() == 0.0);
-  CHECK(a.f_force.z() == Approx(path.gravity));
-  // Footprints: perimeter is the true length; three right turns of 90 deg (headings are the
-  // foot's, jittered by a few degrees).
-  double perimeter = 0.0;
-  for (const auto& s : path.strides) perimeter += (s.to - s.from).norm();
-  CHECK(perimeter == Approx(22.1).epsilon(1e-9));
-  const double turned = path.strides.back().yaw_to - path.strides.front().yaw_from;
-  CHECK(turned * 180.0 / pdr::engine::kPi == Approx(-270.0).margin(12.0));
-  CHECK(path.strides.size() >= 18);
-  CHECK(path.strides.size() <= 21);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const FootPath path = seeded_path(seed);
+    const FootKinematics a = evaluate(path, 0.0), b = evaluate(path, path.duration);
+    CHECK((a.n_pos - b.n_pos).norm() < 1e-12);
+    CHECK(a.n_vel.norm() == 0.0);
+    CHECK(b.n_vel.norm() == 0.0);
+    CHECK(a.f_force.z() == Approx(path.gravity));
+    // Footprints lie on the course rectangle (perimeter 22.1 m); each of the three corners is cut
+    // by one diagonal stride whose ends are 0.4-0.7 m from it, so the footprint chords sum to the
+    // course length less what the cuts save.
+    const double W = kDefaultGait.width, L = 22.1 / 2.0 - W;
+    auto side_of = [&](const Vec3& p) {  // 0..3 clockwise from the start, -1 off the rectangle
+      if (std::abs(p.y()) < 1e-9 && p.x() > -1e-9 && p.x() < L - 1e-9) return 0;
+      if (std::abs(p.x() - L) < 1e-9 && p.y() < 1e-9 && p.y() > -W + 1e-9) return 1;
+      if (std::abs(p.y() + W) < 1e-9 && p.x() < L + 1e-9 && p.x() > 1e-9) return 2;
+      if (std::abs(p.x()) < 1e-9 && p.y() > -W - 1e-9 && p.y() < 1e-9) return 3;
+      return -1;
+    };
+    const Vec3 corners[3] = {Vec3(L, 0, 0), Vec3(L, -W, 0), Vec3(0, -W, 0)};
+    double chords = 0.0, saved = 0.0;
+    int cuts = 0;
+    for (const auto& s : path.strides) {
+      const int from_side = side_of(s.from), to_side = side_of(s.to);
+      REQUIRE(from_side >= 0);
+      REQUIRE(to_side >= 0);
+      chords += (s.to - s.from).norm();
+      if (to_side == from_side || (from_side == 3 && s.to.norm() < 1e-12)) continue;  // the walk ends at its start
+      REQUIRE(to_side == from_side + 1);
+      const Vec3& c = corners[from_side];
+      const double before = (c - s.from).norm(), after = (s.to - c).norm();
+      CHECK(before >= kDefaultGait.corner_cut_min - 1e-9);
+      CHECK(before <= kDefaultGait.corner_cut_max + 1e-9);
+      CHECK(after >= kDefaultGait.corner_cut_min - 1e-9);
+      CHECK(after <= kDefaultGait.corner_cut_max + 1e-9);
+      saved += before + after - (s.to - s.from).norm();
+      ++cuts;
+    }
+    CHECK(cuts == 3);
+    CHECK(chords + saved == Approx(22.1).epsilon(1e-9));
+    const double turned = path.strides.back().yaw_to - path.strides.front().yaw_from;
+    CHECK(turned * 180.0 / pdr::engine::kPi == Approx(-270.0).margin(14.0));
+    CHECK(path.strides.size() >= 18);
+    CHECK(path.strides.size() <= 21);  // real walks 18-20
+  }
 }
 
 TEST_CASE("velocity, acceleration and rate are the derivatives of the pose", "[sim]") {
   const FootPath path = seeded_path(5);
   const auto& s = path.strides[5];
   const double h = 1e-6;
-  for (double f : {0.1, 0.3, 0.5, 0.79, 0.9}) {
+  for (double f : {0.1, 0.3, 0.5, 0.6, 0.7, 0.79, 0.9}) {  // 0.55-0.7: the late-swing pace ramp
     const double t = s.t_start + f * s.duration;
     const FootKinematics k0 = evaluate(path, t - h), k = evaluate(path, t), k1 = evaluate(path, t + h);
     CHECK(((k1.n_pos - k0.n_pos) / (2 * h) - k.n_vel).norm() < 1e-5 * (1.0 + k.n_vel.norm()));
