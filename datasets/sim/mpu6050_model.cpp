@@ -91,12 +91,15 @@ std::vector<std::int64_t> draw_timestamps(const SensorSettings& s, double durati
   const auto span = static_cast<double>(s.first_timestamp_max_ms - s.first_timestamp_min_ms);
   const std::int64_t t0 = s.first_timestamp_min_ms + static_cast<std::int64_t>(std::floor(rng.uniform() * span));
   const auto step = static_cast<std::int64_t>(std::lround(s.sample_period_ms));
-  const double late_span = s.late_step_max_ms - s.late_step_min_ms + 1;
+  auto late_step = [&] {  // integer ms, uniform within the typical or the long range
+    const bool longer = rng.uniform() < s.late_step_long_fraction;
+    const int lo = longer ? s.late_step_typical_max_ms + 1 : s.late_step_min_ms;
+    const int hi = longer ? s.late_step_max_ms : s.late_step_typical_max_ms;
+    return lo + static_cast<std::int64_t>(std::floor(rng.uniform() * (hi - lo + 1)));
+  };
   for (std::int64_t x = t0; static_cast<double>(x - t0) * 1e-3 <= duration_s;) {
     t.push_back(x);
-    x += rng.uniform() < s.late_step_probability
-             ? s.late_step_min_ms + static_cast<std::int64_t>(std::floor(rng.uniform() * late_span))
-             : step;
+    x += rng.uniform() < s.late_step_probability ? late_step() : step;
   }
   return t;
 }

@@ -47,8 +47,10 @@ struct SensorSettings {
   int dlpf_cfg = 0;                      ///< register 26 DLPF_CFG, 0..6
   double sample_period_ms = 10.0;        ///< ESP-32 timer period [ms]
   double late_step_probability = 0.0015; ///< steps that come late (real: 0.15 %)
-  int late_step_min_ms = 11;             ///< late step range [ms]
+  int late_step_min_ms = 11;             ///< a late step is usually 11-16 ms, sometimes up to 24 [ms]
+  int late_step_typical_max_ms = 16;     ///< (real: 53 of 59 late steps within 11-16 ms)
   int late_step_max_ms = 24;
+  double late_step_long_fraction = 0.1;  ///< share of late steps above the typical range [1]
   std::int64_t first_timestamp_min_ms = 20000;  ///< board uptime at the first sample [ms]
   std::int64_t first_timestamp_max_ms = 60000;
   bool errors = true;      ///< false: ideal sensor (no mounting errors beyond the box, no noise)

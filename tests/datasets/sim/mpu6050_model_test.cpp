@@ -133,15 +133,18 @@ TEST_CASE("timestamps: 10 ms steps, a few late, never early", "[sim]") {
   s.late_step_probability = 0.01;
   Rng rng{5};
   const auto t = draw_timestamps(s, 300.0, rng);
-  std::size_t late = 0;
+  std::size_t late = 0, long_late = 0;
   for (std::size_t k = 1; k < t.size(); ++k) {
     const auto d = t[k] - t[k - 1];
     REQUIRE(d >= 10);
     REQUIRE(d <= 24);
     if (d != 10) {
       ++late;
+      long_late += d > 16;
       CHECK(d >= 11);
     }
   }
   CHECK(static_cast<double>(late) / static_cast<double>(t.size()) == Approx(0.01).epsilon(0.3));
+  // Most late steps are 11-16 ms, one in ten longer (real: 53 of 59).
+  CHECK(static_cast<double>(long_late) / static_cast<double>(late) == Approx(0.1).epsilon(0.5));
 }
