@@ -58,7 +58,7 @@ struct GaitSettings {
   double end_yaw_sd = 2.5;             ///< heading change foot-flat to foot-flat: -268 to -293, median -275)
   double pitch_scale = 1.015;          ///< template pitch at 0.9 m/s on a straight stride [1]
   double roll_scale = 0.9;             ///< template roll [1]
-  double yaw_scale = 1.0;              ///< template yaw [1]
+  double yaw_scale = 1.1;              ///< template yaw [1]
   double swing_pace = 1.04;            ///< late-swing progression speed relative to the template, whose median
                                        ///< over strides smears each stride's peak (real peak foot speed 2.6-3.4 m/s) [1]
   double lift = 0.065;                 ///< stance-point lift as the toe leaves [m] (real ZUPT foot rise 7-9 cm unclipped)
