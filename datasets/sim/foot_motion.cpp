@@ -114,7 +114,7 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   const GaitTemplate& g = kRealGaitTemplate;
   const Jet tau{(t - s.t_start) / s.duration, 1.0 / s.duration, 0.0};
 
-  // Transients: a damped 30 Hz shake of the stance point (and of the foot's roll and yaw) at
+  // Transients: a damped shake (impact_hz) of the stance point (and of the foot's roll and yaw) at
   // heel strike, and a smaller one when the toe leaves the ground (real walks: 3-4 g spikes).
   const double w = 2.0 * engine::kPi * sh.impact_hz;
   auto ring_at = [&](double fraction, double phase) {

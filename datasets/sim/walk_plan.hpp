@@ -50,7 +50,7 @@ struct GaitSettings {
   double stand_start_max = 3.9;        ///< the detector adds the first stride's slow heel-off)
   double stand_end_min = 0.85;         ///< standing after [s] (real 0.8-1.3)
   double stand_end_max = 1.25;
-  double turn_share_min = 0.68;        ///< share of a corner's heading change in the stride into it
+  double turn_share_min = 0.68;        ///< share of a corner's heading change in its diagonal stride
   double turn_share_max = 0.80;
   double turn_angle_sd = 3.0;          ///< foot heading deviation at a corner [deg]
   double toe_jitter_sd = 1.5;          ///< per-footprint heading jitter [deg]
