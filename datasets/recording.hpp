@@ -2,10 +2,13 @@
 // One IMU's recording of one walk, as every loader and dataset source delivers it.
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "datasets/ground_truth.hpp"
 #include "engine/mpu6050.hpp"
 #include "engine/types.hpp"
 
@@ -27,6 +30,12 @@ struct Recording {
   engine::ImuSeries samples;                  ///< SI, timestamps kept [s]
   ClipCounts clipped;
   double true_length_m = 22.1;  ///< D_T of eq. (30)-(31)
+  GroundTruth truth;            ///< what the dataset knows of the true motion (monostate: nothing)
+  /// Per-sample stance labels stored with the recording, by variable name (e.g. PyShoe's
+  /// `zv_shoe_opt`, a CSV column), 1 = at rest; each as long as `samples`.
+  std::map<std::string, std::vector<std::uint8_t>> labels;
+  /// Named numbers stored with the recording (e.g. PyShoe's per-trial thresholds `G_shoe_opt`).
+  std::map<std::string, double> scalars;
 };
 
 }  // namespace pdr::datasets
