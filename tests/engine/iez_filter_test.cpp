@@ -12,50 +12,92 @@
 
 using namespace pdr::engine;
 
-TEST_CASE("9IEZ reproduces the authors' implementation on the three reference recordings",
-          "[engine][iez][shared]") {
+namespace {
+// The authors' 9IEZ on the three reference recordings (reference_9iez.json, produced by their
+// published Python): positions every 100th sample, final position, EP, ED, heading.
+struct Reference {
+  std::string name;
+  nlohmann::json r;
+  pdr::datasets::Recording rec;
+};
+
+std::vector<Reference> reference_recordings() {
   std::ifstream in(pdr::test::shared_file("spec/reference_9iez.json"));
   const auto ref = nlohmann::json::parse(in);
+  std::vector<Reference> out;
   for (const auto& [name, r] : ref["recordings"].items()) {
-    INFO(name);
     pdr::datasets::LoadOptions o;
     o.imu = r["imu"].get<int>();
-    const auto rec = pdr::datasets::load_recording(
-        pdr::test::shared_file("datasets/iez/" + r["file"].get<std::string>()), o);
+    out.push_back({name, r,
+                   pdr::datasets::load_recording(pdr::test::shared_file("datasets/iez/" + r["file"].get<std::string>()), o)});
+  }
+  REQUIRE(out.size() == 3);
+  return out;
+}
+
+// Largest distance [m] between a trajectory and the reference's every-100th-sample positions.
+double worst_against_reference(const RunResult& out, const nlohmann::json& r) {
+  const auto& traj = r["traj_every_100"];
+  double worst = 0.0;
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    const Vec3 ref_pos(traj[i][0].get<double>(), traj[i][1].get<double>(), traj[i][2].get<double>());
+    worst = std::max(worst, (out.n_pos[i * 100] - ref_pos).norm());
+  }
+  return worst;
+}
+
+// Agreement with the authors' code: 9IEZ matched it to 1.7e-13 m when written (issue 19); 1e-9 m
+// leaves room for compiler and libm differences and is 1e6 times below any modelling change.
+constexpr double kReferenceTolerance = 1e-9;  // m
+}  // namespace
+
+TEST_CASE("9IEZ reproduces the authors' implementation on the three reference recordings",
+          "[engine][iez][shared]") {
+  for (const auto& [name, r, rec] : reference_recordings()) {
+    INFO(name);
     REQUIRE(rec.samples.size() == r["n"].get<std::size_t>());
     const auto out = make_algorithm("9IEZ")->run(rec.samples);
     REQUIRE(out.ok());
     CHECK(out.diag.stance_samples == r["stationary_count"].get<std::size_t>());
-    const auto& traj = r["traj_every_100"];
-    for (std::size_t i = 0; i < traj.size(); ++i)
-      for (int c = 0; c < 3; ++c)
-        CHECK(std::abs(out.n_pos[i * 100][c] - traj[i][static_cast<std::size_t>(c)].get<double>()) < 1e-6);
+    CHECK(worst_against_reference(out, r) < kReferenceTolerance);
     const auto m = compute_metrics(out.n_pos, 22.1);
-    CHECK(std::abs(m.EP - r["EP"].get<double>()) < 1e-9);
-    CHECK(std::abs(m.ED - r["ED"].get<double>()) < 1e-9);
-    CHECK(std::abs(m.D_E - r["dist_2d"].get<double>()) < 1e-6);
+    CHECK(std::abs(m.EP - r["EP"].get<double>()) < kReferenceTolerance / 22.1);  // EP = |end| / D_T
+    CHECK(std::abs(m.ED - r["ED"].get<double>()) < kReferenceTolerance / 22.1);  // ED = (D_T - D_E) / D_T
+    CHECK(std::abs(m.D_E - r["dist_2d"].get<double>()) < kReferenceTolerance);
     for (int c = 0; c < 3; ++c)
-      CHECK(std::abs(m.final_position[c] - r["final_pos"][static_cast<std::size_t>(c)].get<double>()) < 1e-6);
-    CHECK(std::atan2(out.C_nb_final(1, 0), out.C_nb_final(0, 0)) == Approx(r["heading_final"].get<double>()).margin(1e-6));
+      CHECK(std::abs(m.final_position[c] - r["final_pos"][static_cast<std::size_t>(c)].get<double>()) <
+            kReferenceTolerance);
+    CHECK(std::atan2(out.C_nb_final(1, 0), out.C_nb_final(0, 0)) ==
+          Approx(r["heading_final"].get<double>()).margin(1e-12));  // rad
   }
 }
 
-TEST_CASE("15-state filter with frozen biases reproduces 9IEZ", "[engine][iez]") {
-  pdr::test::WalkSpec spec;
-  spec.noise_accel = 0.03;
-  spec.noise_gyro = 0.002;
-  const auto imu = pdr::test::make_straight_walk(spec);
+// The two equivalences of algorithms.md: 15 states with frozen biases are 9IEZ, and Madgwick with
+// beta = 0 and the EKF's corrections fed back integrates the gyro as eq. (5) does. Both are
+// checked against the authors' 9IEZ itself, on real walks with turns, so that a frame or
+// ordering slip in either path shows.
+TEST_CASE("15 states with frozen biases reproduce the authors' 9IEZ", "[engine][iez][shared]") {
   IezSettings s = kDefaultIez;
   s.prior_gyro_bias = s.prior_accel_bias = 0.0;
   s.sigma_gyro_bias_rw = s.sigma_accel_bias_rw = 0.0;
-  const auto a = run_iez(imu, s, 9, Orientation::kIntegration);
-  const auto b = run_iez(imu, s, 15, Orientation::kIntegration);
-  REQUIRE(a.ok());
-  REQUIRE(b.ok());
-  REQUIRE(a.n_pos.size() == b.n_pos.size());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.n_pos.size(); ++k) worst = std::max(worst, (a.n_pos[k] - b.n_pos[k]).norm());
-  CHECK(worst < 1e-9);
+  for (const auto& [name, r, rec] : reference_recordings()) {
+    INFO(name);
+    const auto out = run_iez(rec.samples, s, 15, Orientation::kIntegration);
+    REQUIRE(out.ok());
+    CHECK(worst_against_reference(out, r) < kReferenceTolerance);
+  }
+}
+
+TEST_CASE("Madgwick with beta = 0 and feedback reproduces the authors' 9IEZ", "[engine][iez][shared]") {
+  IezSettings s = kDefaultIez;
+  s.madgwick.beta = 0.0;
+  s.madgwick.feedback = true;  // the EKF corrections reach the quaternion, as eq. (17) reaches C
+  for (const auto& [name, r, rec] : reference_recordings()) {
+    INFO(name);
+    const auto out = run_iez(rec.samples, s, 9, Orientation::kMadgwick);
+    REQUIRE(out.ok());
+    CHECK(worst_against_reference(out, r) < kReferenceTolerance);
+  }
 }
 
 namespace {
@@ -87,19 +129,6 @@ TEST_CASE("15IEZ+ZARU estimates an injected gyro and accelerometer bias; its hea
   // The true heading stays 0 for the whole walk.
   CHECK(std::abs(yaw(r15.C_nb_final)) < 0.5 * std::abs(yaw(r9.C_nb_final)));
   CHECK(std::abs(yaw(r9.C_nb_final)) > 0.1);  // ~0.5 deg/s over ~22 s: 9IEZ cannot see it
-}
-
-TEST_CASE("Madgwick variants with beta = 0 follow the gyro like eq. (5)", "[engine][iez]") {
-  pdr::test::WalkSpec spec;
-  const auto imu = pdr::test::make_straight_walk(spec);
-  IezSettings s = kDefaultIez;
-  s.madgwick.beta = 0.0;
-  s.madgwick.feedback = true;  // the EKF corrections reach the quaternion, as eq. (17) reaches C
-  const auto a = run_iez(imu, s, 9, Orientation::kIntegration);
-  const auto b = run_iez(imu, s, 9, Orientation::kMadgwick);
-  REQUIRE(a.ok());
-  REQUIRE(b.ok());
-  CHECK((a.n_pos.back() - b.n_pos.back()).norm() < 0.01);
 }
 
 TEST_CASE("too few samples and a foot never at rest are reported as failures", "[engine][iez]") {

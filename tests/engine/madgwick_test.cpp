@@ -34,6 +34,26 @@ TEST_CASE("with beta = 0 Madgwick is plain quaternion integration of the gyro", 
   CHECK(got.angularDistance(exact) < 1e-5);  // rad: first-order step, 1 kHz
 }
 
+TEST_CASE("with beta = 0 Madgwick composes rotations about non-commuting axes in the body frame",
+          "[engine][madgwick]") {
+  // 1 s at 1 rad/s about body x, then 1 s at 1 rad/s about body y. A body-frame rate composes on
+  // the right (q (x) dq, Madgwick 2010 eq. 11); on the left it would give Ry Rx, which differs
+  // from Rx Ry by about 0.5 rad here.
+  Vec4 q(1, 0, 0, 0);
+  for (int k = 0; k < 1000; ++k) q = madgwick_update(q, Vec3(1, 0, 0), Vec3(0, 0, 9.81), 0.0, 0.001);
+  for (int k = 0; k < 1000; ++k) q = madgwick_update(q, Vec3(0, 1, 0), Vec3(0, 0, 9.81), 0.0, 0.001);
+  const Eigen::Quaterniond exact = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX())) *
+                                   Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond swapped = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY())) *
+                                     Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
+  REQUIRE(exact.angularDistance(swapped) > 0.4);  // rad: the case tells the two orders apart
+  const Eigen::Quaterniond got(q[0], q[1], q[2], q[3]);
+  CHECK(got.angularDistance(exact) < 1e-5);  // rad: first-order step at 1 kHz, as above
+  // and C_nb maps body to navigation: the body y axis after the rotations is Rx Ry e_y = Rx e_y.
+  const Vec3 n_y = quat_to_C_nb(q) * Vec3::UnitY();
+  CHECK((n_y - Vec3(0, std::cos(1.0), std::sin(1.0))).norm() < 1e-5);
+}
+
 TEST_CASE("Madgwick skips the gradient step when the accelerometer reads zero", "[engine][madgwick]") {
   const Vec4 q = C_nb_to_quat(euler_to_C_nb(0.2, 0.1, 0.0));
   const Vec4 a = madgwick_update(q, Vec3(0.1, 0, 0), Vec3::Zero(), 0.5, 0.01);
