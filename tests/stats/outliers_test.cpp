@@ -28,9 +28,28 @@ TEST_CASE("3-sigma rule removes the far value in one pass and records it", "[out
   double sum = 0.0;
   for (double v : x) sum += v;
   CHECK(std::abs(r.center - sum / 20.0) <= 1e-12);
+  // R: sd(x) = 5.278404364159585 (n - 1 in the denominator; numpy x.std(ddof=1) gives the same).
+  CHECK(r.scale == Approx(5.278404364159585).epsilon(1e-14));
   // Each kept value lies within 3 sd, the removed one beyond.
   for (double v : r.kept) CHECK(std::abs(v - r.center) <= 3.0 * r.scale);
   CHECK(std::abs(34.0 - r.center) > 3.0 * r.scale);
+}
+
+TEST_CASE("3-sigma rule uses R's sd (n - 1): a value n and n - 1 decide differently is kept", "[outliers]") {
+  // x = 1, 2, ..., 19, 34: mean 11.2, |34 - 11.2| = 22.8. R's sd(x) (n - 1) = 7.6681158050723255,
+  // 3 sd = 23.004 > 22.8: kept. The population sd (n) = 7.473954776421918, 3 sd = 22.42 < 22.8:
+  // a rule with n would remove it. Values: Debian python3 numpy std(ddof=1) and std(ddof=0).
+  std::vector<double> x;
+  for (int i = 1; i <= 19; ++i) x.push_back(i);
+  x.push_back(34.0);
+  const auto r = remove_outliers(x);
+  CHECK(r.center == Approx(11.2).epsilon(1e-15));
+  CHECK(r.scale == Approx(7.6681158050723255).epsilon(1e-14));
+  CHECK(r.removed_index.empty());
+  CHECK(r.kept.size() == 20);
+  // One step further out (34 -> 34.5: 3 sd (n - 1) = 23.24 < |34.5 - 11.225| = 23.275): removed.
+  x.back() = 34.5;
+  CHECK(remove_outliers(x).removed_index == std::vector<std::size_t>{19});
 }
 
 TEST_CASE("k is configurable and a smaller k removes more", "[outliers]") {
