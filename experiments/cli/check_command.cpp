@@ -1,16 +1,32 @@
-// pdrbench check RESULTS --baseline BASELINE: the CI regression gate. A cell fails when its mean
-// got worse by more than the relative tolerance AND Welch's test on the per-walk values of both
-// files (after the same outlier removal) finds the change significant.
+// pdrbench check RESULTS --baseline BASELINE: the CI regression gate. A cell's mean (EP or
+// abs(ED), after the sweep's outlier removal) fails when it got worse by more than the relative
+// tolerance AND the change is significant after Holm's adjustment across every cell checked.
+//
+// Which test judges a cell (issue 18):
+// - the run and the baseline hold the same walks in the cell (same dataset, ids and seeds): the
+//   per-walk differences, over the walks kept in both. Paired t-test, unless Shapiro-Wilk
+//   rejects normality of the differences (p < 0.05), then the Wilcoxon signed-rank test (R's
+//   wilcox.test(paired = TRUE)); both p values are printed.
+// - they share no walk (other seeds, other recordings of the same kind): Welch's test on the
+//   kept values.
+// Results that cannot be compared exit 2 with a message: a cell of the baseline missing from the
+// run, walks of another dataset kind (simulated, real, emulated) in a cell, or a cell that
+// shares some walks with the baseline but not all.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/results.hpp"
 #include "reports/atomic_file.hpp"
 #include "reports/results_json.hpp"
 #include "reports/tables.hpp"
+#include "stats/multiple_comparisons.hpp"
+#include "stats/nonparametric.hpp"
+#include "stats/shapiro_wilk.hpp"
 #include "stats/t_tests.hpp"
 
 namespace pdr::cli {
@@ -22,6 +38,8 @@ struct CheckCli {
   double tolerance = 0.1;
   double alpha = 0.05;
 };
+
+constexpr double kNormalityAlpha = 0.05;  // Shapiro-Wilk on the differences: below, Wilcoxon judges
 
 reports::SweepResults read_results(const std::string& where) {
   namespace fs = std::filesystem;
@@ -37,46 +55,160 @@ reports::SweepResults read_results(const std::string& where) {
   return r;
 }
 
+/// The walks of one cell: every walk id, the dataset kinds, and per metric the kept values by walk.
+struct CellWalks {
+  std::set<std::string> ids;
+  std::set<std::string> kinds;
+  std::array<std::map<std::string, double>, 2> kept;  ///< indexed by metric
+};
+
+CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c) {
+  CellWalks w;
+  for (const auto& x : r.walks) {
+    if (x.algorithm != c.algorithm || x.config != c.config) continue;
+    w.ids.insert(x.walk);
+    w.kinds.insert(x.dataset);
+    if (!x.ok()) continue;
+    for (auto m : reports::kMetrics) {
+      const auto& removed = c.of(m).removed_walks;
+      if (std::find(removed.begin(), removed.end(), x.walk) != removed.end()) continue;
+      w.kept[reports::metric_index(m)][x.walk] = m == reports::Metric::kEP ? x.EP : std::abs(x.ED);
+    }
+  }
+  return w;
+}
+
+std::string joined(const std::set<std::string>& s) {
+  std::string out;
+  for (const auto& x : s) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+/// One cell and metric: the means, the test that judged it and its p (1 when nothing moved).
+struct CellCheck {
+  std::string algorithm, config;
+  reports::Metric metric = reports::Metric::kEP;
+  double mean_base = 0.0, mean_now = 0.0, rel = 0.0;
+  std::string test;   ///< "paired t", "Wilcoxon", "Welch"
+  double p = 1.0;
+  std::string detail;  ///< n, the companion p, or why no test could be computed
+};
+
+std::string format_p(double p) { return std::isfinite(p) ? (p < 1e-4 ? "< 1e-4" : reports::fixed(p, 4)) : "-"; }
+
+/// Paired test on the per-walk differences now - base over the walks kept in both.
+void paired_test(const std::map<std::string, double>& now, const std::map<std::string, double>& base, CellCheck& c) {
+  std::vector<double> a, b;
+  for (const auto& [walk, v] : now)
+    if (const auto it = base.find(walk); it != base.end()) {
+      a.push_back(v);
+      b.push_back(it->second);
+    }
+  c.detail = std::to_string(a.size()) + " pairs";
+  if (a == b) {
+    c.test = "paired";
+    c.detail += ", identical";
+    return;
+  }
+  if (a.size() < 3) {
+    c.test = "paired";
+    c.detail += ": too few to test";
+    return;
+  }
+  std::vector<double> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
+  const bool constant = std::all_of(d.begin(), d.end(), [&](double x) { return x == d[0]; });
+  const double sw_p = constant || d.size() > 5000 ? 1.0 : stats::shapiro_wilk(d).p;
+  const double t_p = constant ? 0.0 : stats::paired_t_test(a, b).p;  // a constant shift is certain
+  const double w_p = stats::wilcoxon_signed_rank(a, b).p;
+  const bool normal = sw_p >= kNormalityAlpha;
+  c.test = normal ? "paired t" : "Wilcoxon";
+  c.p = normal ? t_p : w_p;
+  c.detail += ", Shapiro-Wilk p of the differences " + format_p(sw_p) + (normal ? ", Wilcoxon p " : ", paired t p ") +
+              format_p(normal ? w_p : t_p);
+}
+
+void welch_test(const std::map<std::string, double>& now, const std::map<std::string, double>& base, CellCheck& c) {
+  std::vector<double> a, b;
+  for (const auto& [walk, v] : now) a.push_back(v);
+  for (const auto& [walk, v] : base) b.push_back(v);
+  c.test = "Welch";
+  c.detail = std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " walks";
+  try {
+    c.p = stats::welch_t_test(a, b).p;
+  } catch (const std::invalid_argument& e) {
+    c.detail += std::string(", not computable: ") + e.what();
+  }
+}
+
 int check(const CheckCli& o) {
   if (!(o.tolerance >= 0.0)) throw std::invalid_argument("--tolerance must not be negative");
   if (!(o.alpha > 0.0 && o.alpha < 1.0)) throw std::invalid_argument("--alpha must lie in (0, 1)");
   const auto now = read_results(o.results);
   const auto base = read_results(o.baseline);
-  std::size_t regressions = 0, moved = 0, checked = 0;
+  std::vector<CellCheck> checks;
+  std::size_t paired_cells = 0;
   for (const auto& b : base.cells) {
     const auto i = now.find_cell(b.algorithm, b.config);
     if (i == now.cells.size())
       throw std::invalid_argument(o.results + ": no cell " + b.algorithm + " " + b.config + ", which the baseline has");
     const auto& c = now.cells[i];
+    const auto wb = cell_walks(base, b), wn = cell_walks(now, c);
+    const std::string where = o.results + ": cell " + b.algorithm + " " + b.config;
+    if (wb.kinds != wn.kinds)
+      throw std::invalid_argument(where + " holds " + joined(wn.kinds) + " walks, the baseline " + joined(wb.kinds) +
+                                  ": results of another dataset are not checked against this baseline");
+    std::size_t shared = 0;
+    for (const auto& id : wn.ids) shared += wb.ids.count(id);
+    const bool paired = shared > 0;
+    if (paired && (wn.ids != wb.ids))
+      throw std::invalid_argument(where + " shares " + std::to_string(shared) + " of its " +
+                                  std::to_string(wn.ids.size()) + " walks with the baseline's " +
+                                  std::to_string(wb.ids.size()) + ": neither paired nor independent");
+    paired_cells += paired;
     for (auto m : reports::kMetrics) {
       const auto& sb = b.of(m);
       const auto& sn = c.of(m);
       if (!sb.summary || !sn.summary) continue;
-      ++checked;
-      const double mb = sb.summary->mean, mn = sn.summary->mean;
-      const double rel = mb != 0.0 ? (mn - mb) / std::abs(mb) : (mn > 0.0 ? INFINITY : 0.0);
-      if (std::abs(rel) <= o.tolerance) continue;
-      ++moved;
-      std::string verdict;
-      double p = std::nan("");
-      try {
-        p = stats::welch_t_test(sn.kept, sb.kept).p;
-      } catch (const std::invalid_argument& e) {
-        verdict = std::string(" (Welch not computable: ") + e.what() + ")";
-      }
-      const bool significant = std::isfinite(p) && p < o.alpha;
-      const bool worse = rel > 0.0 && significant;
-      regressions += worse;
-      char line[256];
-      std::snprintf(line, sizeof line, "%-10s %-18s %-4s %s: %.5f -> %.5f (%+.1f %%), Welch p = %s", worse ? "WORSE" : rel > 0 ? "moved" : "better",
-                    b.algorithm.c_str(), b.config.c_str(), reports::metric_title(m), mb, mn, 100.0 * rel,
-                    std::isfinite(p) ? (p < 1e-4 ? "< 1e-4" : reports::fixed(p, 4).c_str()) : "-");
-      std::cout << line << (significant ? "" : " (not significant)") << verdict << "\n";
+      CellCheck x;
+      x.algorithm = b.algorithm;
+      x.config = b.config;
+      x.metric = m;
+      x.mean_base = sb.summary->mean;
+      x.mean_now = sn.summary->mean;
+      x.rel = x.mean_base != 0.0 ? (x.mean_now - x.mean_base) / std::abs(x.mean_base)
+                                 : (x.mean_now > 0.0 ? INFINITY : 0.0);
+      const auto k = reports::metric_index(m);
+      (paired ? paired_test : welch_test)(wn.kept[k], wb.kept[k], x);
+      checks.push_back(std::move(x));
     }
   }
-  std::cout << "pdrbench check: " << checked << " cell means compared, " << moved << " moved by more than "
-            << reports::fixed(100.0 * o.tolerance, 1) << " %, " << regressions << " significantly worse (alpha "
-            << reports::fixed(o.alpha, 3) << ")\n";
+  std::vector<double> p(checks.size());
+  for (std::size_t i = 0; i < checks.size(); ++i) p[i] = std::isfinite(checks[i].p) ? checks[i].p : 1.0;
+  const auto p_holm = stats::holm_adjust(p);
+  std::size_t regressions = 0, moved = 0;
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    const auto& x = checks[i];
+    if (std::abs(x.rel) <= o.tolerance) continue;
+    ++moved;
+    const bool significant = p_holm[i] < o.alpha;
+    const bool worse = x.rel > 0.0 && significant;
+    regressions += worse;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-10s %-18s %-4s %s: %.5f -> %.5f (%+.1f %%), %s p = %s, Holm p = %s",
+                  worse ? "WORSE" : x.rel > 0 ? "moved" : "better", x.algorithm.c_str(), x.config.c_str(),
+                  reports::metric_title(x.metric), x.mean_base, x.mean_now, 100.0 * x.rel, x.test.c_str(),
+                  format_p(x.p).c_str(), format_p(p_holm[i]).c_str());
+    std::cout << line << (significant ? "" : " (not significant)") << " [" << x.detail << "]\n";
+  }
+  std::cout << "pdrbench check: " << checks.size() << " cell means compared ("
+            << (paired_cells == 0 ? "no walks shared with the baseline: Welch"
+                                  : paired_cells == base.cells.size()
+                                        ? "same walks as the baseline: paired on per-walk differences"
+                                        : "some cells paired, the others Welch")
+            << "), " << moved << " moved by more than " << reports::fixed(100.0 * o.tolerance, 1) << " %, "
+            << regressions << " significantly worse (alpha " << reports::fixed(o.alpha, 3) << ", Holm across "
+            << checks.size() << ")\n";
   return regressions > 0 ? 1 : 0;
 }
 }  // namespace
@@ -87,7 +219,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("RESULTS", o->results, "results.json of the run (or its folder)")->required();
   sub->add_option("--baseline,-b", o->baseline, "results.json of the baseline, e.g. reports/baselines/paper.json")->required();
   sub->add_option("--tolerance", o->tolerance, "Relative worsening of a mean that counts (0.1 = 10 %)");
-  sub->add_option("--alpha", o->alpha, "Significance level of Welch's test");
+  sub->add_option("--alpha", o->alpha, "Significance level, after Holm's adjustment across the cells");
   sub->callback([o, &exit_code] { exit_code = check(*o); });
 }
 

@@ -1,4 +1,4 @@
-// pdrbench stats {shapiro, welch, paired, mannwhitney}: the statistics of stats/ on columns of
+// pdrbench stats {shapiro, welch, paired, wilcoxon, mannwhitney}: the statistics of stats/ on columns of
 // numbers, one JSON object on stdout (issue 4), so results can be checked against R.
 #include <iostream>
 #include <memory>
@@ -57,13 +57,26 @@ void run_welch(const std::string& file_a, const std::string& file_b) {
              {"df", r.df}, {"p", r.p}, {"ci_low", r.ci_low}, {"ci_high", r.ci_high}});
 }
 
-void run_paired(const std::string& file_a, const std::string& file_b) {
-  const auto a = read_column(file_a, 2, "paired t-test"), b = read_column(file_b, 2, "paired t-test");
+/// Both columns of a paired test; they must be of the same length.
+std::pair<std::vector<double>, std::vector<double>> read_pairs(const std::string& file_a, const std::string& file_b,
+                                                               std::size_t min_count, const char* test) {
+  auto a = read_column(file_a, min_count, test), b = read_column(file_b, min_count, test);
   if (a.size() != b.size())
-    throw std::invalid_argument("paired t-test needs as many values in " + file_a + " (" + std::to_string(a.size()) +
-                                ") as in " + file_b + " (" + std::to_string(b.size()) + ")");
+    throw std::invalid_argument(std::string(test) + " needs as many values in " + file_a + " (" +
+                                std::to_string(a.size()) + ") as in " + file_b + " (" + std::to_string(b.size()) + ")");
+  return {std::move(a), std::move(b)};
+}
+
+void run_paired(const std::string& file_a, const std::string& file_b) {
+  const auto [a, b] = read_pairs(file_a, file_b, 2, "paired t-test");
   const auto r = naming_files(file_a + ", " + file_b, [&] { return stats::paired_t_test(a, b, 0.95); });
   print(Json{{"n", r.n}, {"mean_diff", r.mean_diff}, {"t", r.t}, {"df", r.df}, {"p", r.p}});
+}
+
+void run_wilcoxon(const std::string& file_a, const std::string& file_b) {
+  const auto [a, b] = read_pairs(file_a, file_b, 1, "Wilcoxon signed-rank test");
+  const auto r = naming_files(file_a + ", " + file_b, [&] { return stats::wilcoxon_signed_rank(a, b); });
+  print(Json{{"n", r.n}, {"zeros", r.zeros}, {"V", r.V}, {"p", r.p}, {"exact", r.exact}});
 }
 
 void run_mann_whitney(const std::string& file_a, const std::string& file_b) {
@@ -93,6 +106,8 @@ void add_stats_command(CLI::App& app, int& exit_code) {
   };
   for (const TwoSample& t : {TwoSample{"welch", "Welch two-sample t-test, 95 % interval of mean_a - mean_b", run_welch},
                              TwoSample{"paired", "Paired t-test of FILE_A - FILE_B (same length)", run_paired},
+                             TwoSample{"wilcoxon", "Wilcoxon signed-rank test of FILE_A - FILE_B (same length), as R's "
+                                                   "wilcox.test(paired = TRUE)", run_wilcoxon},
                              TwoSample{"mannwhitney", "Mann-Whitney U, normal approximation with tie and continuity "
                                                       "correction (R's wilcox.test exact = FALSE)", run_mann_whitney}}) {
     auto* sub = stats->add_subcommand(t.name, t.doc);

@@ -1,24 +1,61 @@
-// End to end: the CI gate passes on the unchanged paper sweep and fails on a degraded detector.
+// The CI gate: end to end on the paper sweep, and on hand-made result pairs derived from the
+// committed baseline (one cell's per-walk values changed), so that a gate ignoring the
+// tolerance, the significance, the pairing or the dataset fails a case here.
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 
 #include "support/pdrbench_exe.hpp"
 
+using pdr::test::ExeRun;
 using pdr::test::run_pdrbench;
 using pdr::test::TempDir;
 
 namespace {
 const std::string kBaseline = std::string(PDR_SOURCE_DIR) + "/reports/baselines/paper.json";
 const std::string kPaper = std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml";
+
+/// The baseline with f(walk, index within the cell) applied to every walk record of 9IEZ C33
+/// (30 walks; its EP has a coefficient of variation of 0.72), checked against the baseline.
+ExeRun check_changed(const TempDir& dir, const std::function<void(nlohmann::json&, int)>& f,
+                     std::vector<std::string> extra = {}) {
+  auto j = nlohmann::json::parse(pdr::test::slurp(kBaseline));
+  int i = 0;
+  for (auto& w : j["walks"])
+    if (w["algorithm"] == "9IEZ" && w["config"] == "C33") f(w, i++);
+  REQUIRE(i == 30);
+  const auto path = dir.write("changed.json", j.dump());
+  std::vector<std::string> args{"check", path, "--baseline", kBaseline};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto r = run_pdrbench(dir, args);
+  INFO(r.out << r.err);
+  return r;
+}
+
+auto scale_ep(double factor) {
+  return [factor](nlohmann::json& w, int) { w["EP"] = w["EP"].get<double>() * factor; };
+}
+/// Other seeds: the same values under walk ids the baseline does not have (Welch path).
+auto scale_ep_other_walks(double factor) {
+  return [factor](nlohmann::json& w, int) {
+    w["EP"] = w["EP"].get<double>() * factor;
+    auto id = w["walk"].get<std::string>();
+    id.replace(id.find("-sim1-"), 6, "-sim2-");
+    w["walk"] = id;
+  };
+}
+const std::string kWorseLine = "WORSE      9IEZ               C33  EP";
 }  // namespace
 
-TEST_CASE("check: the paper sweep matches its committed baseline") {
+TEST_CASE("check: the paper sweep matches its committed baseline, paired on the same walks") {
   TempDir dir;
   REQUIRE(run_pdrbench(dir, {"run", kPaper, "--out", dir.file("run")}).exit_code == 0);
   const auto r = run_pdrbench(dir, {"check", dir.file("run/results.json"), "--baseline", kBaseline});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("32 cell means compared") && Catch::Contains(", 0 significantly worse"));
+  CHECK_THAT(r.out, Catch::Contains("32 cell means compared (same walks as the baseline: paired") &&
+                        Catch::Contains(", 0 significantly worse"));
 }
 
 TEST_CASE("check: a degraded stance detector or ZUPT fails the gate") {
@@ -38,7 +75,74 @@ TEST_CASE("check: a degraded stance detector or ZUPT fails the gate") {
   const auto r = run_pdrbench(dir, {"check", dir.file("run"), "--baseline", kBaseline});
   INFO(parameters << "\n" << r.out << r.err);
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.out, Catch::Contains("WORSE      9IEZ               C33  EP"));
+  // Paired on the same walks, Holm across the 32 cells: the 9IEZ cells of C00 and C30 are flagged.
+  CHECK_THAT(r.out, Catch::Contains("WORSE      9IEZ               C00") &&
+                        Catch::Contains("same walks as the baseline: paired"));
+}
+
+TEST_CASE("check: a mean worse by more than the tolerance but not significantly passes") {
+  // Walks alternately x2.05 and x0.25: the mean EP rises about 27 % (> 10 %), the differences
+  // change sign from walk to walk (paired t p = 0.20 by scipy.stats.ttest_rel, before Holm).
+  TempDir dir;
+  const auto r = check_changed(dir, [](nlohmann::json& w, int i) {
+    w["EP"] = w["EP"].get<double>() * (i % 2 == 0 ? 2.05 : 0.25);
+  });
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("moved      9IEZ               C33  EP") && Catch::Contains("(not significant)") &&
+                        Catch::Contains("1 moved by more than 10.0 %, 0 significantly worse"));
+}
+
+TEST_CASE("check: a significant change within the tolerance passes; --tolerance sets the bound") {
+  // Every walk x1.05: +5 %, all 30 differences positive (Wilcoxon exact p = 2 / 2^30).
+  TempDir dir;
+  const auto r = check_changed(dir, scale_ep(1.05));
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("0 moved by more than 10.0 %"));
+  const auto tight = check_changed(dir, scale_ep(1.05), {"--tolerance", "0.03"});
+  CHECK(tight.exit_code == 1);
+  CHECK_THAT(tight.out, Catch::Contains(kWorseLine) && Catch::Contains("(+5.0 %)"));
+}
+
+TEST_CASE("check: worse beyond the tolerance and significant fails; a wider tolerance passes it") {
+  TempDir dir;
+  const auto r = check_changed(dir, scale_ep(1.2));
+  CHECK(r.exit_code == 1);
+  // Differences proportional to the skewed EP values: Shapiro-Wilk rejects, Wilcoxon judges.
+  CHECK_THAT(r.out, Catch::Contains(kWorseLine) && Catch::Contains("(+20.0 %), Wilcoxon p = < 1e-4") &&
+                        Catch::Contains("1 significantly worse"));
+  CHECK(check_changed(dir, scale_ep(1.2), {"--tolerance", "0.25"}).exit_code == 0);
+}
+
+TEST_CASE("check: an improvement passes and is reported as better") {
+  TempDir dir;
+  const auto r = check_changed(dir, scale_ep(0.7));
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("better     9IEZ               C33  EP: ") && Catch::Contains("(-30.0 %)") &&
+                        Catch::Contains("0 significantly worse"));
+}
+
+TEST_CASE("check: runs on other walks of the same dataset go through Welch, which needs a larger change") {
+  // The same +20 % on walks the baseline does not hold: Welch p = 0.33 (scipy ttest_ind,
+  // equal_var=False), so only the paired path sees it; x3 is significant for Welch too.
+  TempDir dir;
+  const auto r = check_changed(dir, scale_ep_other_walks(1.2));
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("Welch p = ") && Catch::Contains("(some cells paired, the others Welch)"));
+  const auto big = check_changed(dir, scale_ep_other_walks(3.0));
+  CHECK(big.exit_code == 1);
+  CHECK_THAT(big.out, Catch::Contains(kWorseLine) && Catch::Contains("Welch p = "));
+}
+
+TEST_CASE("check: results of another dataset kind, or partly shared walks, exit 2 with a message") {
+  TempDir dir;
+  const auto real = check_changed(dir, [](nlohmann::json& w, int) { w["dataset"] = "real"; });
+  CHECK(real.exit_code == 2);
+  CHECK_THAT(real.err, Catch::Contains("cell 9IEZ C33 holds real walks, the baseline simulated"));
+  const auto half = check_changed(dir, [](nlohmann::json& w, int i) {
+    if (i % 2 == 0) scale_ep_other_walks(1.0)(w, i);
+  });
+  CHECK(half.exit_code == 2);
+  CHECK_THAT(half.err, Catch::Contains("shares 15 of its 30 walks with the baseline's 30"));
 }
 
 TEST_CASE("check: bad input exits 2") {

@@ -77,7 +77,7 @@ TEST_CASE("stats welch prints the R t.test fields", "[stats_command][shared]") {
 }
 
 // Expected values: R 4.2.2 t.test(a, b, paired = TRUE) and wilcox.test(a, b, exact = FALSE).
-TEST_CASE("stats paired and mannwhitney agree with R", "[stats_command]") {
+TEST_CASE("stats paired, wilcoxon and mannwhitney agree with R", "[stats_command]") {
   TempDir dir;
   const std::string a = write_numbers(dir, "a.txt", kA), b = write_numbers(dir, "b.txt", kB);
   const auto paired = json_of(stats(dir, {"paired", a, b}));
@@ -90,6 +90,12 @@ TEST_CASE("stats paired and mannwhitney agree with R", "[stats_command]") {
   CHECK(mw.at("n_a").get<std::size_t>() == 9);
   CHECK(mw.at("U").get<double>() == 58.0);
   CHECK(p_agrees(mw.at("p").get<double>(), 0.13291945818531886));
+  // R's ?wilcox.test example: "V = 40, p-value = 0.03906" (= 20 / 512, exact; scipy the same).
+  const auto w = json_of(stats(dir, {"wilcoxon", a, b}));
+  CHECK(w.at("n").get<std::size_t>() == 9);
+  CHECK(w.at("V").get<double>() == 40.0);
+  CHECK(w.at("exact").get<bool>());
+  CHECK(w.at("p").get<double>() == Approx(0.0390625).epsilon(1e-12));
 }
 
 TEST_CASE("stats reads CRLF files with blank lines", "[stats_command]") {
