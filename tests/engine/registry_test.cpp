@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
+#include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "support/synthetic_walk.hpp"
 
@@ -44,6 +45,10 @@ TEST_CASE("battery: a foot at rest stays put", "[engine][battery]") {
     double worst = 0.0;
     for (const auto& p : r.n_pos) worst = std::max(worst, p.norm());
     CHECK(worst < 1e-3);  // m, over 20 s of noisy rest
+    // The fixture has no sensor bias: an estimated accelerometer bias stays near that truth.
+    // 0.02 m/s^2 (2 mg) is 7x what the 15-state filters estimate here and a fifth of what a
+    // gravity constant off by 1 % (9.7 or 9.9 m/s^2) pushes into it (0.09-0.11 m/s^2).
+    if (!r.diag.b_accel.empty()) CHECK(r.diag.b_accel.back().norm() < 0.02);  // m/s^2
   });
 }
 
@@ -79,6 +84,47 @@ TEST_CASE("battery: a short straight walk comes out straight and of the right le
     CHECK(std::abs(end.z()) < 0.05);
     const auto m = compute_metrics(r.n_pos, length);
     CHECK(std::abs(m.ED) < 0.03);
+  });
+}
+
+namespace {
+/// Share of the walking time (first to last non-stance sample) the detector marks as stance.
+double stance_fraction_of_walking(const std::vector<std::uint8_t>& stance) {
+  std::size_t first = 0, last = stance.size();
+  while (first < stance.size() && stance[first]) ++first;
+  while (last > first && stance[last - 1]) --last;
+  if (last <= first) return 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = first; k < last; ++k) n += stance[k] != 0;
+  return static_cast<double>(n) / static_cast<double>(last - first);
+}
+}  // namespace
+
+TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", "[engine][battery]") {
+  // Four walks of the embedded simulator (seed 19, C33, IMU 1): three 90 deg turns, the foot's
+  // slow roll in stance, turn-on gyro bias and drift, noise, scale and cross-axis errors, within
+  // simulator.md's ranges of the real walks. Bounds from simulator.md: on the real walks the
+  // detector marks 0.314-0.336 of the walking time as stance (widened to 0.29-0.37 for four
+  // walks: the simulated ones give 0.315-0.344), and the acceptance asks abs(ED) below about 0.1
+  // on unclipped configurations (correct code: 0.03-0.07 on average, ZVR included). A halved
+  // detector threshold drops the stance share to about 0.17; a ZUPT trusted 300 times less
+  // (sigma 3 m/s) gives mean abs(ED) 0.27-0.83.
+  pdr::datasets::sim::SimulationRequest request;
+  request.seed = 19;
+  std::vector<pdr::datasets::Recording> walks;
+  for (int i = 1; i <= 4; ++i)
+    walks.push_back(pdr::datasets::sim::to_recording(pdr::datasets::sim::simulate_walk(request, i), 1, request.config));
+  for_each_algorithm([&](const Algorithm& a) {
+    double stance = 0.0, abs_ed = 0.0;
+    for (const auto& w : walks) {
+      const auto r = a.run(w.samples);
+      REQUIRE(r.ok());
+      stance += stance_fraction_of_walking(r.diag.stance) / 4.0;
+      abs_ed += std::abs(compute_metrics(r.n_pos, w.true_length_m).ED) / 4.0;
+    }
+    CHECK(stance > 0.29);
+    CHECK(stance < 0.37);
+    CHECK(abs_ed < 0.1);
   });
 }
 
