@@ -1,5 +1,7 @@
 // End to end: pdrbench signature measures real and simulated sets side by side, as a table and JSON.
 #include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "support/pdrbench_exe.hpp"
@@ -49,6 +51,35 @@ TEST_CASE("signature --by-config: each configuration's medians against the first
   // +-250 deg/s clips the toe-off on every stride; +-2000 deg/s never does.
   CHECK(by["C30"]["clipped_gyro_per_stride"].get<double>() > 5.0);
   CHECK(by["C03"]["clipped_gyro_per_stride"].get<double>() == 0.0);
+}
+
+TEST_CASE("signature --by-config: simulated walks of the paper's configurations lie inside the real range",
+          "[shared]") {
+  // The simulator's acceptance (simulator.md, "What the simulator must do"; issue 5): every
+  // quantity of the table, measured on the simulated walks of each configuration, lands inside
+  // the range of the 14 real files. Issue 5 measured 0 of 768 medians outside (30 walks of each of
+  // 16 configurations, seed 1); here 10 walks of each paper configuration, 0 of 192 outside. A
+  // simulator walking 20 % faster (0.98-1.15 m/s) puts 73 of the 192 outside.
+  TempDir dir;
+  std::vector<std::string> args{"signature"};
+  for (const auto& e : std::filesystem::directory_iterator(pdr::test::shared_file("datasets/iez")))
+    if (e.path().extension() == ".csv") args.push_back(e.path().string());
+  REQUIRE(args.size() == 15);
+  args.push_back("--vs");
+  for (const std::string c : {"C00", "C03", "C30", "C33"}) {
+    REQUIRE(run_pdrbench(dir, {"simulate", "-c", c, "-n", "10", "--seed", "1", "-o", dir.file("sim")}).exit_code == 0);
+    const std::string code = "conf-" + std::string(1, c[1]) + c[2] + c[1] + c[2];  // both IMUs: C03 -> 0303
+    for (int i = 1; i <= 10; ++i) {
+      char name[64];
+      std::snprintf(name, sizeof name, "sim/%s-sim1-%02d.csv", code.c_str(), i);
+      args.push_back(dir.file(name));
+    }
+  }
+  args.push_back("--by-config");
+  const auto r = run_pdrbench(dir, args);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("\n0 of 192 configuration medians outside the FILES range (4 configurations)"));
 }
 
 TEST_CASE("signature: x-io walks measured with the format's 400 Hz settings", "[shared]") {
