@@ -1,4 +1,4 @@
-// End to end: three shards merged give the outputs of one run.
+// End to end: shards merged give the outputs of one run.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -9,22 +9,24 @@ using pdr::test::run_pdrbench;
 using pdr::test::slurp;
 using pdr::test::TempDir;
 
-TEST_CASE("merge: 3 shards merged equal one run", "[shared]") {
+namespace {
+/// Runs `config` whole and in 3 shards, merges the shards given in the order 3, 1, 2 (merge must
+/// restore job order) and compares every output.
+void check_three_shards(const std::string& config, std::vector<std::string> data_args) {
   TempDir dir;
-  const auto cfg = std::string(PDR_SOURCE_DIR) + "/configs/real.yaml";
-  const auto data = pdr::test::shared_dir() + "/datasets/iez";
-  const auto full = run_pdrbench(dir, {"run", cfg, "--data", data, "--out", dir.file("full")});
-  REQUIRE(full.exit_code == 0);
-  std::vector<std::string> merge_args{"merge"};
-  for (int k = 1; k <= 3; ++k) {
-    const auto out = dir.file("shard" + std::to_string(k));
-    const auto r = run_pdrbench(dir, {"run", cfg, "--data", data, "--out", out, "--shard", std::to_string(k) + "/3"});
+  auto run = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"run", config, "--out", out};
+    args.insert(args.end(), data_args.begin(), data_args.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_pdrbench(dir, args);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
-    merge_args.push_back(out);
-  }
-  merge_args.insert(merge_args.end(), {"--out", dir.file("merged")});
-  const auto m = run_pdrbench(dir, merge_args);
+    return r;
+  };
+  const auto full = run(dir.file("full"), {});
+  for (int k = 1; k <= 3; ++k) run(dir.file("shard" + std::to_string(k)), {"--shard", std::to_string(k) + "/3"});
+  const auto m = run_pdrbench(dir, {"merge", dir.file("shard3"), dir.file("shard1"), dir.file("shard2"), "--out",
+                                    dir.file("merged")});
   INFO(m.err);
   REQUIRE(m.exit_code == 0);
   CHECK(m.out == full.out);  // Tables III and IV on stdout
@@ -40,4 +42,30 @@ TEST_CASE("merge: 3 shards merged equal one run", "[shared]") {
   const auto bad = run_pdrbench(dir, {"merge", dir.file("shard1"), dir.file("shard3"), "--out", dir.file("bad")});
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("missing"));
+}
+}  // namespace
+
+TEST_CASE("merge: the paper sweep in 3 shards merged equals one run, statistics recomputed") {
+  // 30 walks per cell: outlier removal and Shapiro-Wilk run on the union, and the shard
+  // boundaries (jobs 160 and 320 of 480) split the C03 and C30 cells between shards.
+  const auto cfg = std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml";
+  check_three_shards(cfg, {});
+  // What the merged statistics rest on (the full run, compared above cell by cell): n = 30 per
+  // cell, Shapiro-Wilk computed, and outliers removed somewhere.
+  TempDir dir;
+  REQUIRE(run_pdrbench(dir, {"run", cfg, "--out", dir.file("full")}).exit_code == 0);
+  const auto j = nlohmann::json::parse(slurp(dir.file("full/results.json")));
+  std::size_t removed = 0;
+  for (const auto& c : j["cells"])
+    for (const char* metric : {"EP", "abs_ED"}) {
+      CHECK(c[metric]["n_valid"] == 30);
+      CHECK(c[metric]["shapiro_wilk"]["W"].is_number());
+      removed += c[metric]["removed_outliers"].size();
+    }
+  CHECK(removed > 0);
+}
+
+TEST_CASE("merge: the real walks in 3 shards merged equal one run", "[shared]") {
+  check_three_shards(std::string(PDR_SOURCE_DIR) + "/configs/real.yaml",
+                     {"--data", pdr::test::shared_dir() + "/datasets/iez"});
 }
