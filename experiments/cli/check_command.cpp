@@ -9,6 +9,8 @@
 //   wilcox.test(paired = TRUE)); both p values are printed.
 // - they share no walk (other seeds, other recordings of the same kind): Welch's test on the
 //   kept values.
+// Besides each cell, each algorithm is judged over all its configurations (the values its cells
+// kept), in the same Holm family: the real walks give two walks per cell and 28 per algorithm.
 // Results that cannot be compared exit 2 with a message: a cell of the baseline missing from the
 // run, walks of another dataset kind (simulated, real, emulated) in a cell, or a cell that
 // shares some walks with the baseline but not all.
@@ -91,6 +93,7 @@ struct CellCheck {
   double mean_base = 0.0, mean_now = 0.0, rel = 0.0;
   std::string test;   ///< "paired t", "Wilcoxon", "Welch"
   double p = 1.0;
+  bool tested = false;  ///< false: identical values, too few pairs or not computable (outside Holm's family)
   std::string detail;  ///< n, the companion p, or why no test could be computed
 };
 
@@ -124,6 +127,7 @@ void paired_test(const std::map<std::string, double>& now, const std::map<std::s
   const bool normal = sw_p >= kNormalityAlpha;
   c.test = normal ? "paired t" : "Wilcoxon";
   c.p = normal ? t_p : w_p;
+  c.tested = true;
   c.detail += ", Shapiro-Wilk p of the differences " + format_p(sw_p) + (normal ? ", Wilcoxon p " : ", paired t p ") +
               format_p(normal ? w_p : t_p);
 }
@@ -136,9 +140,29 @@ void welch_test(const std::map<std::string, double>& now, const std::map<std::st
   c.detail = std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " walks";
   try {
     c.p = stats::welch_t_test(a, b).p;
+    c.tested = true;
   } catch (const std::invalid_argument& e) {
     c.detail += std::string(", not computable: ") + e.what();
   }
+}
+
+double mean_of(const std::map<std::string, double>& kept) {
+  std::vector<double> v;
+  for (const auto& [walk, x] : kept) v.push_back(x);
+  return stats::mean(v);
+}
+
+CellCheck judge(const std::string& algorithm, const std::string& config, reports::Metric m,
+                const std::map<std::string, double>& now, const std::map<std::string, double>& base, bool paired) {
+  CellCheck x;
+  x.algorithm = algorithm;
+  x.config = config;
+  x.metric = m;
+  x.mean_base = mean_of(base);
+  x.mean_now = mean_of(now);
+  x.rel = x.mean_base != 0.0 ? (x.mean_now - x.mean_base) / std::abs(x.mean_base) : (x.mean_now > 0.0 ? INFINITY : 0.0);
+  (paired ? paired_test : welch_test)(now, base, x);
+  return x;
 }
 
 int check(const CheckCli& o) {
@@ -148,6 +172,11 @@ int check(const CheckCli& o) {
   const auto base = read_results(o.baseline);
   std::vector<CellCheck> checks;
   std::size_t paired_cells = 0;
+  struct Pool {
+    std::array<std::map<std::string, double>, 2> now, base;  ///< kept values by walk, per metric
+    bool paired = true;
+  };
+  std::map<std::string, Pool> pools;  ///< by algorithm label
   for (const auto& b : base.cells) {
     const auto i = now.find_cell(b.algorithm, b.config);
     if (i == now.cells.size())
@@ -166,26 +195,33 @@ int check(const CheckCli& o) {
                                   std::to_string(wn.ids.size()) + " walks with the baseline's " +
                                   std::to_string(wb.ids.size()) + ": neither paired nor independent");
     paired_cells += paired;
+    auto& pool = pools[b.algorithm];
+    pool.paired = pool.paired && paired;
     for (auto m : reports::kMetrics) {
-      const auto& sb = b.of(m);
-      const auto& sn = c.of(m);
-      if (!sb.summary || !sn.summary) continue;
-      CellCheck x;
-      x.algorithm = b.algorithm;
-      x.config = b.config;
-      x.metric = m;
-      x.mean_base = sb.summary->mean;
-      x.mean_now = sn.summary->mean;
-      x.rel = x.mean_base != 0.0 ? (x.mean_now - x.mean_base) / std::abs(x.mean_base)
-                                 : (x.mean_now > 0.0 ? INFINITY : 0.0);
       const auto k = reports::metric_index(m);
-      (paired ? paired_test : welch_test)(wn.kept[k], wb.kept[k], x);
-      checks.push_back(std::move(x));
+      if (b.of(m).summary && c.of(m).summary) checks.push_back(judge(b.algorithm, b.config, m, wn.kept[k], wb.kept[k], paired));
+      pool.now[k].insert(wn.kept[k].begin(), wn.kept[k].end());
+      pool.base[k].insert(wb.kept[k].begin(), wb.kept[k].end());
     }
   }
-  std::vector<double> p(checks.size());
-  for (std::size_t i = 0; i < checks.size(); ++i) p[i] = std::isfinite(checks[i].p) ? checks[i].p : 1.0;
-  const auto p_holm = stats::holm_adjust(p);
+  // Each algorithm over all its configurations (the values each cell kept): the real walks give
+  // 2 walks per cell, too few for a test, and 28 per algorithm.
+  const std::size_t cell_checks = checks.size();
+  for (const auto& [algorithm, pool] : pools)
+    for (auto m : reports::kMetrics) {
+      const auto k = reports::metric_index(m);
+      if (!pool.now[k].empty() && !pool.base[k].empty())
+        checks.push_back(judge(algorithm, "all", m, pool.now[k], pool.base[k], pool.paired));
+    }
+  // Holm across the cells that were tested: a cell whose values did not change cannot raise a
+  // false alarm, so it does not dilute the others.
+  std::vector<double> p;
+  for (const auto& x : checks)
+    if (x.tested) p.push_back(x.p);
+  const auto adjusted = stats::holm_adjust(p);
+  std::vector<double> p_holm(checks.size(), 1.0);
+  for (std::size_t i = 0, k = 0; i < checks.size(); ++i)
+    if (checks[i].tested) p_holm[i] = adjusted[k++];
   std::size_t regressions = 0, moved = 0;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const auto& x = checks[i];
@@ -201,14 +237,15 @@ int check(const CheckCli& o) {
                   format_p(x.p).c_str(), format_p(p_holm[i]).c_str());
     std::cout << line << (significant ? "" : " (not significant)") << " [" << x.detail << "]\n";
   }
-  std::cout << "pdrbench check: " << checks.size() << " cell means compared ("
+  std::cout << "pdrbench check: " << cell_checks << " cell means compared and " << checks.size() - cell_checks
+            << " per algorithm over all configurations ("
             << (paired_cells == 0 ? "no walks shared with the baseline: Welch"
                                   : paired_cells == base.cells.size()
                                         ? "same walks as the baseline: paired on per-walk differences"
                                         : "some cells paired, the others Welch")
             << "), " << moved << " moved by more than " << reports::fixed(100.0 * o.tolerance, 1) << " %, "
-            << regressions << " significantly worse (alpha " << reports::fixed(o.alpha, 3) << ", Holm across "
-            << checks.size() << ")\n";
+            << regressions << " significantly worse (alpha " << reports::fixed(o.alpha, 3) << ", Holm across the "
+            << p.size() << " tested)\n";
   return regressions > 0 ? 1 : 0;
 }
 }  // namespace

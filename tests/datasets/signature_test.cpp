@@ -6,6 +6,7 @@
 
 #include "datasets/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
+#include "support/shared_data.hpp"
 
 using namespace pdr::datasets;
 
@@ -33,8 +34,7 @@ TEST_CASE("signature of a simulated walk recovers its truth", "[sim]") {
 }
 
 TEST_CASE("signature of a real walk matches the simulator.md table", "[shared]") {
-  const std::string path = std::string(PDR_SHARED_DIR) + "/datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv";
-  if (!std::filesystem::exists(path)) FAIL("missing shared file " << path);
+  const std::string path = pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv");
   LoadOptions o;
   o.imu = 2;
   const auto v = measure_signature(load_recording(path, o));

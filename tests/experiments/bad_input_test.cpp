@@ -202,7 +202,9 @@ void check_interrupted(int sig) {
   ::kill(pid, sig);
   const ExeRun r = pdr::test::wait_pdrbench(d, pid);
   INFO("stderr: " << r.err);
-  CHECK((r.signal == sig || r.exit_code == 0));  // 0 only if the sweep was already done
+  // 3840 walk runs on one thread take several seconds (about 500 runs/s): the signal, 0.3 s after
+  // the sweep started, must end it. A run that ignored the signal would finish with exit 0.
+  REQUIRE(r.signal == sig);
   std::size_t files = 0;
   if (fs::exists(out))
     for (const auto& e : fs::recursive_directory_iterator(out)) {
@@ -213,7 +215,7 @@ void check_interrupted(int sig) {
       if (name == "results.json") CHECK_NOTHROW(nlohmann::json::parse(pdr::test::slurp(e.path().string())));
       ++files;
     }
-  if (r.signal == sig) CHECK(files == 0);  // interrupted in the sweep: nothing was written yet
+  CHECK(files == 0);  // interrupted in the sweep: nothing was written yet
 }
 }  // namespace
 

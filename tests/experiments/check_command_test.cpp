@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/pdrbench_exe.hpp"
+#include "support/shared_data.hpp"
 
 using pdr::test::ExeRun;
 using pdr::test::run_pdrbench;
@@ -54,7 +55,7 @@ TEST_CASE("check: the paper sweep matches its committed baseline, paired on the 
   const auto r = run_pdrbench(dir, {"check", dir.file("run/results.json"), "--baseline", kBaseline});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("32 cell means compared (same walks as the baseline: paired") &&
+  CHECK_THAT(r.out, Catch::Contains("32 cell means compared and 8 per algorithm over all configurations (same walks as the baseline: paired") &&
                         Catch::Contains(", 0 significantly worse"));
 }
 
@@ -78,6 +79,33 @@ TEST_CASE("check: a degraded stance detector or ZUPT fails the gate") {
   // Paired on the same walks, Holm across the 32 cells: the 9IEZ cells of C00 and C30 are flagged.
   CHECK_THAT(r.out, Catch::Contains("WORSE      9IEZ               C00") &&
                         Catch::Contains("same walks as the baseline: paired"));
+}
+
+TEST_CASE("check: the real walks match their baseline; a halved detector threshold fails them", "[shared]") {
+  // configs/real.yaml: 2 walks per cell (no test possible), 28 per algorithm over all
+  // configurations, where the gate judges. On real walks the halved threshold triples abs(ED)
+  // of 9IEZ (README, "CI regression check").
+  const std::string real = std::string(PDR_SOURCE_DIR) + "/configs/real.yaml";
+  const std::string baseline = std::string(PDR_SOURCE_DIR) + "/reports/baselines/real.json";
+  const std::string data = pdr::test::shared_dir() + "/datasets/iez";
+  TempDir dir;
+  REQUIRE(run_pdrbench(dir, {"run", real, "--data", data, "--out", dir.file("same")}).exit_code == 0);
+  const auto same = run_pdrbench(dir, {"check", dir.file("same"), "--baseline", baseline});
+  INFO(same.out << same.err);
+  CHECK(same.exit_code == 0);
+  CHECK_THAT(same.out, Catch::Contains("112 cell means compared and 8 per algorithm") &&
+                           Catch::Contains(", 0 significantly worse"));
+  std::string text = pdr::test::slurp(real);
+  const std::string from = "{label: 9IEZ, id: 9IEZ}";
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), "{label: 9IEZ, id: 9IEZ, parameters: {stance.gyro_threshold: 0.3}}  # rad/s");
+  REQUIRE(run_pdrbench(dir, {"run", dir.write("degraded.yaml", text), "--data", data, "--out", dir.file("degraded")})
+              .exit_code == 0);
+  const auto r = run_pdrbench(dir, {"check", dir.file("degraded"), "--baseline", baseline});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("WORSE      9IEZ               all  |ED|"));
 }
 
 TEST_CASE("check: a mean worse by more than the tolerance but not significantly passes") {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "datasets/input_error.hpp"
+#include "support/shared_data.hpp"
 
 using pdr::datasets::InputError;
 using pdr::experiments::DatasetKind;
@@ -83,6 +84,6 @@ TEST_CASE("config: a unit written beside a parameter must be its unit") {
 
 TEST_CASE("config: --data replaces the folder of real walks", "[shared]") {
   const auto c = parse_sweep_config("datasets: [{kind: real, path: /nonexistent}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n",
-                                    "t.yaml", std::string(PDR_SHARED_DIR) + "/datasets/iez");
-  CHECK(c.datasets[0].path == std::string(PDR_SHARED_DIR) + "/datasets/iez");
+                                    "t.yaml", pdr::test::shared_dir() + "/datasets/iez");
+  CHECK(c.datasets[0].path == pdr::test::shared_dir() + "/datasets/iez");
 }

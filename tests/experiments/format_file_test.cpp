@@ -105,9 +105,12 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
   CHECK(j["time_steps"]["gaps"] == 25);
   CHECK_THAT(run.err, Catch::Contains("25 time steps longer than 10 ms"));
   const double d2 = j["displacement_2d_m"], d3 = j["displacement_3d_m"], dist = j["distance_m"];
-  // Measured 13:20 UTC: 2D 0.182 m, 3D 0.356 m (vertical drift 0.31 m), path 24.38 m against the
-  // publisher's "about 25 m". Bounds leave room for filter retuning, not for a broken time base
-  // (fixed 0.01 s steps give metres).
+  // Measured: 2D 0.182 m, 3D 0.356 m (vertical drift 0.31 m), path 24.38 m against the
+  // publisher's "about 25 m". 2D bound: EP 0.01 of the 25 m loop, between the authors' 9IEZ on
+  // the C33 reference walk (EP 0.0066, reference_9iez.json) and simulator.md's 0.012; the
+  // publisher's smoother reaches 0.082 m (reference_xio.json). 3D: the same plus the 0.31 m
+  // vertical drift a forward-only filter keeps (README). A broken time base (fixed 0.01 s steps
+  // at 400 Hz) gives metres.
   CHECK(std::isfinite(d2));
   CHECK(d2 < 0.25);
   CHECK(d3 < 0.45);

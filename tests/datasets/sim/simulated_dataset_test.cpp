@@ -49,7 +49,11 @@ TEST_CASE("9IEZ on simulated C33 walks closes the loop like on the real ones", "
       REQUIRE(res.ok());
       const auto m = pdr::engine::compute_metrics(res.n_pos, rec.true_length_m);
       INFO("walk " << i << " imu " << imu);
-      CHECK(m.EP < 0.03);
+      // simulator.md's acceptance: 9IEZ EP below about 0.012 on unclipped configurations, as on
+      // the real walks (the authors' 9IEZ: EP 0.0066 on the C33 reference walk). Measured here
+      // 0.0014-0.0084. abs(ED) below 0.06, tighter than the spec's 0.1: measured 0.011-0.056
+      // (paths 1-6 % short of the course).
+      CHECK(m.EP < 0.012);
       CHECK(std::abs(m.ED) < 0.06);
     }
   }
