@@ -1,0 +1,110 @@
+#include "experiments/walk.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/metrics.hpp"
+#include "engine/time_step.hpp"
+#include "experiments/algorithm_config.hpp"
+#include "experiments/algorithm_params.hpp"
+#include "experiments/format_file.hpp"
+
+namespace pdr::experiments {
+
+namespace {
+
+/// The algorithm's time settings, read back through its parameters (time_step.hpp).
+std::pair<double, engine::TimeStepSettings> time_settings(const engine::Algorithm& a) {
+  double dt = 0.01;
+  engine::TimeStepSettings t;
+  for (const auto& p : a.parameters()) {
+    if (p.key == "dt") dt = p.value_si;
+    else if (p.key == "time.use_timestamps") t.use_timestamps = p.value_si != 0.0;
+    else if (p.key == "time.bad_step_policy") t.bad_step_policy = static_cast<int>(p.value_si);
+    else if (p.key == "time.gap_steps") t.gap_steps = p.value_si;
+    else if (p.key == "time.gap_policy") t.gap_policy = static_cast<int>(p.value_si);
+  }
+  return {dt, t};
+}
+
+nlohmann::json time_report(const std::string& file, const datasets::Recording& rec, const engine::Algorithm& a,
+                           std::vector<std::string>& warnings) {
+  const auto [dt, t] = time_settings(a);
+  const auto rep = engine::compute_time_steps(rec.samples, dt, t).report;
+  static constexpr const char* kBad[] = {"drop", "nominal", "fail"};
+  static constexpr const char* kGap[] = {"integrate", "nominal", "fail"};
+  const auto name = [](const char* const* names, int code) { return code >= 0 && code <= 2 ? names[code] : "?"; };
+  nlohmann::json gaps = nlohmann::json::array();
+  for (const auto& g : rep.longest_gaps) gaps.push_back({{"sample", g.sample}, {"t_s", g.t_s}, {"step_s", g.step_s}});
+  if (t.use_timestamps && rep.gaps > 0) {  // fixed-step runs: the loader's timestamp check warns
+    std::ostringstream w;
+    w << file << ": " << rep.gaps << " time steps longer than " << rep.gap_threshold_s * 1e3 << " ms (longest "
+      << rep.max_step_s * 1e3 << " ms); gap policy " << name(kGap, t.gap_policy);
+    warnings.push_back(w.str());
+  }
+  if (t.use_timestamps && rep.negative_steps > 0)  // zero steps are x-io's duplicated rows: counted in the JSON only
+    warnings.push_back(file + ": " + std::to_string(rep.negative_steps) + " time steps backwards; policy " +
+                       name(kBad, t.bad_step_policy));
+  return {{"use_timestamps", t.use_timestamps}, {"nominal_dt_s", dt}, {"steps", rep.steps},
+          {"zero_steps", rep.zero_steps}, {"negative_steps", rep.negative_steps},
+          {"bad_step_policy", name(kBad, t.bad_step_policy)}, {"gaps", rep.gaps},
+          {"gap_threshold_s", rep.gap_threshold_s}, {"gap_policy", name(kGap, t.gap_policy)},
+          {"min_step_s", rep.min_step_s}, {"max_step_s", rep.max_step_s}, {"mean_rate_hz", rep.mean_rate_hz},
+          {"longest_gaps", gaps}};
+}
+
+}  // namespace
+
+datasets::LoadedRecording load_walk(const WalkInput& in) {
+  datasets::LoadOptions load;
+  load.imu = in.imu;
+  load.true_length_m = in.true_length_m;
+  load.strict_timestamps = in.strict_time;
+  select_format(in.format, load);
+  if (!in.config.empty()) {
+    load.config = engine::parse_config_code(in.config);
+    if (!load.config) throw std::invalid_argument("unknown configuration '" + in.config + "' (C00 .. C33)");
+  }
+  return datasets::load_with_format(in.file, load);
+}
+
+void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
+                              const std::vector<std::string>& assignments) {
+  if (format) apply_format_settings(a, *format);  // the format's defaults first
+  if (!params_file.empty()) apply_algorithm_params(a, load_algorithm_params(params_file));
+  for (const auto& s : assignments) apply_assignment(a, s);
+}
+
+WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
+                     const std::string& format_name) {
+  WalkOutcome out;
+  const auto time_steps = time_report(file, rec, a, out.warnings);
+  out.result = a.run(rec.samples);
+  const auto& result = out.result;
+  if (!result.ok()) {
+    out.failure = file + ": " + a.id() + " failed: " + result.diag.failure;
+    return out;
+  }
+  const auto m = engine::compute_metrics(result.n_pos, rec.true_length_m);
+  auto& j = out.record;
+  j["file"] = file;
+  j["imu"] = rec.imu;
+  j["config"] = rec.config ? nlohmann::json(engine::config_code(*rec.config)) : nlohmann::json(nullptr);
+  j["format"] = format_name.empty() ? nlohmann::json(nullptr) : nlohmann::json(format_name);
+  j["algorithm"] = a.id();
+  j["samples"] = rec.samples.size();
+  j["stationary_samples"] = result.diag.stance_samples;
+  j["updates"] = result.diag.updates;
+  j["final_position"] = {m.final_position.x(), m.final_position.y(), m.final_position.z()};
+  j["distance_m"] = m.D_E;
+  j["EP"] = m.EP;
+  j["ED"] = m.ED;
+  j["displacement_2d_m"] = m.D_if;
+  j["displacement_3d_m"] = m.displacement_3d;
+  j["true_length_m"] = rec.true_length_m;
+  j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
+  j["time_steps"] = time_steps;
+  return out;
+}
+
+}  // namespace pdr::experiments

@@ -1,0 +1,47 @@
+#pragma once
+// One walk as `pdrbench walk` does it: the recording loaded from its options, the algorithm
+// configured in the walk's order, the run, and the JSON record walk prints. The command line and
+// the Python module (experiments/python) both call these, so both give the same numbers.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "datasets/loader.hpp"
+#include "engine/algorithm.hpp"
+
+namespace pdr::experiments {
+
+struct WalkInput {
+  std::string file;
+  int imu = 1;
+  std::string format = "auto";  ///< auto, iez, xio, si or a format description (YAML) file
+  std::string config;           ///< C<a><g> overriding the file name; empty = from the file
+  std::optional<double> true_length_m;  ///< D_T; 22.1 m otherwise
+  bool strict_time = false;
+};
+
+/// Reads the recording; throws datasets::InputError / std::invalid_argument on bad input.
+datasets::LoadedRecording load_walk(const WalkInput& in);
+
+/// Sets `a` (from make_algorithm_or_throw) in walk's order: the format's defaults (when `format`
+/// is given), the parameter file's values (configs/algorithms.yaml layout; empty = none), then the
+/// "key=value" assignments in field units as --set takes them. Throws std::invalid_argument or
+/// datasets::InputError naming the key, value or file:line.
+void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
+                              const std::vector<std::string>& assignments);
+
+struct WalkOutcome {
+  engine::RunResult result;
+  nlohmann::json record;              ///< what walk prints; null when the run failed
+  std::vector<std::string> warnings;  ///< time-step warnings, without the "pdrbench: warning: " prefix
+  std::string failure;                ///< "<file>: <id> failed: <why>"; empty when the run succeeded
+};
+
+/// Runs `a` on `rec`. `file` names the recording in the record and the messages; `format_name`
+/// is the format it was read in (null in the record when empty, e.g. a Python user's arrays).
+WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
+                     const std::string& format_name);
+
+}  // namespace pdr::experiments
