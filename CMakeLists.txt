@@ -12,9 +12,11 @@ option(PDR_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(PDR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PDR_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(PDR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PDR_PYTHON "Build the pdrbench Python module when python3-dev and pybind11-dev are found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(PdrWarnings)
+include(PdrPython)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

@@ -3,6 +3,7 @@ file(GLOB_RECURSE runner_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(FILTER runner_srcs EXCLUDE REGEX ".*/main\\.cpp$")
 list(FILTER runner_srcs EXCLUDE REGEX ".*/bench/.*")
 list(FILTER runner_srcs EXCLUDE REGEX ".*/fuzz/.*")
+list(FILTER runner_srcs EXCLUDE REGEX ".*/python/.*")
 add_library(pdr_experiments STATIC ${runner_srcs})
 add_library(pdr::experiments ALIAS pdr_experiments)
 target_include_directories(pdr_experiments PUBLIC "${PROJECT_SOURCE_DIR}")
@@ -18,6 +19,10 @@ set_target_properties(pdrbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BI
 
 if(PDR_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+
+if(PDR_PYTHON_ENABLED)
+  add_subdirectory(python)
 endif()
 
 if(PDR_BUILD_BENCHMARKS)

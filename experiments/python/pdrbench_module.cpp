@@ -1,0 +1,447 @@
+// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python (issue 17).
+// Arrays out of the engine are numpy views of its own memory (no copy); arrays in are checked
+// for dtype, shape and finite values, then copied once into the engine's sample layout. Every
+// engine call runs without the GIL. Bad input raises ValueError with the command line's message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "datasets/input_error.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
+#include "engine/registry.hpp"
+#include "experiments/algorithm_config.hpp"
+#include "experiments/config.hpp"
+#include "experiments/results.hpp"
+#include "experiments/runner.hpp"
+#include "experiments/walk.hpp"
+#include "reports/atomic_file.hpp"
+#include "reports/outputs.hpp"
+#include "reports/results_json.hpp"
+#include "stats/multiple_comparisons.hpp"
+#include "stats/nonparametric.hpp"
+#include "stats/shapiro_wilk.hpp"
+#include "stats/t_tests.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace pdr::python {
+
+namespace {
+
+/// Known ground truth of a recording. Only simulated walks have one today; the readers of the
+/// dataset catalogue fill it for their files once they land (load() leaves it None until then).
+struct Truth {
+  std::vector<double> t_s;          ///< at the samples [s from the first sample]
+  std::vector<engine::Vec3> n_pos;  ///< true position at the samples [m]
+  double length_m = 0.0;            ///< D_T [m]
+  py::dict details;                 ///< source-specific facts (speed, strides, ...)
+};
+
+struct Recording {
+  datasets::Recording rec;
+  std::optional<datasets::CsvFormat> format;  ///< the file format (its algorithm defaults); none for arrays
+  std::shared_ptr<Truth> truth;
+};
+
+struct Result {
+  engine::RunResult run;
+  py::dict metrics;     ///< walk's JSON record
+  py::dict parameters;  ///< every parameter after configuration, in its field unit
+  std::string algorithm;
+};
+
+// ---- numpy views -------------------------------------------------------------------------
+
+/// A read-only view of `count` rows of `cols` doubles starting at `first`, rows `row_bytes`
+/// apart, kept alive by `owner`. cols 0: a 1-D array.
+py::array view(const double* first, std::size_t count, std::size_t cols, std::size_t row_bytes, py::handle owner) {
+  static const double kNone = 0.0;  // numpy needs a pointer even for zero rows
+  if (count == 0) first = &kNone;
+  const auto n = static_cast<py::ssize_t>(count), rb = static_cast<py::ssize_t>(row_bytes);
+  py::array a = cols == 0 ? py::array(py::dtype::of<double>(), {n}, {rb}, first, owner)
+                          : py::array(py::dtype::of<double>(), {n, static_cast<py::ssize_t>(cols)},
+                                      {rb, static_cast<py::ssize_t>(sizeof(double))}, first, owner);
+  a.attr("setflags")("write"_a = false);
+  return a;
+}
+
+py::array vec3_view(const std::vector<engine::Vec3>& v, py::handle owner) {
+  static_assert(sizeof(engine::Vec3) == 3 * sizeof(double), "Vec3 rows must be 3 packed doubles");
+  return view(v.empty() ? nullptr : v.data()->data(), v.size(), 3, sizeof(engine::Vec3), owner);
+}
+
+/// One float64 input array of shape (n,) or (n, 3) (cols 0 or 3); TypeError / ValueError naming it.
+py::array checked_array(const py::handle& obj, const char* name, std::size_t cols, std::optional<py::ssize_t> n) {
+  if (!py::isinstance<py::array>(obj))
+    throw py::type_error(std::string(name) + " must be a numpy array, got " + std::string(py::str(py::type::of(obj).attr("__name__"))));
+  auto a = py::reinterpret_borrow<py::array>(obj);
+  if (!a.dtype().is(py::dtype::of<double>()))
+    throw py::type_error(std::string(name) + " must have dtype float64, got " + std::string(py::str(a.dtype())));
+  const std::string shape = cols == 0 ? "(N,)" : "(N, 3)";
+  if (a.ndim() != (cols == 0 ? 1 : 2) || (cols != 0 && a.shape(1) != 3))
+    throw py::value_error(std::string(name) + " must have shape " + shape + ", got " + std::string(py::str(a.attr("shape"))));
+  if (n && a.shape(0) != *n)
+    throw py::value_error(std::string(name) + " has " + std::to_string(a.shape(0)) + " rows, t has " + std::to_string(*n));
+  if (a.shape(0) == 0) throw py::value_error(std::string(name) + " is empty: a recording needs samples");
+  return a;
+}
+
+[[noreturn]] void not_finite(const char* name, py::ssize_t row, int col, double v) {
+  throw py::value_error(std::string(name) + "[" + std::to_string(row) + (col < 0 ? "" : ", " + std::to_string(col)) +
+                        "] is not finite: " + std::string(py::str(py::float_(v))));
+}
+
+std::shared_ptr<Recording> recording_from_arrays(const py::object& t, const py::object& accel, const py::object& gyro,
+                                                 const std::optional<std::string>& config, double true_length_m,
+                                                 const std::string& id) {
+  const auto ta = checked_array(t, "t", 0, std::nullopt);
+  const auto fa = checked_array(accel, "accel", 3, ta.shape(0));
+  const auto wa = checked_array(gyro, "gyro", 3, ta.shape(0));
+  if (!(true_length_m > 0.0) || !std::isfinite(true_length_m))
+    throw py::value_error("true_length_m must be a positive length in m, got " + std::to_string(true_length_m));
+  auto out = std::make_shared<Recording>();
+  auto& rec = out->rec;
+  rec.id = rec.source = id;
+  rec.true_length_m = true_length_m;
+  if (config) {
+    rec.config = engine::parse_config_code(*config);
+    if (!rec.config) throw py::value_error("unknown configuration '" + *config + "' (C00 .. C33)");
+  }
+  const auto tv = ta.unchecked<double, 1>();  // strided access: any memory layout is read as given
+  const auto fv = fa.unchecked<double, 2>();
+  const auto wv = wa.unchecked<double, 2>();
+  rec.samples.resize(static_cast<std::size_t>(ta.shape(0)));
+  for (py::ssize_t k = 0; k < ta.shape(0); ++k) {
+    auto& s = rec.samples[static_cast<std::size_t>(k)];
+    s.t_s = tv(k);
+    if (!std::isfinite(s.t_s)) not_finite("t", k, -1, s.t_s);
+    for (int i = 0; i < 3; ++i) {
+      s.b_f[i] = fv(k, i);
+      s.b_omega[i] = wv(k, i);
+      if (!std::isfinite(s.b_f[i])) not_finite("accel", k, i, s.b_f[i]);
+      if (!std::isfinite(s.b_omega[i])) not_finite("gyro", k, i, s.b_omega[i]);
+    }
+  }
+  return out;
+}
+
+// ---- conversions -------------------------------------------------------------------------
+
+py::object to_python(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      py::list l;
+      for (const auto& e : j) l.append(to_python(e));
+      return l;
+    }
+    case nlohmann::json::value_t::object: {
+      py::dict d;
+      for (const auto& [k, v] : j.items()) d[py::str(k)] = to_python(v);
+      return d;
+    }
+    default: throw std::logic_error("unexpected JSON value");
+  }
+}
+
+/// A Python value as --set writes it: true/false, or the shortest text giving the same double.
+std::string field_text(const std::string& key, const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::int_>(v)) return std::string(py::str(v));
+  if (py::hasattr(v, "__float__")) return std::string(py::repr(py::float_(py::reinterpret_borrow<py::object>(v))));
+  throw py::type_error("parameter " + key + " takes a number, a bool or a string, got " +
+                       std::string(py::str(py::type::of(v).attr("__name__"))));
+}
+
+py::dict parameter_dict(const engine::Algorithm& a) {
+  py::dict d;
+  for (const auto& p : a.parameters()) {
+    const double field = p.value_si / p.to_si;
+    d[py::str(p.key)] = p.unit == "bool" ? py::object(py::bool_(field != 0.0)) : py::object(py::float_(field));
+  }
+  return d;
+}
+
+void warn_all(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings)
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, w.c_str(), 2) != 0) throw py::error_already_set();  // warnings as errors
+}
+
+// ---- the API -----------------------------------------------------------------------------
+
+py::list algorithms() {
+  py::list out;
+  for (auto make : engine::algorithm_factories()) {
+    const auto a = make();
+    py::dict params;
+    for (const auto& p : a->parameters())
+      params[py::str(p.key)] = py::dict("unit"_a = p.unit, "default"_a = p.value_si / p.to_si, "doc"_a = p.doc);
+    out.append(py::dict("id"_a = a->id(), "description"_a = a->description(), "parameters"_a = params));
+  }
+  return out;
+}
+
+std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::string& format, int imu,
+                                const std::optional<std::string>& config, std::optional<double> true_length_m,
+                                bool strict_time) {
+  experiments::WalkInput in{path.string(), imu, format, config.value_or(""), true_length_m, strict_time};
+  auto out = std::make_shared<Recording>();
+  {
+    py::gil_scoped_release free;
+    auto loaded = experiments::load_walk(in);
+    out->rec = std::move(loaded.recording);
+    out->format = std::move(loaded.format);
+  }
+  return out;  // truth: none until the dataset catalogue's readers provide it
+}
+
+Result run(const std::string& algorithm, const Recording& recording, const std::optional<std::filesystem::path>& params_file,
+           const std::optional<py::dict>& params, const py::kwargs& kwargs) {
+  std::vector<std::string> assignments;
+  for (const auto* d : {params ? &*params : nullptr, static_cast<const py::dict*>(&kwargs)}) {
+    if (!d) continue;
+    for (const auto& [k, v] : *d) {
+      const auto key = py::str(k).cast<std::string>();
+      assignments.push_back(key + "=" + field_text(key, v));
+    }
+  }
+  Result r;
+  r.algorithm = algorithm;
+  experiments::WalkOutcome walk;
+  std::unique_ptr<engine::Algorithm> a;
+  {
+    py::gil_scoped_release free;
+    a = experiments::make_algorithm_or_throw(algorithm);
+    experiments::configure_walk_algorithm(*a, recording.format ? &*recording.format : nullptr, params_file ? params_file->string() : "",
+                                          assignments);
+    walk = experiments::run_walk(*a, recording.rec, recording.rec.source, recording.format ? recording.format->name : "");
+  }
+  warn_all(walk.warnings);
+  if (!walk.failure.empty()) throw py::value_error(walk.failure);
+  r.run = std::move(walk.result);
+  r.metrics = to_python(walk.record);
+  r.parameters = parameter_dict(*a);
+  return r;
+}
+
+py::object sweep(const std::filesystem::path& config_path, const std::optional<std::filesystem::path>& out,
+                 std::size_t threads) {
+  std::string json;
+  {
+    py::gil_scoped_release free;
+    const auto config = experiments::load_sweep_config(config_path.string());
+    if (out) reports::ensure_writable_dir(out->string());  // before any work, as `pdrbench run`
+    experiments::RunOptions ro;
+    ro.threads = threads;
+    ro.command_line = "pdrbench.sweep(" + config_path.string() + ")";
+    auto results = experiments::run_sweep(config, ro);
+    experiments::compute_statistics(results);
+    if (out) reports::write_outputs(out->string(), results, {config.outputs.figures, false});
+    json = reports::results_to_json(results);
+  }
+  return py::module_::import("json").attr("loads")(json);
+}
+
+py::list simulate(const std::string& config, int walks, std::uint64_t seed, int imu, const std::string& regime,
+                  double length_m) {
+  datasets::sim::SimulationRequest req;
+  const auto code = engine::parse_config_code(config);
+  if (!code) throw py::value_error("unknown configuration '" + config + "' (C00 .. C33)");
+  if (walks < 1 || walks > 99) throw py::value_error("walks must be 1 .. 99, got " + std::to_string(walks));
+  if (imu != 1 && imu != 2) throw py::value_error("imu must be 1 or 2, got " + std::to_string(imu));
+  req.config = *code;
+  req.seed = seed;
+  req.regime = datasets::sim::parse_regime(regime);
+  req.length_m = length_m;
+  py::list out;
+  for (int i = 1; i <= walks; ++i) {
+    auto r = std::make_shared<Recording>();
+    r->truth = std::make_shared<Truth>();
+    datasets::sim::WalkTruth truth;
+    {
+      py::gil_scoped_release free;
+      // Walk i alone, as the sweep materialises it (experiments/runner.cpp), so numbers match `pdrbench run`.
+      auto walk = datasets::sim::simulate_walk(req, i);
+      r->rec = datasets::sim::to_recording(walk, imu, req.config);
+      truth = std::move(walk.truth);
+    }
+    auto& t = *r->truth;
+    t.t_s = std::move(truth.t_s);
+    t.n_pos = std::move(truth.n_pos);
+    t.length_m = truth.length_m;
+    t.details = py::dict("source"_a = "simulated", "path_length_m"_a = truth.path_length_m,
+                         "speed_mps"_a = truth.speed_mps, "walking_time_s"_a = truth.walking_time_s,
+                         "strides"_a = truth.strides, "seed"_a = seed, "walk"_a = i);
+    out.append(py::cast(r));
+  }
+  return out;
+}
+
+// ---- statistics --------------------------------------------------------------------------
+
+py::dict welch_dict(const stats::WelchResult& r) {
+  return py::dict("n_a"_a = r.n_a, "n_b"_a = r.n_b, "mean_a"_a = r.mean_a, "mean_b"_a = r.mean_b, "t"_a = r.t,
+                  "df"_a = r.df, "p"_a = r.p, "p_less"_a = r.p_less, "p_greater"_a = r.p_greater,
+                  "ci_low"_a = r.ci_low, "ci_high"_a = r.ci_high, "conf_level"_a = r.conf_level);
+}
+
+void bind_stats(py::module_& m) {
+  m.def("shapiro", [](const std::vector<double>& x) {
+        const auto r = stats::shapiro_wilk(x);
+        return py::dict("n"_a = r.n, "W"_a = r.W, "p"_a = r.p);
+      }, "x"_a, "Shapiro-Wilk normality test (Royston's AS R94, as R's shapiro.test); 3 to 5000 values.");
+  m.def("welch", [](const std::vector<double>& a, const std::vector<double>& b, double conf_level) {
+        return welch_dict(stats::welch_t_test(a, b, conf_level));
+      }, "a"_a, "b"_a, "conf_level"_a = 0.95,
+      "Welch two-sample t-test (R's t.test(a, b)); the interval is of mean_a - mean_b.");
+  m.def("paired", [](const std::vector<double>& a, const std::vector<double>& b, double conf_level) {
+        if (a.size() != b.size())
+          throw py::value_error("paired t-test needs as many values in a (" + std::to_string(a.size()) + ") as in b (" +
+                                std::to_string(b.size()) + ")");
+        const auto r = stats::paired_t_test(a, b, conf_level);
+        return py::dict("n"_a = r.n, "mean_diff"_a = r.mean_diff, "t"_a = r.t, "df"_a = r.df, "p"_a = r.p,
+                        "ci_low"_a = r.ci_low, "ci_high"_a = r.ci_high, "conf_level"_a = r.conf_level);
+      }, "a"_a, "b"_a, "conf_level"_a = 0.95, "Paired t-test of a - b (R's t.test(a, b, paired = TRUE)).");
+  m.def("mannwhitney", [](const std::vector<double>& a, const std::vector<double>& b) {
+        const auto r = stats::mann_whitney_u(a, b);
+        return py::dict("n_a"_a = r.n_a, "n_b"_a = r.n_b, "U"_a = r.U, "p"_a = r.p);
+      }, "a"_a, "b"_a,
+      "Mann-Whitney U, normal approximation with tie and continuity correction (R's wilcox.test(exact = FALSE)).");
+  m.def("holm", [](const std::vector<double>& p) { return stats::holm_adjust(p); }, "p"_a,
+        "Holm's step-down adjusted p-values in input order (R's p.adjust(p, 'holm')).");
+}
+
+}  // namespace
+}  // namespace pdr::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace pdr::python;
+  using pdr::datasets::InputError;
+  namespace engine = pdr::engine;
+  m.doc() = "pdrbench: foot-mounted inertial PDR engine, readers, sweeps and statistics";
+  m.attr("__version__") = PDR_VERSION;
+  // What exits 2 on the command line: bad files and configs (InputError) and bad arguments
+  // (std::invalid_argument, which pybind11 already maps to ValueError).
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  py::class_<Truth, std::shared_ptr<Truth>>(m, "Truth", "Known ground truth of a recording")
+      .def_property_readonly("t", [](py::object self) {
+        const auto& t = self.cast<const Truth&>();
+        return view(t.t_s.empty() ? nullptr : t.t_s.data(), t.t_s.size(), 0, sizeof(double), self);
+      }, "time of each true position [s from the first sample]")
+      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const Truth&>().n_pos, self); },
+                             "true position N x 3 [m], navigation frame (z up)")
+      .def_readonly("length_m", &Truth::length_m, "true length D_T of the walk [m]")
+      .def_readonly("details", &Truth::details, "source-specific facts (speed, strides, seed, ...)");
+
+  py::class_<Recording, std::shared_ptr<Recording>>(m, "Recording", "One IMU's recording of one walk, SI units")
+      .def(py::init(&recording_from_arrays), "t"_a, "accel"_a, "gyro"_a, py::kw_only(), "config"_a = py::none(),
+           "true_length_m"_a = 22.1, "id"_a = "arrays",
+           "From float64 arrays t (N,) [s], accel (N, 3) [m/s^2], gyro (N, 3) [rad/s] in the body frame.")
+      .def_property_readonly("t", [](py::object self) {
+        const auto& s = self.cast<const Recording&>().rec.samples;
+        return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
+      }, "timestamps (N,) [s]")
+      .def_property_readonly("accel", [](py::object self) {
+        const auto& s = self.cast<const Recording&>().rec.samples;
+        return view(s.empty() ? nullptr : s[0].b_f.data(), s.size(), 3, sizeof(engine::ImuSample), self);
+      }, "specific force N x 3 [m/s^2], body frame")
+      .def_property_readonly("gyro", [](py::object self) {
+        const auto& s = self.cast<const Recording&>().rec.samples;
+        return view(s.empty() ? nullptr : s[0].b_omega.data(), s.size(), 3, sizeof(engine::ImuSample), self);
+      }, "angular rate N x 3 [rad/s], body frame")
+      .def_property_readonly("id", [](const Recording& r) { return r.rec.id; })
+      .def_property_readonly("source", [](const Recording& r) { return r.rec.source; })
+      .def_property_readonly("imu", [](const Recording& r) { return r.rec.imu; })
+      .def_property_readonly("config", [](const Recording& r) -> std::optional<std::string> {
+        return r.rec.config ? std::optional(engine::config_code(*r.rec.config)) : std::nullopt;
+      }, "MPU-6050 range configuration C<accel><gyro>, or None")
+      .def_property_readonly("format", [](const Recording& r) -> std::optional<std::string> {
+        return r.format ? std::optional(r.format->name) : std::nullopt;
+      }, "the file format it was read in (its algorithm defaults apply in run), or None")
+      .def_property("true_length_m", [](const Recording& r) { return r.rec.true_length_m; },
+                    [](Recording& r, double v) {
+                      if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("true_length_m must be a positive length in m");
+                      r.rec.true_length_m = v;
+                    }, "true length D_T of the walk [m], the denominator of EP and ED")
+      .def_property_readonly("clipped", [](const Recording& r) {
+        return py::dict("accel"_a = r.rec.clipped.accel_samples, "gyro"_a = r.rec.clipped.gyro_samples);
+      }, "samples with a saturated accelerometer / gyroscope axis")
+      .def_property_readonly("truth", [](const Recording& r) -> py::object {
+        return r.truth ? py::cast(r.truth) : py::none();
+      }, "ground truth (Truth), or None when the source has none (today: every loaded file)")
+      .def("__len__", [](const Recording& r) { return r.rec.samples.size(); })
+      .def("__repr__", [](const Recording& r) {
+        return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples>";
+      });
+
+  py::class_<Result>(m, "Result", "One algorithm's reconstruction of one recording")
+      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const Result&>().run.n_pos, self); },
+                             "position N x 3 [m], navigation frame (z up), starting at 0")
+      .def_property_readonly("stance", [](py::object self) {
+        const auto& s = self.cast<const Result&>().run.diag.stance;
+        static_assert(sizeof(bool) == sizeof(std::uint8_t));
+        static const std::uint8_t kNone = 0;
+        const auto n = static_cast<py::ssize_t>(s.size());
+        py::array a(py::dtype("bool"), {n}, {py::ssize_t{1}}, s.empty() ? &kNone : s.data(), self);
+        a.attr("setflags")("write"_a = false);
+        return a;
+      }, "stance detector output per sample (True = foot at rest)")
+      .def_property_readonly("b_gyro", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_gyro, self); },
+                             "gyro-bias estimate N x 3 [rad/s]; 0 rows for algorithms without bias states")
+      .def_property_readonly("b_accel", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_accel, self); },
+                             "accelerometer-bias estimate N x 3 [m/s^2]; 0 rows for algorithms without bias states")
+      .def_property_readonly("P_trace", [](py::object self) {
+        const auto& p = self.cast<const Result&>().run.diag.P_trace;
+        return view(p.empty() ? nullptr : p.data(), p.size(), 0, sizeof(double), self);
+      }, "trace of the error covariance per sample")
+      .def_property_readonly("C_nb_final", [](const Result& r) {
+        py::array_t<double> a({3, 3});
+        auto v = a.mutable_unchecked<2>();
+        for (py::ssize_t i = 0; i < 3; ++i)
+          for (py::ssize_t j = 0; j < 3; ++j) v(i, j) = r.run.C_nb_final(i, j);
+        return a;
+      }, "final attitude, body to navigation frame")
+      .def_readonly("metrics", &Result::metrics, "the record `pdrbench walk` prints (EP, ED, distance_m, ...)")
+      .def_readonly("parameters", &Result::parameters, "every parameter as run, in its field unit")
+      .def_readonly("algorithm", &Result::algorithm)
+      .def("__repr__", [](const Result& r) {
+        return "<pdrbench.Result " + r.algorithm + ": " + std::to_string(r.run.n_pos.size()) + " samples>";
+      });
+
+  m.def("algorithms", &algorithms, "Registered algorithms: id, description, parameters (unit, default, doc).");
+  m.def("load", &load, "path"_a, "format"_a = "auto", "imu"_a = 1, py::kw_only(), "config"_a = py::none(),
+        "true_length_m"_a = py::none(), "strict_time"_a = false,
+        "Reads a recording as `pdrbench walk FILE --format --imu --config --true-length --strict-time` does.");
+  m.def("run", &run, "algorithm"_a, "recording"_a, py::kw_only(), "params_file"_a = py::none(), "params"_a = py::none(),
+        "Runs a registered algorithm. Parameters in field units as --set takes them: "
+        "run('15IEZ+ZARU+MAD', rec, **{'madgwick.beta': 0.05}) or params={...}.");
+  m.def("sweep", &sweep, "config_path"_a, "out"_a = py::none(), "threads"_a = 0,
+        "Runs a sweep config as `pdrbench run` does; returns results.json as a dict (writes the outputs to `out` if given).");
+  m.def("simulate", &simulate, "config"_a = "C33", "walks"_a = 1, "seed"_a = 1, py::kw_only(), "imu"_a = 1,
+        "regime"_a = "seed", "length_m"_a = 22.1,
+        "Simulated walks 1 .. walks of a seed, with their truth, as the sweep's simulated datasets make them.");
+  auto s = m.def_submodule("stats", "Statistical tests on sequences of numbers (R's semantics)");
+  bind_stats(s);
+}
