@@ -3,7 +3,8 @@
 # Used by both README Quick start commands and by .ci/run.
 set -euo pipefail
 packages=(cmake g++ ninja-build libeigen3-dev libboost-dev nlohmann-json3-dev libyaml-cpp-dev
-          catch2 libcli11-dev libtbb-dev libbenchmark-dev)
+          catch2 libcli11-dev libtbb-dev libbenchmark-dev
+          python3-dev pybind11-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,3 +21,6 @@ elseif(PDR_PYTHON)
     message(STATUS "Python module: off (needs python3-dev and pybind11-dev; found Python3: ${Python3_FOUND}, pybind11: ${pybind11_FOUND})")
   endif()
 endif()
+if(NOT PDR_PYTHON_ENABLED)  # no stale module from an earlier configuration for .ci/run to test
+  file(REMOVE_RECURSE "${PROJECT_BINARY_DIR}/python")
+endif()
