@@ -39,15 +39,23 @@ def in_threads(rec, n):
 
 def test_python_runs_while_a_walk_runs(long_walk):
     """With the GIL held the main thread would stop for the whole walk; released, it keeps going."""
-    worker = threading.Thread(target=one_walk, args=(long_walk,))
+    span = {}
+
+    def timed_walk():
+        span["start"] = time.perf_counter()
+        one_walk(long_walk)
+        span["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=timed_walk)
     ticks = []
     worker.start()
     while worker.is_alive():
         ticks.append(time.perf_counter())
         time.sleep(0.001)
-    walk = ticks[-1] - ticks[0]
+    walk = span["end"] - span["start"]
     assert walk > 0.2, "the walk should be long enough to tell"
-    assert np.max(np.diff(ticks)) < 0.25 * walk
+    gaps = np.diff([span["start"], *[t for t in ticks if span["start"] < t < span["end"]], span["end"]])
+    assert gaps.max() < 0.25 * walk, f"the main thread stopped for {gaps.max():.3f} s of a {walk:.3f} s walk"
 
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="parallel runs need 2 cores")
