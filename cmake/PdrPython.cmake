@@ -1,6 +1,6 @@
 # The Python module (experiments/python): built when PDR_PYTHON is on and Python 3 with its
 # headers and pybind11 are found; otherwise off with a message. The C++ build never needs Python.
-# Sets PDR_PYTHON_ENABLED, and position-independent code for the static libraries the module links.
+# Sets PDR_PYTHON_ENABLED.
 set(PDR_PYTHON_ENABLED OFF)
 if(PDR_PYTHON AND PDR_SANITIZE)
   message(STATUS "Python module: off (a sanitized module cannot be loaded by an uninstrumented python)")
@@ -15,11 +15,14 @@ elseif(PDR_PYTHON)
   endif()
   if(Python3_FOUND AND pybind11_FOUND)
     set(PDR_PYTHON_ENABLED ON)
-    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
     message(STATUS "Python module: on (${Python3_EXECUTABLE}, Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
+  elseif(NOT Python3_FOUND)
+    message(STATUS "Python module: off (Python 3 with its headers not found: Debian python3-dev)")
   else()
-    message(STATUS "Python module: off (needs python3-dev and pybind11-dev; found Python3: ${Python3_FOUND}, pybind11: ${pybind11_FOUND})")
+    message(STATUS "Python module: off (pybind11 not found: Debian pybind11-dev)")
   endif()
+else()
+  message(STATUS "Python module: off (PDR_PYTHON=OFF)")
 endif()
 if(NOT PDR_PYTHON_ENABLED)  # no stale module from an earlier configuration for .ci/run to test
   file(REMOVE_RECURSE "${PROJECT_BINARY_DIR}/python")

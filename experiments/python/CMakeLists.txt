@@ -2,6 +2,14 @@
 # in <build>/python so that PYTHONPATH=build/python imports it, and installed where the
 # interpreter it was built for looks for packages.
 set(pkg_dir "${PROJECT_BINARY_DIR}/python/pdrbench")
+# The static libraries end up inside a shared object: position-independent code (only these, so
+# the executables keep their flags).
+foreach(lib pdr_engine pdr_stats pdr_datasets pdr_reports pdr_experiments)
+  get_target_property(type ${lib} TYPE)
+  if(type STREQUAL "STATIC_LIBRARY")
+    set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
 pybind11_add_module(pdrbench_python MODULE NO_EXTRAS pdrbench_module.cpp)
 set_target_properties(pdrbench_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY "${pkg_dir}")
 target_link_libraries(pdrbench_python PRIVATE pdr::experiments pdr::options)

@@ -23,7 +23,7 @@ def test_arrays_in_equal_a_si_file_in(tmp_path, walk_c33):
     real = pdrbench.load(walk_c33)
     t, accel, gyro = real.t.copy(), real.accel.copy(), real.gyro.copy()
     write_si_csv(tmp_path / "walk.csv", t, accel, gyro)
-    from_file = pdrbench.load(str(tmp_path / "walk.csv"))
+    from_file = pdrbench.load(tmp_path / "walk.csv")  # a pathlib.Path works as a str does
     from_arrays = pdrbench.Recording(t, accel, gyro)
     assert from_file.format == "si" and from_arrays.format is None
     for name in ("t", "accel", "gyro"):
