@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <type_traits>
+#include <variant>
 #include <string>
 #include <vector>
 
@@ -37,19 +39,11 @@ namespace pdr::python {
 
 namespace {
 
-/// Known ground truth of a recording. Only simulated walks have one today; the readers of the
-/// dataset catalogue fill it for their files once they land (load() leaves it None until then).
-struct Truth {
-  std::vector<double> t_s;          ///< at the samples [s from the first sample]
-  std::vector<engine::Vec3> n_pos;  ///< true position at the samples [m]
-  double length_m = 0.0;            ///< D_T [m]
-  py::dict details;                 ///< source-specific facts (speed, strides, ...)
-};
-
+/// A recording with its ground truth (datasets::Recording::truth, exposed as the Python class of
+/// its kind) and the format it was read in.
 struct Recording {
   datasets::Recording rec;
   std::optional<datasets::CsvFormat> format;  ///< the file format (its algorithm defaults); none for arrays
-  std::shared_ptr<Truth> truth;
 };
 
 struct Result {
@@ -77,6 +71,15 @@ py::array view(const double* first, std::size_t count, std::size_t cols, std::si
 py::array vec3_view(const std::vector<engine::Vec3>& v, py::handle owner) {
   static_assert(sizeof(engine::Vec3) == 3 * sizeof(double), "Vec3 rows must be 3 packed doubles");
   return view(v.empty() ? nullptr : v.data()->data(), v.size(), 3, sizeof(engine::Vec3), owner);
+}
+
+/// Per-sample flags (1 = at rest) as a read-only bool view.
+py::array flags_view(const std::vector<std::uint8_t>& v, py::handle owner) {
+  static_assert(sizeof(bool) == sizeof(std::uint8_t));
+  static const std::uint8_t kNone = 0;
+  py::array a(py::dtype("bool"), {static_cast<py::ssize_t>(v.size())}, {py::ssize_t{1}}, v.empty() ? &kNone : v.data(), owner);
+  a.attr("setflags")("write"_a = false);
+  return a;
 }
 
 /// One float64 input array of shape (n,) or (n, 3) (cols 0 or 3); TypeError / ValueError naming it.
@@ -207,7 +210,7 @@ std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::st
     out->rec = std::move(loaded.recording);
     out->format = std::move(loaded.format);
   }
-  return out;  // truth: none until the dataset catalogue's readers provide it
+  return out;  // with the truth, labels and scalars the file's reader found (today's CSV readers: none)
 }
 
 Result run(const std::string& algorithm, const Recording& recording, const std::optional<std::filesystem::path>& params_file,
@@ -271,22 +274,19 @@ py::list simulate(const std::string& config, int walks, std::uint64_t seed, int 
   py::list out;
   for (int i = 1; i <= walks; ++i) {
     auto r = std::make_shared<Recording>();
-    r->truth = std::make_shared<Truth>();
-    datasets::sim::WalkTruth truth;
     {
       py::gil_scoped_release free;
       // Walk i alone, as the sweep materialises it (experiments/runner.cpp), so numbers match `pdrbench run`.
       auto walk = datasets::sim::simulate_walk(req, i);
-      r->rec = datasets::sim::to_recording(walk, imu, req.config);
-      truth = std::move(walk.truth);
+      auto& rec = r->rec = datasets::sim::to_recording(walk, imu, req.config);
+      const auto& truth = walk.truth;
+      // The true path at the samples, on the IMU's clock (the simulator counts from the first sample).
+      datasets::TrajectoryTruth path{{}, truth.n_pos, true, true, "simulated course, z up"};
+      for (const auto& sample : rec.samples) path.t_s.push_back(sample.t_s);
+      rec.truth = std::move(path);
+      rec.scalars = {{"path_length_m", truth.path_length_m}, {"speed_mps", truth.speed_mps},
+                     {"walking_time_s", truth.walking_time_s}, {"strides", truth.strides}};
     }
-    auto& t = *r->truth;
-    t.t_s = std::move(truth.t_s);
-    t.n_pos = std::move(truth.n_pos);
-    t.length_m = truth.length_m;
-    t.details = py::dict("source"_a = "simulated", "path_length_m"_a = truth.path_length_m,
-                         "speed_mps"_a = truth.speed_mps, "walking_time_s"_a = truth.walking_time_s,
-                         "strides"_a = truth.strides, "seed"_a = seed, "walk"_a = i);
     out.append(py::cast(r));
   }
   return out;
@@ -326,6 +326,34 @@ void bind_stats(py::module_& m) {
         "Holm's step-down adjusted p-values in input order (R's p.adjust(p, 'holm')).");
 }
 
+/// The kinds of datasets::GroundTruth, arrays as views of the recording's memory.
+void bind_truth(py::module_& m) {
+  using datasets::TrajectoryTruth, datasets::FootstepTruth;
+  py::class_<TrajectoryTruth>(m, "TrajectoryTruth", "True positions with their own timestamps (motion capture, simulation)")
+      .def_property_readonly("kind", [](const TrajectoryTruth&) { return "trajectory"; })
+      .def_property_readonly("t", [](py::object self) {
+        const auto& t = self.cast<const TrajectoryTruth&>().t_s;
+        return view(t.empty() ? nullptr : t.data(), t.size(), 0, sizeof(double), self);
+      }, "time of each position (K,) [s], on the IMU's clock")
+      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const TrajectoryTruth&>().pos_m, self); },
+                             "true positions K x 3 [m] in `frame`")
+      .def_readonly("per_imu_sample", &TrajectoryTruth::per_imu_sample, "position k belongs to IMU sample k")
+      .def_readonly("z_up", &TrajectoryTruth::z_up)
+      .def_readonly("frame", &TrajectoryTruth::frame);
+  py::class_<FootstepTruth>(m, "FootstepTruth", "Measured floor positions of the foot's footfalls, per stride number")
+      .def_property_readonly("kind", [](const FootstepTruth&) { return "footsteps"; })
+      .def_readonly("stride", &FootstepTruth::stride)
+      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const FootstepTruth&>().pos_m, self); },
+                             "footfall positions K x 3 [m] in `frame`")
+      .def_readonly("frame", &FootstepTruth::frame);
+  py::class_<datasets::ClosedLoopTruth>(m, "ClosedLoopTruth", "The foot ends where it started")
+      .def_property_readonly("kind", [](const datasets::ClosedLoopTruth&) { return "closed_loop"; });
+  py::class_<datasets::LengthTruth>(m, "LengthTruth", "Only the walk's length is known")
+      .def_property_readonly("kind", [](const datasets::LengthTruth&) { return "length"; })
+      .def_readonly("length_m", &datasets::LengthTruth::length_m, "[m]")
+      .def_readonly("closed_loop", &datasets::LengthTruth::closed_loop);
+}
+
 }  // namespace
 }  // namespace pdr::python
 
@@ -345,15 +373,7 @@ PYBIND11_MODULE(_core, m) {
     }
   });
 
-  py::class_<Truth, std::shared_ptr<Truth>>(m, "Truth", "Known ground truth of a recording")
-      .def_property_readonly("t", [](py::object self) {
-        const auto& t = self.cast<const Truth&>();
-        return view(t.t_s.empty() ? nullptr : t.t_s.data(), t.t_s.size(), 0, sizeof(double), self);
-      }, "time of each true position [s from the first sample]")
-      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const Truth&>().n_pos, self); },
-                             "true position N x 3 [m], navigation frame (z up)")
-      .def_readonly("length_m", &Truth::length_m, "true length D_T of the walk [m]")
-      .def_readonly("details", &Truth::details, "source-specific facts (speed, strides, seed, ...)");
+  bind_truth(m);
 
   py::class_<Recording, std::shared_ptr<Recording>>(m, "Recording", "One IMU's recording of one walk, SI units")
       .def(py::init(&recording_from_arrays), "t"_a, "accel"_a, "gyro"_a, py::kw_only(), "config"_a = py::none(),
@@ -388,9 +408,20 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("clipped", [](const Recording& r) {
         return py::dict("accel"_a = r.rec.clipped.accel_samples, "gyro"_a = r.rec.clipped.gyro_samples);
       }, "samples with a saturated accelerometer / gyroscope axis")
-      .def_property_readonly("truth", [](const Recording& r) -> py::object {
-        return r.truth ? py::cast(r.truth) : py::none();
-      }, "ground truth (Truth), or None when the source has none (today: every loaded file)")
+      .def_property_readonly("truth", [](py::object self) -> py::object {
+        return std::visit([&](const auto& g) -> py::object {
+          if constexpr (std::is_same_v<std::decay_t<decltype(g)>, std::monostate>) return py::none();
+          else return py::cast(&g, py::return_value_policy::reference_internal, self);
+        }, self.cast<const Recording&>().rec.truth);
+      }, "what the dataset knows of the true motion (TrajectoryTruth, FootstepTruth, ClosedLoopTruth, "
+         "LengthTruth), or None")
+      .def_property_readonly("labels", [](py::object self) {
+        py::dict d;
+        for (const auto& [name, v] : self.cast<const Recording&>().rec.labels) d[py::str(name)] = flags_view(v, self);
+        return d;
+      }, "per-sample stance labels stored with the recording, by name (True = at rest)")
+      .def_property_readonly("scalars", [](const Recording& r) { return r.rec.scalars; },
+                             "named numbers stored with the recording (a simulated walk: its true speed, strides, ...)")
       .def("__len__", [](const Recording& r) { return r.rec.samples.size(); })
       .def("__repr__", [](const Recording& r) {
         return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples>";
@@ -399,15 +430,8 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Result>(m, "Result", "One algorithm's reconstruction of one recording")
       .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const Result&>().run.n_pos, self); },
                              "position N x 3 [m], navigation frame (z up), starting at 0")
-      .def_property_readonly("stance", [](py::object self) {
-        const auto& s = self.cast<const Result&>().run.diag.stance;
-        static_assert(sizeof(bool) == sizeof(std::uint8_t));
-        static const std::uint8_t kNone = 0;
-        const auto n = static_cast<py::ssize_t>(s.size());
-        py::array a(py::dtype("bool"), {n}, {py::ssize_t{1}}, s.empty() ? &kNone : s.data(), self);
-        a.attr("setflags")("write"_a = false);
-        return a;
-      }, "stance detector output per sample (True = foot at rest)")
+      .def_property_readonly("stance", [](py::object self) { return flags_view(self.cast<const Result&>().run.diag.stance, self); },
+                             "stance detector output per sample (True = foot at rest)")
       .def_property_readonly("b_gyro", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_gyro, self); },
                              "gyro-bias estimate N x 3 [rad/s]; 0 rows for algorithms without bias states")
       .def_property_readonly("b_accel", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_accel, self); },

@@ -5,9 +5,11 @@ Arrays are numpy, SI units (m/s^2, rad/s, s, m); parameters are in the field uni
 command line prints before exiting with status 2.
 """
 from . import stats
-from ._core import Recording, Result, Truth, __version__, algorithms, load, run, simulate, sweep
+from ._core import (ClosedLoopTruth, FootstepTruth, LengthTruth, Recording, Result, TrajectoryTruth, __version__,
+                    algorithms, load, run, simulate, sweep)
 
-__all__ = ["Recording", "Result", "Truth", "algorithms", "load", "run", "simulate", "stats", "sweep", "walks_frame"]
+__all__ = ["ClosedLoopTruth", "FootstepTruth", "LengthTruth", "Recording", "Result", "TrajectoryTruth", "algorithms",
+           "load", "run", "simulate", "stats", "sweep", "walks_frame"]
 
 
 def walks_frame(results):

@@ -21,16 +21,36 @@ class AlgorithmInfo(TypedDict):
     description: str
     parameters: dict[str, ParameterInfo]
 
-class Truth:
-    """Known ground truth of a recording (today: simulated walks only)."""
+class TrajectoryTruth:
+    """True positions with their own timestamps (motion capture, simulation)."""
+    kind: str  # "trajectory"
     @property
-    def t(self) -> Float64Array: ...  # (K,) s from the first sample
+    def t(self) -> Float64Array: ...  # (K,) s, on the IMU's clock
     @property
-    def position(self) -> Float64Array: ...  # (K, 3) m, navigation frame, z up
+    def position(self) -> Float64Array: ...  # (K, 3) m, in `frame`
+    per_imu_sample: bool  # position k belongs to IMU sample k
+    z_up: bool
+    frame: str
+
+class FootstepTruth:
+    """Measured floor positions of the instrumented foot's footfalls, per stride number."""
+    kind: str  # "footsteps"
+    stride: list[int]
     @property
-    def length_m(self) -> float: ...
-    @property
-    def details(self) -> dict[str, Any]: ...
+    def position(self) -> Float64Array: ...  # (K, 3) m
+    frame: str
+
+class ClosedLoopTruth:
+    """The foot ends where it started."""
+    kind: str  # "closed_loop"
+
+class LengthTruth:
+    """Only the walk's length is known."""
+    kind: str  # "length"
+    length_m: float
+    closed_loop: bool
+
+Truth = TrajectoryTruth | FootstepTruth | ClosedLoopTruth | LengthTruth
 
 class Recording:
     """One IMU's recording of one walk. t, accel, gyro are read-only views (no copy)."""
@@ -65,6 +85,10 @@ class Recording:
     def clipped(self) -> dict[str, int]: ...
     @property
     def truth(self) -> Truth | None: ...
+    @property
+    def labels(self) -> dict[str, npt.NDArray[np.bool_]]: ...  # stored stance labels, True = at rest
+    @property
+    def scalars(self) -> dict[str, float]: ...
     def __len__(self) -> int: ...
 
 class Result:

@@ -78,9 +78,10 @@ def test_recording_fields():
     assert rec.true_length_m == 22.1
 
 
-def test_loaded_files_have_no_truth_yet(walk_c33):
-    # the extension point: readers of datasets with ground truth fill Recording.truth
-    assert pdrbench.load(walk_c33).truth is None
+def test_the_prototype_csv_has_no_truth(walk_c33):
+    # readers of datasets with ground truth fill datasets::Recording::truth; this format has none
+    rec = pdrbench.load(walk_c33)
+    assert (rec.truth, rec.labels, rec.scalars) == (None, {}, {})
 
 
 GOOD = dict(t=np.arange(4) * 0.01, accel=np.zeros((4, 3)), gyro=np.zeros((4, 3)))

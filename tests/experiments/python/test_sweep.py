@@ -67,13 +67,20 @@ def test_simulate_equals_the_simulate_command(tmp_path):
         for name in ("t", "accel", "gyro"):
             assert np.array_equal(getattr(rec, name), getattr(written, name))
         truth = json.loads(Path(str(path) + ".truth.json").read_text())
-        assert rec.truth.length_m == truth["true_length_m"] == 22.1
-        assert rec.truth.details["strides"] == truth["strides"]
+        assert rec.true_length_m == truth["true_length_m"] == 22.1
+        assert rec.scalars["strides"] == truth["strides"]
+        assert rec.scalars["speed_mps"] == pytest.approx(truth["speed_mps"], rel=5e-10)  # written with 10 digits
+        assert isinstance(rec.truth, pdrbench.TrajectoryTruth) and rec.truth.kind == "trajectory"
+        assert rec.truth.per_imu_sample and rec.truth.z_up
         rows = np.array(truth["trajectory"]["rows"])
         assert rec.truth.position.shape == (len(rec), 3)
+        assert np.array_equal(rec.truth.t, rec.t)  # on the IMU's clock, sample by sample
         # the truth file writes 6 significant digits (sim_writer.cpp): half a unit of the 6th digit
-        np.testing.assert_allclose(rec.truth.t, rows[:, 0], rtol=5e-6, atol=0)
+        np.testing.assert_allclose(rec.truth.t - rec.t[0], rows[:, 0], rtol=5e-6, atol=1e-12)
         np.testing.assert_allclose(rec.truth.position, rows[:, 1:], rtol=5e-6, atol=1e-9)
+    truth = recordings[0].truth
+    del recordings, rec
+    assert truth.position.shape[1] == 3  # the truth keeps its recording alive
 
 
 def test_simulated_walks_run_as_in_the_sweep(tmp_path):
