@@ -230,9 +230,9 @@ Result run(const std::string& algorithm, const Recording& recording, const std::
   {
     py::gil_scoped_release free;
     a = experiments::make_algorithm_or_throw(algorithm);
-    experiments::configure_walk_algorithm(*a, recording.format ? &*recording.format : nullptr, params_file ? params_file->string() : "",
-                                          assignments);
-    walk = experiments::run_walk(*a, recording.rec, recording.rec.source, recording.format ? recording.format->name : "");
+    const auto* format = recording.format ? &*recording.format : nullptr;
+    experiments::configure_walk_algorithm(*a, format, params_file ? params_file->string() : "", assignments);
+    walk = experiments::run_walk(*a, recording.rec, recording.rec.source, format ? format->name : "");
   }
   warn_all(walk.warnings);
   if (!walk.failure.empty()) throw py::value_error(walk.failure);

@@ -12,7 +12,7 @@ import pdrbench
 
 # %% 30 walks of the 22.1 m circuit with both sensors at +-16 g / +-2000 deg/s, with their truth
 walks = pdrbench.simulate("C33", walks=30, seed=1)
-print(f"{len(walks)} walks, {walks[0].truth.length_m} m each, {len(walks[0])} samples in the first")
+print(f"{len(walks)} walks of {walks[0].true_length_m} m, the first {walks[0].scalars['speed_mps']:.2f} m/s")
 
 
 # %% reconstruct each walk; runs release the GIL, so the threads share the cores

@@ -60,11 +60,20 @@ def test_python_runs_while_a_walk_runs(long_walk):
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="parallel runs need 2 cores")
 def test_two_threads_take_about_one_walk(long_walk):
-    # With the GIL held two threads take 2x one walk; released, about 1x on 2 free cores. Best of
-    # three against noise. On a machine whose other work leaves this process less than a core,
-    # wall time cannot show parallelism (the test above still shows the release): skip there.
-    one, one_cpu = min(seconds(lambda: one_walk(long_walk)) for _ in range(3))
-    if one_cpu < 0.8 * one:
-        pytest.skip(f"machine busy: one walk got {one_cpu / one:.2f} of a core")
-    two, _ = min(seconds(lambda: in_threads(long_walk, 2)) for _ in range(3))
-    assert two < 1.6 * one, f"one walk {one:.3f} s, two in threads {two:.3f} s"
+    # With the GIL held two threads take 2x one walk; released, about 1x on 2 free cores. Other
+    # work on the machine changes both, so each round times one walk and then two in threads
+    # back to back (best of two each) and passes when a round shows the overlap. Rounds in which
+    # one walk got less than 0.8 of a core cannot show it (the test above still shows the release).
+    rounds = []
+    for _ in range(5):
+        one, one_cpu = min(seconds(lambda: one_walk(long_walk)) for _ in range(2))
+        two, _ = min(seconds(lambda: in_threads(long_walk, 2)) for _ in range(2))
+        if one_cpu < 0.8 * one:
+            continue
+        rounds.append((one, two))
+        if two < 1.6 * one:
+            return
+    if not rounds:
+        pytest.skip("machine busy: one walk never got 0.8 of a core")
+    pytest.fail("two walks in threads took 1.6x one walk or more: " +
+                ", ".join(f"{two:.3f} s vs {one:.3f} s" for one, two in rounds))
