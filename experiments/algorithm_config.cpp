@@ -39,8 +39,23 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
   throw std::invalid_argument("unknown parameter '" + std::string(key) + "' for " + a.id() + " (known: " + keys + ")");
 }
 
+namespace {
+bool declares(const engine::Algorithm& a, std::string_view key) {
+  for (const auto& p : a.parameters())
+    if (p.key == key) return true;
+  return false;
+}
+}  // namespace
+
 void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format) {
   for (const auto& [key, value] : format.algorithm_settings) {
+    // A format's defaults serve every algorithm: a key this one lacks (XIO has no alignment)
+    // is skipped when another registered algorithm declares it; a key none declares is a typo.
+    if (!declares(a, key)) {
+      bool anywhere = false;
+      for (auto make : engine::algorithm_factories()) anywhere = anywhere || declares(*make(), key);
+      if (anywhere) continue;
+    }
     try {
       set_field_parameter(a, key, value);
     } catch (const std::invalid_argument& e) {

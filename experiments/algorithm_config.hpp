@@ -18,7 +18,8 @@ std::unique_ptr<engine::Algorithm> make_algorithm_or_throw(std::string_view id);
 void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value);
 
 /// A file format's algorithm defaults (datasets::CsvFormat::algorithm_settings: the x-io
-/// format's 400 Hz step, for one), applied before a user's own parameters; errors name the format.
+/// format's 400 Hz step, for one), applied before a user's own parameters; keys the algorithm
+/// lacks but another registered one declares are skipped; errors name the format.
 void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format);
 
 /// "key=value" as given to --set.

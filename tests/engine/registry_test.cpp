@@ -35,15 +35,30 @@ TEST_CASE("registry ids are unique and resolvable", "[engine][registry]") {
   CHECK_FALSE(make_algorithm("no-such-algorithm"));
 }
 
+/// Samples at the start that an algorithm may spend settling at rest. Only XIO has any, by
+/// construction: x-io's AHRS starts level while the foot is tilted, so its first Earth
+/// accelerations exceed the moving threshold, and x-io's method never corrects a run that is
+/// moving at sample 0 (xio_gait_tracking.md s8, s10); its margin echo follows within 2 margins.
+std::size_t settling_samples(const Algorithm& a, const RunResult& r) {
+  if (a.id() != "XIO") return 0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < r.diag.stance.size(); ++i)
+    if (!r.diag.stance[i]) k = i + 1;
+  return k;
+}
+
 TEST_CASE("battery: a foot at rest stays put", "[engine][battery]") {
   const auto imu = pdr::test::make_rest(20.0, 0.4, 0.03, 0.0017);
   for_each_algorithm([&](const Algorithm& a) {
     const auto r = a.run(imu);
     REQUIRE(r.ok());
-    CHECK(r.diag.stance_samples == imu.size());
+    const std::size_t settle = settling_samples(a, r);
+    CHECK(settle <= 20);  // XIO: 0.2 s at 100 Hz, 2 margins of int(0.1 fs)
+    CHECK(r.diag.stance_samples >= imu.size() - settle);  // all at rest after settling
     double worst = 0.0;
-    for (const auto& p : r.n_pos) worst = std::max(worst, p.norm());
-    CHECK(worst < 1e-3);  // m, over 20 s of noisy rest
+    for (std::size_t k = settle; k < r.n_pos.size(); ++k) worst = std::max(worst, (r.n_pos[k] - r.n_pos[settle]).norm());
+    CHECK(worst < 1e-3);                     // m, over 20 s of noisy rest
+    CHECK(r.n_pos[settle].norm() < 5e-3);    // m, XIO's start-up drift (9 mm on x-io's 400 Hz short walk, s13)
   });
 }
 

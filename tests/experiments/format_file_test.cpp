@@ -136,6 +136,29 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
   CHECK(k["displacement_3d_m"] == j["displacement_3d_m"]);
 }
 
+TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm; format keys XIO lacks are skipped, typos are not",
+          "[experiments][format_file][shared]") {
+  pdr::test::TempDir d;
+  const auto short_walk = pdr::test::run_pdrbench(
+      d, {"walk", pdr::test::shared_file("datasets/xio/short_walk.csv"), "--format", "xio", "-a", "XIO"});
+  INFO("stderr: " << short_walk.err);
+  REQUIRE(short_walk.exit_code == 0);
+  const auto s = nlohmann::json::parse(short_walk.out);
+  CHECK(std::abs(s["displacement_3d_m"].get<double>() - 0.0815038513861089) < 1e-9);  // reference_xio.json
+  CHECK(s["updates"] == 17);  // moving periods (xio_gait_tracking.md s13)
+  const auto long_walk = pdr::test::run_pdrbench(
+      d, {"walk", pdr::test::shared_file("datasets/xio/long_walk.csv"), "--format", "xio", "-a", "XIO"});
+  REQUIRE(long_walk.exit_code == 0);
+  CHECK(std::round(nlohmann::json::parse(long_walk.out)["displacement_3d_m"].get<double>() * 1e3) == 421.0);
+
+  const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n0.01,0,0,9.81,0,0,0\n");
+  const auto yaml = d.write("f.yaml", "header: true\ntime: {column: 1}\naccel: {columns: [2, 3, 4], unit: m/s^2}\n"
+                                      "gyro: {columns: [5, 6, 7], unit: rad/s}\nalgorithm: {stance.windw_s: 0.1}\n");
+  const auto typo = pdr::test::run_pdrbench(d, {"walk", csv, "--format", yaml, "-a", "XIO"});
+  CHECK(typo.exit_code == 2);
+  CHECK_THAT(typo.err, Catch::Contains("unknown parameter 'stance.windw_s'"));
+}
+
 TEST_CASE("walk --format: unknown names and bad description files exit 2 naming file:line", "[experiments][format_file]") {
   pdr::test::TempDir d;
   const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n");
