@@ -18,6 +18,7 @@ struct RunDiagnostics {
   std::vector<std::uint8_t> stance;  ///< detector output per sample (1 = at rest)
   std::size_t stance_samples = 0;
   std::size_t updates = 0;           ///< measurement updates applied
+  std::vector<Vec3> n_vel;           ///< velocity per sample, navigation frame [m/s] (IEZ filters)
   std::vector<Vec3> b_gyro;          ///< gyro-bias estimate per sample [rad/s]
   std::vector<Vec3> b_accel;         ///< accelerometer-bias estimate per sample [m/s^2]
   std::vector<double> P_trace;       ///< trace of the error covariance per sample

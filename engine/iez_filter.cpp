@@ -5,6 +5,7 @@
 
 #include "engine/error_state.hpp"
 #include "engine/measurements.hpp"
+#include "engine/rts_smoother.hpp"
 #include "engine/strapdown.hpp"
 
 namespace pdr::engine {
@@ -21,6 +22,63 @@ VecN<L::kSize> process_noise(const IezSettings& s, double dt) {
     q.template segment<3>(L::kAccelBias).setConstant(s.sigma_accel_bias_rw * s.sigma_accel_bias_rw * dt);
   }
   return q;
+}
+
+/// The stance update's residual: [v^n] for 9 states, [v^n, w - b_w] for 15 (eqs. 13-15, 29).
+template <class L>
+using StanceResidual = VecN<L::kHasBiases ? 6 : 3>;
+
+/// The stance update from its residual, the same in the forward pass and the smoother's replay.
+template <class L>
+VecN<L::kSize> stance_update(ErrorStateEkf<L::kSize>& ekf, const StanceResidual<L>& z, const IezSettings& s) {
+  if constexpr (L::kHasBiases)
+    return ekf.update(zupt_zaru_selection<L>(z.template head<3>(), z.template tail<3>(), s.sigma_zupt, s.sigma_zaru));
+  else
+    return ekf.update(zupt_selection<L>(z, s.sigma_zupt));
+}
+
+/// What the RTS replay needs of forward step k: F's inputs (C_nb as a quaternion, f^n, dt) and
+/// the stance residual. 15 states: 14 doubles = 112 bytes per sample; 9 states: 11 = 88 bytes.
+template <class L>
+struct StepLog {
+  Vec4 q_nb = Vec4(1.0, 0.0, 0.0, 0.0);
+  Vec3 n_f = Vec3::Zero();
+  double dt = 0.0;  ///< 0: a dropped sample, F = I and no noise
+  StanceResidual<L> z = StanceResidual<L>::Zero();
+};
+
+/// Backward pass: corrects n_pos, n_vel and the biases of every sample by the smoothed error
+/// (attitude, position and velocity errors are estimate minus truth, biases truth minus
+/// estimate: the signs of the forward correction, error_state.hpp).
+template <class L>
+void rts_smooth(RunResult& out, const std::vector<StepLog<L>>& log, const RtsSmoother<L::kSize>& rts,
+                const IezSettings& s) {
+  constexpr int N = L::kSize;
+  auto& diag = out.diag;
+  rts.smooth(
+      [&](std::size_t k, const MatN<N>& P_prev) {
+        const auto& g = log[k];
+        RtsStep<N> st;
+        ErrorStateEkf<N> ekf;
+        ekf.P = P_prev;
+        if (g.dt > 0.0) {
+          const auto F = transition_blocks<L>(g.n_f, quat_to_C_nb(g.q_nb), g.dt);
+          ekf.predict(F, process_noise<L>(s, g.dt));
+          st.F = F.dense();
+        }
+        st.P_prior = ekf.P;
+        if (g.dt > 0.0 && diag.stance[k]) st.dx = stance_update<L>(ekf, g.z, s);
+        st.P_post = ekf.P;
+        return st;
+      },
+      [&](std::size_t k, const VecN<N>& e) {
+        out.n_pos[k] -= e.template segment<3>(L::kPos);
+        diag.n_vel[k] -= e.template segment<3>(L::kVel);
+        if constexpr (L::kHasBiases) {
+          diag.b_gyro[k] += e.template segment<3>(L::kGyroBias);
+          diag.b_accel[k] += e.template segment<3>(L::kAccelBias);
+        }
+      });
 }
 
 template <class L>
@@ -58,6 +116,11 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
 
   out.n_pos.resize(n);
   out.n_pos[0] = nav.n_pos;
+  diag.n_vel.resize(n);
+  diag.n_vel[0] = nav.n_vel;
+  std::vector<StepLog<L>> log(s.smoother_rts ? n : 0);
+  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0);
+  if (s.smoother_rts) rts.store(0, ekf.P);
   diag.P_trace.resize(n);
   diag.P_trace[0] = ekf.P.trace();
   if constexpr (L::kHasBiases) {
@@ -83,6 +146,8 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
     }
     if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
       out.n_pos[k] = nav.n_pos;
+      diag.n_vel[k] = nav.n_vel;
+      if (s.smoother_rts) rts.store(k, ekf.P);  // log[k].dt = 0: the replay keeps P
       diag.P_trace[k] = diag.P_trace[k - 1];
       if constexpr (L::kHasBiases) {
         diag.b_gyro[k] = b_gyro;
@@ -103,13 +168,16 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
     }
     const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);  // eqs. (6)-(8), trapezoid
     ekf.predict(transition_blocks<L>(n_f, nav.C_nb, dt), q_diag);  // blockwise F P F^T
+    if (s.smoother_rts) log[k] = StepLog<L>{C_nb_to_quat(nav.C_nb), n_f, dt, StanceResidual<L>::Zero()};
 
     if (diag.stance[k]) {
-      VecN<L::kSize> dx;  // H selects states: the update works on sub-blocks of P
+      StanceResidual<L> z;  // H selects states: the update works on sub-blocks of P
       if constexpr (L::kHasBiases)
-        dx = ekf.update(zupt_zaru_selection<L>(nav.n_vel, w, s.sigma_zupt, s.sigma_zaru));
+        z << nav.n_vel, w;
       else
-        dx = ekf.update(zupt_selection<L>(nav.n_vel, s.sigma_zupt));
+        z = nav.n_vel;
+      if (s.smoother_rts) log[k].z = z;
+      const VecN<L::kSize> dx = stance_update<L>(ekf, z, s);
       ++diag.updates;
       nav.C_nb = attitude_correction(nav.C_nb, dx.template segment<3>(L::kAtt));
       nav.n_vel -= dx.template segment<3>(L::kVel);
@@ -126,14 +194,17 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
       return out;
     }
     out.n_pos[k] = nav.n_pos;
+    diag.n_vel[k] = nav.n_vel;
     diag.P_trace[k] = ekf.P.trace();
+    if (s.smoother_rts) rts.store(k, ekf.P);
     if constexpr (L::kHasBiases) {
       diag.b_gyro[k] = b_gyro;
       diag.b_accel[k] = b_accel;
     }
   }
   if (diag.updates == 0) diag.failure = "no zero-velocity update: the detector never found the foot at rest";
-  out.C_nb_final = nav.C_nb;
+  out.C_nb_final = nav.C_nb;  // the last smoothed state is the filtered one
+  if (s.smoother_rts && diag.failure.empty()) rts_smooth<L>(out, log, rts, s);
   return out;
 }
 

@@ -32,6 +32,7 @@ struct IezSettings {
   double prior_gyro_bias = 1e-4;        ///< gyro-bias prior sd [rad/s]
   double prior_accel_bias = 20e-3 * kReferenceGravity;  ///< accel-bias prior sd [m/s^2] (20 mg: datasheet +-50..80 mg as 3 sigma)
   MadgwickSettings madgwick = kDefaultMadgwick;
+  bool smoother_rts = false;  ///< offline: fixed-interval RTS smoothing after the forward pass (rts_smoother.hpp)
 };
 inline constexpr IezSettings kDefaultIez{};
 
@@ -60,6 +61,7 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"ekf.prior_accel_bias", "mg", mg, "accel-bias prior sd (15 states)"}, s.prior_accel_bias);
   f(ParameterInfo{"madgwick.beta", "rad/s", 1.0, "Madgwick gradient gain"}, s.madgwick.beta);
   f(ParameterInfo{"madgwick.feedback", "bool", 1.0, "feed EKF attitude corrections into Madgwick"}, s.madgwick.feedback);
+  f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"}, s.smoother_rts);
 }
 
 /// Runs the filter with the 9-state (ZUPT) or 15-state (ZUPT+ZARU) layout.

@@ -12,7 +12,9 @@ namespace pdr::engine {
   X(make_15iez_zaru)      \
   X(make_15iez_zaru_mad)  \
   X(make_zvr)             \
-  X(make_xio)
+  X(make_xio)             \
+  X(make_9iez_rts)        \
+  X(make_15iez_zaru_rts)
 
 #define PDR_DECLARE(name) std::unique_ptr<Algorithm> name();
 PDR_ALGORITHMS(PDR_DECLARE)

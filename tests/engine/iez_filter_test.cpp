@@ -1,10 +1,12 @@
 #include "engine/iez_filter.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "datasets/loader.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "engine/registry.hpp"
 #include "support/shared_data.hpp"
@@ -114,4 +116,77 @@ TEST_CASE("too few samples and a foot never at rest are reported as failures", "
   const auto r2 = run_iez(moving, kDefaultIez, 15, Orientation::kIntegration);
   CHECK_FALSE(r2.ok());
   CHECK_THAT(r2.diag.failure, Catch::Contains("no zero-velocity update"));
+}
+
+namespace {
+/// Errors against the truth (shifted to start at 0), both trajectories turned about z by the
+/// heading that best fits the *filtered* one (2D Procrustes), so both are judged in the filter's
+/// frame: horizontal RMS position error, and RMS 3D error of the displacement since the last
+/// stance sample (the swing's shape, what a footstep metric sees).
+struct TruthErrors {
+  double horizontal = 0.0, swing = 0.0;
+};
+std::array<TruthErrors, 2> errors_to_truth(const std::vector<Vec3>& filtered, const std::vector<Vec3>& smoothed,
+                                           const std::vector<Vec3>& truth, const std::vector<std::uint8_t>& stance) {
+  double sxx = 0.0, sxy = 0.0;  // angle maximising sum truth . R p
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const Vec3 t = truth[k] - truth[0];
+    sxx += filtered[k].x() * t.x() + filtered[k].y() * t.y();
+    sxy += filtered[k].x() * t.y() - filtered[k].y() * t.x();
+  }
+  const double a = std::atan2(sxy, sxx), c = std::cos(a), s = std::sin(a);
+  const auto errors = [&](const std::vector<Vec3>& p) {
+    const auto turned = [&](const Vec3& v) { return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()); };
+    double h = 0.0, sw = 0.0;
+    std::size_t anchor = 0;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      if (stance[k]) anchor = k;
+      h += (turned(p[k]) - (truth[k] - truth[0])).head<2>().squaredNorm();
+      sw += (turned(p[k] - p[anchor]) - (truth[k] - truth[anchor])).squaredNorm();
+    }
+    const auto n = static_cast<double>(truth.size());
+    return TruthErrors{std::sqrt(h / n), std::sqrt(sw / n)};
+  };
+  return {errors(filtered), errors(smoothed)};
+}
+}  // namespace
+
+TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter, velocity ~0 at stance, same end",
+          "[engine][iez][rts]") {
+  pdr::datasets::sim::SimulationRequest req;  // C33, seed 1: the paper sweep's walks
+  for (const std::string id : {"9IEZ", "15IEZ+ZARU"}) {
+    INFO(id);
+    auto filter = make_algorithm(id);
+    auto smoother = make_algorithm(id);
+    REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
+    std::array<TruthErrors, 2> sum{};
+    double worst_stance_vel = 0.0, worst_filtered_vel = 0.0;
+    for (int i = 1; i <= 4; ++i) {
+      const auto walk = pdr::datasets::sim::simulate_walk(req, i);
+      const auto rec = pdr::datasets::sim::to_recording(walk, 2, req.config);
+      const auto f = filter->run(rec.samples);
+      const auto s = smoother->run(rec.samples);
+      REQUIRE(f.ok());
+      REQUIRE(s.ok());
+      CHECK(s.n_pos.back() == f.n_pos.back());  // the last smoothed state is the filtered one
+      const auto e = errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
+      for (std::size_t j = 0; j < 2; ++j) {
+        sum[j].horizontal += e[j].horizontal / 4.0;
+        sum[j].swing += e[j].swing / 4.0;
+      }
+      for (std::size_t k = 0; k < s.n_pos.size(); ++k)
+        if (s.diag.stance[k]) {
+          worst_stance_vel = std::max(worst_stance_vel, s.diag.n_vel[k].norm());
+          worst_filtered_vel = std::max(worst_filtered_vel, f.diag.n_vel[k].norm());
+        }
+    }
+    INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal
+                                         << "; swing RMS " << sum[0].swing << ", " << sum[1].swing
+                                         << "; stance |v| smoothed " << worst_stance_vel << ", filtered "
+                                         << worst_filtered_vel << " m/s");
+    CHECK(sum[1].horizontal < sum[0].horizontal);  // measured 76.0 vs 77.0 mm, 95.8 vs 96.5 mm
+    CHECK(sum[1].swing < sum[0].swing);  // measured 8.8 vs 15.1 mm (9IEZ), 10.3 vs 13.1 mm (15IEZ+ZARU)
+    CHECK(worst_stance_vel < 0.05);            // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s
+    CHECK(worst_stance_vel < worst_filtered_vel);
+  }
 }
