@@ -1,6 +1,7 @@
 #include "engine/iez_filter.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "engine/error_state.hpp"
@@ -38,13 +39,14 @@ VecN<L::kSize> stance_update(ErrorStateEkf<L::kSize>& ekf, const StanceResidual<
 }
 
 /// What the RTS replay needs of forward step k: F's inputs (C_nb as a quaternion, f^n, dt) and
-/// the stance residual. 15 states: 14 doubles = 112 bytes per sample; 9 states: 11 = 88 bytes.
+/// the stance residuals. 15 states: 15 doubles = 120 bytes per sample; 9 states: 12 = 96 bytes.
 template <class L>
 struct StepLog {
   Vec4 q_nb = Vec4(1.0, 0.0, 0.0, 0.0);
   Vec3 n_f = Vec3::Zero();
   double dt = 0.0;  ///< 0: a dropped sample, F = I and no noise
   StanceResidual<L> z = StanceResidual<L>::Zero();
+  double z_floor = std::numeric_limits<double>::quiet_NaN();  ///< level-floor residual; NaN: no floor update
 };
 
 /// Backward pass: corrects n_pos, n_vel and the biases of every sample by the smoothed error
@@ -67,7 +69,10 @@ void rts_smooth(RunResult& out, const std::vector<StepLog<L>>& log, const RtsSmo
           st.F = F.dense();
         }
         st.P_prior = ekf.P;
-        if (g.dt > 0.0 && diag.stance[k]) st.dx = stance_update<L>(ekf, g.z, s);
+        if (g.dt > 0.0 && diag.stance[k]) {
+          st.dx = stance_update<L>(ekf, g.z, s);  // sequential updates: the corrections add up
+          if (!std::isnan(g.z_floor)) st.dx += ekf.update(level_floor_selection<L>(g.z_floor, s.sigma_floor));
+        }
         st.P_post = ekf.P;
         return st;
       },
@@ -121,6 +126,7 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
   std::vector<StepLog<L>> log(s.smoother_rts ? n : 0);
   RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0);
   if (s.smoother_rts) rts.store(0, ekf.P);
+  double floor_height = std::numeric_limits<double>::quiet_NaN();  // n_pos.z of the first stance [m]
   diag.P_trace.resize(n);
   diag.P_trace[0] = ekf.P.trace();
   if constexpr (L::kHasBiases) {
@@ -177,14 +183,25 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
       else
         z = nav.n_vel;
       if (s.smoother_rts) log[k].z = z;
-      const VecN<L::kSize> dx = stance_update<L>(ekf, z, s);
+      const auto correct = [&](const VecN<L::kSize>& dx) {  // eq. (17); the error state is 0 again
+        nav.C_nb = attitude_correction(nav.C_nb, dx.template segment<3>(L::kAtt));
+        nav.n_vel -= dx.template segment<3>(L::kVel);
+        nav.n_pos -= dx.template segment<3>(L::kPos);
+        if constexpr (L::kHasBiases) {
+          b_gyro += dx.template segment<3>(L::kGyroBias);
+          b_accel += dx.template segment<3>(L::kAccelBias);
+        }
+      };
+      correct(stance_update<L>(ekf, z, s));
       ++diag.updates;
-      nav.C_nb = attitude_correction(nav.C_nb, dx.template segment<3>(L::kAtt));
-      nav.n_vel -= dx.template segment<3>(L::kVel);
-      nav.n_pos -= dx.template segment<3>(L::kPos);
-      if constexpr (L::kHasBiases) {
-        b_gyro += dx.template segment<3>(L::kGyroBias);
-        b_accel += dx.template segment<3>(L::kAccelBias);
+      if (s.floor_level) {  // then the level floor, a second update on the corrected state
+        if (std::isnan(floor_height)) {
+          floor_height = nav.n_pos.z();  // the first stance defines the floor
+        } else {
+          const double z_floor = nav.n_pos.z() - floor_height;
+          if (s.smoother_rts) log[k].z_floor = z_floor;
+          correct(ekf.update(level_floor_selection<L>(z_floor, s.sigma_floor)));
+        }
       }
       if (orientation == Orientation::kMadgwick && s.madgwick.feedback) q = C_nb_to_quat(nav.C_nb);
     }

@@ -33,6 +33,8 @@ struct IezSettings {
   double prior_accel_bias = 20e-3 * kReferenceGravity;  ///< accel-bias prior sd [m/s^2] (20 mg: datasheet +-50..80 mg as 3 sigma)
   MadgwickSettings madgwick = kDefaultMadgwick;
   bool smoother_rts = false;  ///< offline: fixed-interval RTS smoothing after the forward pass (rts_smoother.hpp)
+  bool floor_level = false;   ///< level floor: at every stance the height equals the first stance's (measurements.hpp)
+  double sigma_floor = 0.01;  ///< level-floor noise [m] (a centimetre of foot-flat height repeatability; not tuned)
 };
 inline constexpr IezSettings kDefaultIez{};
 
@@ -62,6 +64,8 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"madgwick.beta", "rad/s", 1.0, "Madgwick gradient gain"}, s.madgwick.beta);
   f(ParameterInfo{"madgwick.feedback", "bool", 1.0, "feed EKF attitude corrections into Madgwick"}, s.madgwick.feedback);
   f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"}, s.smoother_rts);
+  f(ParameterInfo{"floor.level", "bool", 1.0, "level floor: stance height = first stance height (flat floors only)"}, s.floor_level);
+  f(ParameterInfo{"floor.sigma", "m", 1.0, "level-floor measurement noise"}, s.sigma_floor);
 }
 
 /// Runs the filter with the 9-state (ZUPT) or 15-state (ZUPT+ZARU) layout.

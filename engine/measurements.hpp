@@ -46,6 +46,18 @@ SelectionMeasurement<L::kSize, 6> zupt_zaru_selection(const Vec3& n_vel, const V
   return m;
 }
 
+/// Level floor: on a flat floor the foot's height at every stance equals that of the first
+/// stance, so the estimate minus that height is the height error; H picks dp_z. Off by default:
+/// only for walks on one level (stairs, ramps and hills break it).
+template <class L>
+SelectionMeasurement<L::kSize, 1> level_floor_selection(double height_above_first_stance, double sigma_height) {
+  SelectionMeasurement<L::kSize, 1> m;
+  m.index = {L::kPos + 2};
+  m.r_diag.setConstant(sigma_height * sigma_height);
+  m.z.setConstant(height_above_first_stance);
+  return m;
+}
+
 /// Dense forms of the two (same models).
 template <class L>
 Measurement<L::kSize, 3> zupt(const Vec3& n_vel, double sigma_vel) {
