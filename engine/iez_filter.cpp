@@ -29,13 +29,13 @@ VecN<L::kSize> process_noise(const IezSettings& s, double dt) {
 template <class L>
 using StanceResidual = VecN<L::kHasBiases ? 6 : 3>;
 
-/// The stance update from its residual, the same in the forward pass and the smoother's replay.
+/// The stance measurement from its residual, the same in the forward pass and the smoother's replay.
 template <class L>
-VecN<L::kSize> stance_update(ErrorStateEkf<L::kSize>& ekf, const StanceResidual<L>& z, const IezSettings& s) {
+auto stance_measurement(const StanceResidual<L>& z, const IezSettings& s) {
   if constexpr (L::kHasBiases)
-    return ekf.update(zupt_zaru_selection<L>(z.template head<3>(), z.template tail<3>(), s.sigma_zupt, s.sigma_zaru));
+    return zupt_zaru_selection<L>(z.template head<3>(), z.template tail<3>(), s.sigma_zupt, s.sigma_zaru);
   else
-    return ekf.update(zupt_selection<L>(z, s.sigma_zupt));
+    return zupt_selection<L>(z, s.sigma_zupt);
 }
 
 /// What the RTS replay needs of forward step k: F's inputs (C_nb as a quaternion, f^n, dt) and
@@ -49,6 +49,11 @@ struct StepLog {
   double z_floor = std::numeric_limits<double>::quiet_NaN();  ///< level-floor residual; NaN: no floor update
 };
 
+/// Checkpoint spacing of the smoother: a replayed segment stays in cache (64 steps of 7.6 kB);
+/// checkpoints cost 1.8 kB / 64 = 28 bytes per sample (15 states). sqrt(n) would save memory,
+/// but on the x-io long walk (168-step segments) the 9-state smoother ran 2 x slower.
+constexpr std::size_t kRtsSegment = 64;
+
 /// Backward pass: corrects n_pos, n_vel and the biases of every sample by the smoothed error
 /// (attitude, position and velocity errors are estimate minus truth, biases truth minus
 /// estimate: the signs of the forward correction, error_state.hpp).
@@ -58,23 +63,27 @@ void rts_smooth(RunResult& out, const std::vector<StepLog<L>>& log, const RtsSmo
   constexpr int N = L::kSize;
   auto& diag = out.diag;
   rts.smooth(
-      [&](std::size_t k, const MatN<N>& P_prev) {
+      [&](std::size_t k, const MatN<N>& P_prev, RtsStep<N>& st) {
         const auto& g = log[k];
-        RtsStep<N> st;
         ErrorStateEkf<N> ekf;
         ekf.P = P_prev;
+        st.F.setIdentity();  // a dropped sample: F = I, no noise, no update
         if (g.dt > 0.0) {
           const auto F = transition_blocks<L>(g.n_f, quat_to_C_nb(g.q_nb), g.dt);
           ekf.predict(F, process_noise<L>(s, g.dt));
           st.F = F.dense();
-        }
-        st.P_prior = ekf.P;
-        if (g.dt > 0.0 && diag.stance[k]) {
-          st.dx = stance_update<L>(ekf, g.z, s);  // sequential updates: the corrections add up
-          if (!std::isnan(g.z_floor)) st.dx += ekf.update(level_floor_selection<L>(g.z_floor, s.sigma_floor));
+          if (diag.stance[k]) {  // the forward pass's updates, in its order
+            const auto m = stance_measurement<L>(g.z, s);
+            st.add(rts_update(ekf.P, m));
+            ekf.update(m);
+            if (!std::isnan(g.z_floor)) {
+              const auto floor = level_floor_selection<L>(g.z_floor, s.sigma_floor);
+              st.add(rts_update(ekf.P, floor));
+              ekf.update(floor);
+            }
+          }
         }
         st.P_post = ekf.P;
-        return st;
       },
       [&](std::size_t k, const VecN<N>& e) {
         out.n_pos[k] -= e.template segment<3>(L::kPos);
@@ -124,7 +133,7 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
   diag.n_vel.resize(n);
   diag.n_vel[0] = nav.n_vel;
   std::vector<StepLog<L>> log(s.smoother_rts ? n : 0);
-  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0);
+  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0, kRtsSegment);
   if (s.smoother_rts) rts.store(0, ekf.P);
   double floor_height = std::numeric_limits<double>::quiet_NaN();  // n_pos.z of the first stance [m]
   diag.P_trace.resize(n);
@@ -192,7 +201,7 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
           b_accel += dx.template segment<3>(L::kAccelBias);
         }
       };
-      correct(stance_update<L>(ekf, z, s));
+      correct(ekf.update(stance_measurement<L>(z, s)));
       ++diag.updates;
       if (s.floor_level) {  // then the level floor, a second update on the corrected state
         if (std::isnan(floor_height)) {

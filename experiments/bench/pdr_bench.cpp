@@ -2,6 +2,8 @@
 // (CPU time of the benchmark thread) except the whole sweep, which is wall time:
 //   algorithm/real/<id>   samples/s on a real walk (IMU 1 of the C33 recording)
 //   algorithm/sim/<id>    samples/s on a simulated walk (seed 1, walk 1, C33, IMU 1)
+//   algorithm/xio/<id>    samples/s on x-io's long walk (28,132 samples, the format's settings):
+//                         the RTS smoother's cost is the ratio of <id>+RTS to <id> (target <= 3)
 //   loader                MB/s of the prototype CSV loader
 //   simulator             simulated walks/s (both IMUs)
 //   statistics/16_cells   statistics of the paper sweep (4 algorithms x 4 configurations x 30 walks)
@@ -10,11 +12,13 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "datasets/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/registry.hpp"
+#include "experiments/algorithm_config.hpp"
 #include "experiments/config.hpp"
 #include "experiments/results.hpp"
 #include "experiments/runner.hpp"
@@ -26,6 +30,7 @@ namespace fs = std::filesystem;
 using namespace pdr;
 
 const std::string kRealWalk = std::string(PDR_SHARED_DIR) + "/datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv";
+const std::string kXioWalk = std::string(PDR_SHARED_DIR) + "/datasets/xio/long_walk.csv";
 const std::string kPaperConfig = std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml";
 
 // Loaded once; empty (with the reason in `error`) when the file is missing or bad.
@@ -63,6 +68,29 @@ void run_algorithm(benchmark::State& state, const std::string& id, bool real) {
   for (auto _ : state) benchmark::DoNotOptimize(algorithm->run(imu));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(imu.size()));
   state.counters["samples"] = static_cast<double>(imu.size());
+}
+
+// x-io's long walk with its format's algorithm defaults (400 Hz, timestamps), loaded once.
+void run_on_xio(benchmark::State& state, const std::string& id) {
+  static const auto loaded = []() -> std::optional<datasets::LoadedRecording> {
+    if (!fs::exists(kXioWalk)) return std::nullopt;
+    datasets::LoadOptions o;
+    o.format = datasets::FileFormat::kXio;
+    return datasets::load_with_format(kXioWalk, o);
+  }();
+  if (!loaded) {
+    state.SkipWithError(("missing " + kXioWalk + " (set PDR_SHARED_DIR)").c_str());
+    return;
+  }
+  const auto algorithm = engine::make_algorithm(id);
+  experiments::apply_format_settings(*algorithm, loaded->format);
+  const auto& imu = loaded->recording.samples;
+  if (!algorithm->run(imu).ok()) {
+    state.SkipWithError((id + " fails on this walk").c_str());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(algorithm->run(imu));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(imu.size()));
 }
 
 void BM_loader(benchmark::State& state) {
@@ -136,6 +164,7 @@ const bool registered = [] {
     const std::string id = make()->id();
     benchmark::RegisterBenchmark(("algorithm/real/" + id).c_str(), run_algorithm, id, true)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("algorithm/sim/" + id).c_str(), run_algorithm, id, false)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("algorithm/xio/" + id).c_str(), run_on_xio, id)->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

@@ -30,44 +30,37 @@ struct Toy {
 std::vector<Vec> smooth_toy(const Toy& m, const std::vector<double>& y, std::size_t segment,
                             std::vector<Vec>* filtered = nullptr) {
   std::vector<Vec> x(m.n);
-  std::vector<Vec> dx(m.n, Vec::Zero());
   RtsSmoother<N> rts(m.n, segment);
   // One closed-loop step: nominal x- = A x, error covariance predicted, then z = H x- - y
   // (estimate minus measurement, as a ZUPT's) gives dx and x = x- - dx.
-  const auto step = [&](std::size_t k, const Mat& P_prev, const Vec* x_prev) {
-    RtsStep<N> st;
+  std::vector<Eigen::Matrix<double, 1, 1>> z(m.n);  // residuals, logged for the replay
+  const Eigen::Matrix<double, 1, 1> r(m.r);
+  const auto step = [&](std::size_t k, const Mat& P_prev, RtsStep<N>& st) {
     st.F = m.A;
     ErrorStateEkf<N> ekf;
     ekf.P = P_prev;
     ekf.predict(m.A, m.q);
-    st.P_prior = ekf.P;
-    Vec x_pred = x_prev ? Vec(m.A * *x_prev) : Vec::Zero();
+    Vec dx = Vec::Zero();
     if (m.measured(k)) {
-      const Eigen::Matrix<double, 1, 1> z(x_prev ? (m.H * x_pred)(0) - y[k] : 0.0);
-      st.dx = ekf.update<1>(m.H, Eigen::Matrix<double, 1, 1>(m.r), z);
+      st.add(rts_update<N, 1>(ekf.P, m.H, r, z[k]));
+      dx = ekf.update<1>(m.H, r, z[k]);
     }
     st.P_post = ekf.P;
-    if (x_prev) x_pred -= st.dx;
-    return std::pair{st, x_pred};
+    return dx;
   };
   Mat P = m.P0;
   x[0] = m.m0;
   rts.store(0, P);
   for (std::size_t k = 1; k < m.n; ++k) {
-    auto [st, xk] = step(k, P, &x[k - 1]);
-    x[k] = xk;
-    dx[k] = st.dx;
+    x[k] = m.A * x[k - 1];
+    z[k](0) = (m.H * x[k])(0) - y[k];
+    RtsStep<N> st;
+    x[k] -= step(k, P, st);
     P = st.P_post;
     rts.store(k, P);
   }
   if (filtered) *filtered = x;
-  // Replay recomputes the covariances from the checkpoint; dx is the forward one (a filter
-  // replays it from its logged residual).
-  rts.smooth([&](std::size_t k, const Mat& P_prev) {
-               auto st = step(k, P_prev, nullptr).first;
-               st.dx = dx[k];
-               return st;
-             },
+  rts.smooth([&](std::size_t k, const Mat& P_prev, RtsStep<N>& st) { step(k, P_prev, st); },
              [&](std::size_t k, const Vec& s) { x[k] -= s; });
   return x;
 }
