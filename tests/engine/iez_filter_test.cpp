@@ -1,10 +1,13 @@
 #include "engine/iez_filter.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "datasets/loader.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "engine/registry.hpp"
 #include "support/shared_data.hpp"
@@ -143,4 +146,118 @@ TEST_CASE("too few samples and a foot never at rest are reported as failures", "
   const auto r2 = run_iez(moving, kDefaultIez, 15, Orientation::kIntegration);
   CHECK_FALSE(r2.ok());
   CHECK_THAT(r2.diag.failure, Catch::Contains("no zero-velocity update"));
+}
+
+namespace {
+/// Errors against the truth (shifted to start at 0), both trajectories turned about z by the
+/// heading that best fits the *filtered* one (2D Procrustes), so both are judged in the filter's
+/// frame: horizontal RMS position error, and RMS 3D error of the displacement since the last
+/// stance sample (the swing's shape, what a footstep metric sees).
+struct TruthErrors {
+  double horizontal = 0.0, swing = 0.0;
+};
+std::array<TruthErrors, 2> errors_to_truth(const std::vector<Vec3>& filtered, const std::vector<Vec3>& smoothed,
+                                           const std::vector<Vec3>& truth, const std::vector<std::uint8_t>& stance) {
+  double sxx = 0.0, sxy = 0.0;  // angle maximising sum truth . R p
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const Vec3 t = truth[k] - truth[0];
+    sxx += filtered[k].x() * t.x() + filtered[k].y() * t.y();
+    sxy += filtered[k].x() * t.y() - filtered[k].y() * t.x();
+  }
+  const double a = std::atan2(sxy, sxx), c = std::cos(a), s = std::sin(a);
+  const auto errors = [&](const std::vector<Vec3>& p) {
+    const auto turned = [&](const Vec3& v) { return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()); };
+    double h = 0.0, sw = 0.0;
+    std::size_t anchor = 0;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      if (stance[k]) anchor = k;
+      h += (turned(p[k]) - (truth[k] - truth[0])).head<2>().squaredNorm();
+      sw += (turned(p[k] - p[anchor]) - (truth[k] - truth[anchor])).squaredNorm();
+    }
+    const auto n = static_cast<double>(truth.size());
+    return TruthErrors{std::sqrt(h / n), std::sqrt(sw / n)};
+  };
+  return {errors(filtered), errors(smoothed)};
+}
+}  // namespace
+
+TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter, velocity ~0 at stance, same end",
+          "[engine][iez][rts]") {
+  pdr::datasets::sim::SimulationRequest req;  // C33, seed 1: the paper sweep's walks
+  for (const std::string id : {"9IEZ", "15IEZ+ZARU"}) {
+    INFO(id);
+    auto filter = make_algorithm(id);
+    auto smoother = make_algorithm(id);
+    REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
+    std::array<TruthErrors, 2> sum{};
+    double worst_stance_vel = 0.0, worst_filtered_vel = 0.0;
+    for (int i = 1; i <= 4; ++i) {
+      const auto walk = pdr::datasets::sim::simulate_walk(req, i);
+      const auto rec = pdr::datasets::sim::to_recording(walk, 2, req.config);
+      const auto f = filter->run(rec.samples);
+      const auto s = smoother->run(rec.samples);
+      REQUIRE(f.ok());
+      REQUIRE(s.ok());
+      CHECK(s.n_pos.back() == f.n_pos.back());  // the last smoothed state is the filtered one
+      const auto e = errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
+      for (std::size_t j = 0; j < 2; ++j) {
+        sum[j].horizontal += e[j].horizontal / 4.0;
+        sum[j].swing += e[j].swing / 4.0;
+      }
+      for (std::size_t k = 0; k < s.n_pos.size(); ++k)
+        if (s.diag.stance[k]) {
+          worst_stance_vel = std::max(worst_stance_vel, s.diag.n_vel[k].norm());
+          worst_filtered_vel = std::max(worst_filtered_vel, f.diag.n_vel[k].norm());
+        }
+    }
+    INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal
+                                         << "; swing RMS " << sum[0].swing << ", " << sum[1].swing
+                                         << "; stance |v| smoothed " << worst_stance_vel << ", filtered "
+                                         << worst_filtered_vel << " m/s");
+    CHECK(sum[1].horizontal < sum[0].horizontal);  // measured 76.0 vs 77.0 mm, 95.8 vs 96.5 mm
+    CHECK(sum[1].swing < sum[0].swing);  // measured 8.8 vs 15.1 mm (9IEZ), 10.3 vs 13.1 mm (15IEZ+ZARU)
+    CHECK(worst_stance_vel < 0.05);            // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s
+    CHECK(worst_stance_vel < worst_filtered_vel);
+  }
+}
+
+TEST_CASE("level floor on simulated flat-floor walks: the final height error shrinks, the horizontal one does not grow",
+          "[engine][iez][floor]") {
+  pdr::datasets::sim::SimulationRequest req;  // the course is flat and the loop closes: truth end = start
+  for (const std::string id : {"9IEZ", "15IEZ+ZARU"}) {
+    INFO(id);
+    auto plain = make_algorithm(id);
+    auto floor = make_algorithm(id);
+    REQUIRE(floor->set_parameter("floor.level", 1.0));
+    auto smoothed = floor->clone();
+    REQUIRE(smoothed->set_parameter("smoother.rts", 1.0));
+    double height_plain = 0.0, height_floor = 0.0, horizontal_plain = 0.0, horizontal_floor = 0.0;
+    double worst_stance_height = 0.0;  // smoothed, relative to the first stance
+    for (int i = 1; i <= 4; ++i) {
+      const auto walk = pdr::datasets::sim::simulate_walk(req, i);
+      const auto rec = pdr::datasets::sim::to_recording(walk, 2, req.config);
+      const auto a = plain->run(rec.samples);
+      const auto b = floor->run(rec.samples);
+      REQUIRE(a.ok());
+      REQUIRE(b.ok());
+      height_plain += std::abs(a.n_pos.back().z()) / 4.0;
+      height_floor += std::abs(b.n_pos.back().z()) / 4.0;
+      horizontal_plain += a.n_pos.back().head<2>().norm() / 4.0;
+      horizontal_floor += b.n_pos.back().head<2>().norm() / 4.0;
+      const auto c = smoothed->run(rec.samples);  // the replay must include the floor updates
+      REQUIRE(c.ok());
+      double first = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t k = 0; k < c.n_pos.size(); ++k)
+        if (c.diag.stance[k]) {
+          if (std::isnan(first)) first = c.n_pos[k].z();
+          worst_stance_height = std::max(worst_stance_height, std::abs(c.n_pos[k].z() - first));
+        }
+    }
+    INFO("mean final height error " << height_plain << " -> " << height_floor << " m; horizontal "
+                                    << horizontal_plain << " -> " << horizontal_floor << " m");
+    CHECK(height_floor < 0.005);  // m, half floor.sigma; measured 0.4 and 0.9 mm (from 231 and 312 mm)
+    CHECK(height_floor < 0.05 * height_plain);
+    CHECK(horizontal_floor < 1.05 * horizontal_plain);  // measured 94.2 vs 94.8 mm, 97.9 vs 98.7 mm
+    CHECK(worst_stance_height < 0.01);  // m, one floor sigma; measured 3.5 mm (20-40 mm without the floor in the replay)
+  }
 }
