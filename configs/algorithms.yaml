@@ -18,6 +18,10 @@ common:
   ekf.sigma_gyro: 0.01            # rad/s
   ekf.sigma_accel: 0.1            # m/s^2
   ekf.sigma_zupt: 0.01            # m/s
+  # Level floor (offline option, off): 1 cm of foot-flat height repeatability, set a priori,
+  # not tuned (README "Other labs' walks"). smoother.rts is on in the +RTS ids, off otherwise.
+  floor.level: false              # bool
+  floor.sigma: 0.01               # m
 
 15IEZ+ZARU:
   # The paper gives no values. Chosen on the 28 real recordings (14 files x 2 IMUs):
