@@ -15,13 +15,13 @@ std::vector<Vec3> acc_with_ones(std::size_t n, std::initializer_list<std::size_t
   for (auto i : loud) acc[i] = Vec3(0.0, 0.0, 3.1);
   return acc;
 }
-std::vector<std::size_t> ones(const std::vector<std::uint8_t>& m) {
+std::vector<std::size_t> moving_samples(const std::vector<std::uint8_t>& m) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < m.size(); ++i)
     if (m[i]) out.push_back(i);
   return out;
 }
-std::vector<std::size_t> range(std::size_t a, std::size_t b) {  // a .. b inclusive
+std::vector<std::size_t> sample_range(std::size_t a, std::size_t b) {  // a .. b inclusive
   std::vector<std::size_t> out;
   for (auto i = a; i <= b; ++i) out.push_back(i);
   return out;
@@ -30,15 +30,15 @@ std::vector<std::size_t> range(std::size_t a, std::size_t b) {  // a .. b inclus
 
 TEST_CASE("moving margins: pass 1 leads over i..i+M-1, pass 2 trails over i-M..i-1 (s8)", "[engine][xio]") {
   // One loud sample at 100, M = 10: moving on OR raw[i-10 .. i+8], i.e. 92 .. 110.
-  CHECK(ones(xio_moving(acc_with_ones(200, {100}), 10)) == range(92, 110));
+  CHECK(moving_samples(xio_moving(acc_with_ones(200, {100}), 10)) == sample_range(92, 110));
   // A start-up run at 0..2: pass 2 never visits i <= M, so 0..2 stay, 3..10 are still and an
   // echo run appears at 11..12 (the 41-64 echo of the x-io walks at M = 40).
-  auto expect = range(0, 2);
+  auto expect = sample_range(0, 2);
   expect.push_back(11);
   expect.push_back(12);
-  CHECK(ones(xio_moving(acc_with_ones(200, {0, 1, 2}), 10)) == expect);
+  CHECK(moving_samples(xio_moving(acc_with_ones(200, {0, 1, 2}), 10)) == expect);
   // A loud last sample: pass 1 keeps its raw value, pass 2 looks only before it and clears it.
-  CHECK(ones(xio_moving(acc_with_ones(30, {29}), 10)) == std::vector<std::size_t>{});
+  CHECK(moving_samples(xio_moving(acc_with_ones(30, {29}), 10)) == std::vector<std::size_t>{});
 }
 
 TEST_CASE("moving periods: last still sample to last moving sample; runs at either end are not periods (s10)",
