@@ -68,11 +68,11 @@ template <int N, int M>
 RtsUpdate<N> rts_update_from(const Eigen::Matrix<double, N, M>& PHt, const Eigen::Matrix<double, M, N>& H,
                              const VecN<M>& r_diag, const VecN<M>& z) {
   static_assert(M <= kRtsMaxRows, "raise kRtsMaxRows");
-  MatN<M> S = H * PHt;
+  MatN<M> S = H.lazyProduct(PHt);  // small products coefficient-wise, not through GEMM
   S.diagonal() += r_diag;
   const MatN<M> S_inv = spd_inverse<M>(S);
   RtsUpdate<N> u;
-  u.K.template leftCols<M>() = PHt * S_inv;
+  u.K.template leftCols<M>() = PHt.lazyProduct(S_inv);
   u.H.template topRows<M>() = H;
   u.Sinv_z.template head<M>() = S_inv * z;
   return u;
