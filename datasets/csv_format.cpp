@@ -30,7 +30,8 @@ double time_scale(TimeUnit u) {
   switch (u) {
     case TimeUnit::kMilliseconds: return 1e-3;
     case TimeUnit::kMicroseconds: return 1e-6;
-    case TimeUnit::kSeconds: break;
+    case TimeUnit::kSeconds:
+    case TimeUnit::kSamples: break;
   }
   return 1.0;
 }
@@ -200,6 +201,8 @@ std::string format_problem(const CsvFormat& f) {
   if (!(f.g_mps2 > 0.0) || !std::isfinite(f.g_mps2)) return "g must be a positive number of m/s^2";
   if (!(f.nominal_rate_hz >= 0.0) || !std::isfinite(f.nominal_rate_hz)) return "nominal rate must be >= 0 Hz";
   if (f.imu < 0) return "imu must be >= 0";
+  if (f.time_unit == TimeUnit::kSamples && !(f.nominal_rate_hz > 0.0)) return "time in samples needs a nominal rate";
+  if (f.header && f.header_rows < 1) return "a header has at least one row";
   return "";
 }
 
@@ -257,7 +260,9 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
 
   std::size_t skipped = 0, expected = f.columns;
   bool have_header = !f.header;
-  const double t_scale = time_scale(f.time_unit);
+  const double t_scale = f.time_unit == TimeUnit::kSamples ? 1.0 / f.nominal_rate_hz : time_scale(f.time_unit);
+  std::vector<std::string> header_names;  // joined over header_rows
+  std::size_t header_seen = 0;
   r.samples.reserve(text.size() / 48);
   for_each_line(text, [&](std::size_t line, std::string_view s) {
     if (skipped < f.skip_lines) {
@@ -266,7 +271,18 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
     }
     const auto fields = split_fields(s, f.delimiter);
     if (!have_header) {
-      resolve_all(&fields, line);
+      if (header_seen > 0 && fields.size() != header_names.size())
+        throw InputError(name, line, "header row " + std::to_string(header_seen + 1) + " has " + std::to_string(fields.size()) +
+                                         " columns, row 1 has " + std::to_string(header_names.size()));
+      header_names.resize(fields.size());
+      for (std::size_t i = 0; i < fields.size(); ++i)
+      {
+        if (header_seen > 0) header_names[i].push_back('/');
+        header_names[i].append(fields[i]);
+      }
+      if (++header_seen < f.header_rows) return;
+      const std::vector<std::string_view> joined(header_names.begin(), header_names.end());
+      resolve_all(&joined, line);
       if (expected == 0) expected = fields.size();
       have_header = true;
       return;

@@ -14,7 +14,8 @@
 
 namespace pdr::datasets {
 
-enum class TimeUnit { kSeconds, kMilliseconds, kMicroseconds };
+/// kSamples: the column is a sample number; time = number / nominal_rate_hz.
+enum class TimeUnit { kSeconds, kMilliseconds, kMicroseconds, kSamples };
 /// kCounts: raw MPU-6050 int16 counts converted with a range index 0..3 (algorithms.md s.1);
 /// saturated counts are counted as clipping.
 enum class SensorUnit { kMps2, kG, kRadps, kDegps, kCounts };
@@ -38,6 +39,9 @@ struct CsvFormat {
   char delimiter = ',';
   std::size_t skip_lines = 0;   ///< non-blank lines skipped before the header or the data
   bool header = false;          ///< the first line after those names the columns
+  /// Header lines (with `header`): a column's name is its cells on these lines joined by "/",
+  /// e.g. gaitmap's "left_sensor/acc_x" (shared/datasets/gaitmap/README.md).
+  std::size_t header_rows = 1;
   std::size_t columns = 0;      ///< fields every row must have; 0 = as many as the header
   Column time;
   TimeUnit time_unit = TimeUnit::kSeconds;

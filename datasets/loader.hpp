@@ -8,12 +8,14 @@
 
 namespace pdr::datasets {
 
-enum class FileFormat { kAuto, kIez, kSi, kXio };
+/// The catalog's field datasets (kGdin, kGaitmap, kFgo) load their ground truth beside the IMU
+/// series (datasets/field_datasets.hpp); kIez knows the circuit's length, kXio its closed loop.
+enum class FileFormat { kAuto, kIez, kSi, kXio, kGdin, kGaitmap, kFgo };
 
 struct LoadOptions {
   FileFormat format = FileFormat::kAuto;
   std::optional<CsvFormat> csv_format;        ///< a description (e.g. a user's file); overrides `format`
-  int imu = 1;                                ///< prototype files hold two IMUs
+  int imu = 1;                                ///< prototype files hold two IMUs; gaitmap: 1 left, 2 right foot
   std::optional<engine::RangeConfig> config;  ///< overrides the file name's configuration
   std::optional<double> true_length_m;        ///< D_T; the circuit's 22.1 m otherwise
   bool strict_timestamps = false;             ///< time going back or jumping is an error, not a warning (timestamps.hpp)
@@ -33,7 +35,7 @@ struct LoadedRecording {
 };
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& options = {});
 
-/// "iez", "si", "xio", "auto"; nullopt for anything else.
+/// "iez", "si", "xio", "gdin", "gaitmap", "fgo", "auto"; nullopt for anything else.
 std::optional<FileFormat> parse_file_format(const std::string& name);
 
 }  // namespace pdr::datasets

@@ -82,7 +82,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   const Reader r(file, text);
   const YAML::Node root = r.load(text);
   if (!root.IsMap()) throw datasets::InputError(file, 1, "a format description is a map with time, accel, gyro, ...");
-  r.keys(root, "the format description", {"name", "delimiter", "skip_lines", "header", "columns", "time", "accel",
+  r.keys(root, "the format description", {"name", "delimiter", "skip_lines", "header", "header_rows", "columns", "time", "accel",
                                           "gyro", "imu", "nominal_rate", "algorithm"});
   datasets::CsvFormat f;
   f.name = root["name"] ? r.as<std::string>(root["name"], "name") : std::filesystem::path(file).stem().string();
@@ -93,6 +93,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   }
   if (root["skip_lines"]) f.skip_lines = r.count(root["skip_lines"], "skip_lines");
   if (root["header"]) f.header = r.as<bool>(root["header"], "header");
+  if (root["header_rows"]) f.header_rows = r.count(root["header_rows"], "header_rows");
   if (root["columns"]) f.columns = r.count(root["columns"], "columns");
   const auto& t = root["time"];
   if (!t) throw datasets::InputError(file, 1, "missing time: {column: ..., unit: s|ms|us}");
@@ -104,7 +105,8 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
     if (s == "s") f.time_unit = datasets::TimeUnit::kSeconds;
     else if (s == "ms") f.time_unit = datasets::TimeUnit::kMilliseconds;
     else if (s == "us") f.time_unit = datasets::TimeUnit::kMicroseconds;
-    else r.fail(u, "time.unit: unknown unit '" + s + "' (s, ms, us)");
+    else if (s == "samples") f.time_unit = datasets::TimeUnit::kSamples;  // divided by nominal_rate
+    else r.fail(u, "time.unit: unknown unit '" + s + "' (s, ms, us, samples)");
   }
   if (!root["accel"] || !root["gyro"]) throw datasets::InputError(file, 1, "missing accel or gyro");
   read_axes(r, root["accel"], true, f);
@@ -137,7 +139,7 @@ void select_format(const std::string& name_or_path, datasets::LoadOptions& o) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name_or_path, ec))
     throw std::invalid_argument("unknown --format '" + name_or_path +
-                                "' (auto, iez, xio, si, or the path of a format description file)");
+                                "' (auto, iez, xio, si, gdin, gaitmap, fgo, or the path of a format description file)");
   o.csv_format = read_format_file(name_or_path);
 }
 

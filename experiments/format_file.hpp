@@ -6,8 +6,9 @@
 //   delimiter: ","             # one character ("\t" for tabs)
 //   skip_lines: 0              # non-blank lines before the header or the data
 //   header: true               # the next line names the columns
+//   header_rows: 2             # header lines; a name joins a column's cells with "/"
 //   columns: 7                 # optional: fields every row must have
-//   time: {column: "Time (s)", unit: s}                       # s | ms | us
+//   time: {column: "Time (s)", unit: s}                       # s | ms | us | samples (/ nominal_rate)
 //   gyro: {columns: [2, 3, 4], unit: deg/s, signs: [1, -1, -1]}  # rad/s | deg/s | counts
 //   accel: {columns: [5, 6, 7], unit: g, g: 9.81}             # m/s^2 | g | counts; g in m/s^2
 //   imu: 0                     # which IMU of a multi-IMU file (names the recording #imuN)

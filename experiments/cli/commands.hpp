@@ -15,5 +15,6 @@ void add_check_command(CLI::App& app, int& exit_code);
 void add_merge_command(CLI::App& app, int& exit_code);
 void add_simulate_command(CLI::App& app, int& exit_code);
 void add_signature_command(CLI::App& app, int& exit_code);
+void add_datasets_command(CLI::App& app, int& exit_code);
 
 }  // namespace pdr::cli

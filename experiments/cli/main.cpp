@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   pdr::cli::add_merge_command(app, exit_code);
   pdr::cli::add_simulate_command(app, exit_code);
   pdr::cli::add_signature_command(app, exit_code);
+  pdr::cli::add_datasets_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

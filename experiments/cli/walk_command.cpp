@@ -10,6 +10,7 @@
 #include "experiments/algorithm_params.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/format_file.hpp"
+#include "experiments/truth_report.hpp"
 
 namespace pdr::cli {
 
@@ -23,7 +24,7 @@ struct WalkOptions {
   std::string trajectory;
   std::vector<std::string> settings;
   std::string params;  ///< parameter file (configs/algorithms.yaml layout)
-  double true_length = 22.1;
+  std::optional<double> true_length;  ///< D_T; else the format's truth, else the circuit's 22.1 m
   bool strict_time = false;
 };
 
@@ -105,6 +106,7 @@ int run_walk(const WalkOptions& o) {
   j["true_length_m"] = rec.true_length_m;
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
   j["time_steps"] = time_steps;
+  j["ground_truth"] = experiments::truth_report(rec, result);
   if (!o.trajectory.empty()) {
     const std::string tmp = o.trajectory + ".tmp";
     {
@@ -127,10 +129,10 @@ void add_walk_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<WalkOptions>();
   auto* sub = app.add_subcommand("walk", "Reconstruct one recording and print its metrics as JSON");
   sub->add_option("FILE", o->file, "Recording (a CSV in one of the --format layouts)")->required();
-  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2)")->check(CLI::Range(1, 2));
+  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2); gaitmap: 1 left, 2 right foot")->check(CLI::Range(1, 2));
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--config,-c", o->config, "Range configuration C<a><g>, overriding the file name");
-  sub->add_option("--format", o->format, "File format: auto, iez, xio, si, or a format description (YAML) file");
+  sub->add_option("--format", o->format, "File format: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, ...; see `pdrbench datasets`), or a format description (YAML) file");
   sub->add_option("--params", o->params, "Algorithm parameter file in field units (e.g. configs/algorithms.yaml)");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);

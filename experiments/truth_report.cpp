@@ -1,0 +1,68 @@
+#include "experiments/truth_report.hpp"
+
+#include <cmath>
+#include <variant>
+
+#include "engine/metrics.hpp"
+
+namespace pdr::experiments {
+
+namespace {
+
+std::vector<double> times(const datasets::Recording& rec) {
+  std::vector<double> t;
+  t.reserve(rec.samples.size());
+  for (const auto& s : rec.samples) t.push_back(s.t_s);
+  return t;
+}
+
+TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
+                                const engine::RunResult& run) {
+  // Per-sample truth is used as it is; other truth is interpolated to the estimate's times.
+  const auto p_truth = truth.per_imu_sample && truth.pos_m.size() == run.n_pos.size()
+                           ? truth.pos_m
+                           : engine::interpolate_positions(truth.t_s, truth.pos_m, times(rec));
+  const auto ate = engine::absolute_trajectory_error(run.n_pos, p_truth);
+  return {{"ate_2d_m", ate.ate_2d_m},
+          {"ate_3d_m", ate.ate_3d_m},
+          {"h_err_mean_m", ate.mean_2d_m},
+          {"max_dist_error_m", engine::max_distance_from_start_error(run.n_pos, p_truth)},
+          {"truth_samples", static_cast<double>(truth.pos_m.size())}};
+}
+
+}  // namespace
+
+TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
+                           const engine::FootstepSettings& footsteps) {
+  if (run.n_pos.empty()) return {};
+  const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
+  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth)) return trajectory_figures(*t, rec, run);
+  if (const auto* f = std::get_if<datasets::FootstepTruth>(&rec.truth)) {
+    const auto r = engine::footstep_error(run.n_pos, run.diag.stance, times(rec), f->pos_m, footsteps);
+    return {{"footstep_error_mean_m", r.mean_m},      {"footstep_error_rms_m", r.rms_m},
+            {"footstep_error_last_m", r.last_m},      {"strides_found", static_cast<double>(r.strides_found)},
+            {"strides_matched", static_cast<double>(r.strides_matched)},
+            {"strides_expected", static_cast<double>(r.strides_expected)}};
+  }
+  if (std::holds_alternative<datasets::ClosedLoopTruth>(rec.truth))
+    return {{"final_displacement_2d_m", m.D_if}, {"final_displacement_3d_m", m.displacement_3d}};
+  if (std::holds_alternative<datasets::LengthTruth>(rec.truth)) return {{"EP", m.EP}, {"abs_ED", std::abs(m.ED)}};
+  return {};
+}
+
+nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
+                            const engine::FootstepSettings& footsteps) {
+  nlohmann::json j;
+  j["kind"] = datasets::truth_kind(rec.truth);
+  for (const auto& [k, v] : truth_figures(rec, run, footsteps)) {
+    if (k == "truth_samples" || k.rfind("strides_", 0) == 0) j[k] = static_cast<long long>(std::llround(v));
+    else j[k] = v;
+  }
+  if (const auto* l = std::get_if<datasets::LengthTruth>(&rec.truth)) {
+    j["true_length_m"] = l->length_m;
+    j["closed_loop"] = l->closed_loop;
+  }
+  return j;
+}
+
+}  // namespace pdr::experiments

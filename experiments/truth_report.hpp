@@ -1,0 +1,35 @@
+#pragma once
+// The estimate against the recording's ground truth (datasets/ground_truth.hpp), as walk prints
+// it under "ground_truth" and the sweep stores it per walk: named figures in metres, computed by
+// the pure functions of engine/trajectory_metrics.hpp. Kinds and their figures:
+//   trajectory:  ate_2d_m, ate_3d_m, h_err_mean_m (mean horizontal error after the same
+//                alignment), max_dist_error_m (gaitmap's score), truth_samples
+//   footsteps:   footstep_error_mean_m, footstep_error_rms_m, footstep_error_last_m,
+//                strides_found, strides_matched, strides_expected
+//   closed_loop: final_displacement_2d_m, final_displacement_3d_m
+//   length:      EP, abs_ED (eqs. 30-31 with the dataset's own length)
+// The estimate is compared in the truth's z-up frame; --trajectory output stays unaligned.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "datasets/recording.hpp"
+#include "engine/algorithm.hpp"
+#include "engine/trajectory_metrics.hpp"
+
+namespace pdr::experiments {
+
+using TruthFigures = std::vector<std::pair<std::string, double>>;
+
+/// The figures of `run` on `rec` for its kind of truth (empty for none). `footsteps` sets the
+/// stance-phase rules and the alignment stride of footstep truth.
+TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
+                           const engine::FootstepSettings& footsteps = engine::kDefaultFootstep);
+
+/// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
+nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
+                            const engine::FootstepSettings& footsteps = engine::kDefaultFootstep);
+
+}  // namespace pdr::experiments
