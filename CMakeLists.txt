@@ -23,6 +23,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)  # libmatio-dev: MAT v5 files (PyShoe)
 
 # Where the real walks live unless a user says otherwise (never copied into the tree).
 set(PDR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder with spec and datasets")

@@ -3,7 +3,7 @@
 # Used by both README Quick start commands and by .ci/run.
 set -euo pipefail
 packages=(cmake g++ ninja-build libeigen3-dev libboost-dev nlohmann-json3-dev libyaml-cpp-dev
-          catch2 libcli11-dev libtbb-dev libbenchmark-dev)
+          catch2 libcli11-dev libtbb-dev libbenchmark-dev libmatio-dev pkg-config)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

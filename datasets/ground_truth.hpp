@@ -17,6 +17,7 @@ struct TrajectoryTruth {
   std::vector<engine::Vec3> pos_m;    ///< [m], the truth's own frame
   bool per_imu_sample = false;        ///< sample k belongs to IMU sample k (same length)
   bool z_up = true;                   ///< the frame's z axis points up
+  bool left_handed = false;           ///< mirror image of a right-handed frame (PyShoe's VICON: negate y to compare)
   std::string frame;                  ///< e.g. "VICON room frame, z up"
 };
 

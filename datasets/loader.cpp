@@ -1,10 +1,12 @@
 #include "datasets/loader.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 #include "datasets/csv_text.hpp"
 #include "datasets/iez_csv.hpp"
 #include "datasets/input_error.hpp"
+#include "datasets/pyshoe_vicon.hpp"
 #include "datasets/timestamps.hpp"
 
 namespace pdr::datasets {
@@ -15,6 +17,7 @@ CsvFormat resolve_format(std::string_view text, const LoadOptions& o) {
     case FileFormat::kIez: return iez_format(o.imu);
     case FileFormat::kSi: return si_format();
     case FileFormat::kXio: return xio_format();
+    case FileFormat::kPyshoeVicon: return pyshoe_vicon_format();
     case FileFormat::kAuto: break;
   }
   return detect_format(text, o.imu);
@@ -22,6 +25,13 @@ CsvFormat resolve_format(std::string_view text, const LoadOptions& o) {
 
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) {
   if (o.imu != 1 && o.imu != 2) throw InputError(path, 0, "IMU must be 1 or 2, got " + std::to_string(o.imu));
+  const bool mat = !o.csv_format && (o.format == FileFormat::kPyshoeVicon ||
+                                      (o.format == FileFormat::kAuto && std::filesystem::path(path).extension() == ".mat"));
+  if (mat) {  // a MAT file, not text
+    LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};
+    if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
+    return out;
+  }
   const std::string text = read_text_file(path);
   const CsvFormat format = resolve_format(text, o);
   const bool counts_need_config = (format.accel.unit == SensorUnit::kCounts && !format.accel.range) ||
@@ -48,6 +58,7 @@ std::optional<FileFormat> parse_file_format(const std::string& name) {
   if (name == "iez") return FileFormat::kIez;
   if (name == "si") return FileFormat::kSi;
   if (name == "xio") return FileFormat::kXio;
+  if (name == "pyshoe-vicon") return FileFormat::kPyshoeVicon;
   return std::nullopt;
 }
 

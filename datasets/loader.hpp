@@ -8,7 +8,8 @@
 
 namespace pdr::datasets {
 
-enum class FileFormat { kAuto, kIez, kSi, kXio };
+/// kPyshoeVicon: PyShoe's MAT v5 trials (datasets/pyshoe_vicon.hpp); kAuto picks it for *.mat.
+enum class FileFormat { kAuto, kIez, kSi, kXio, kPyshoeVicon };
 
 struct LoadOptions {
   FileFormat format = FileFormat::kAuto;
@@ -33,7 +34,7 @@ struct LoadedRecording {
 };
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& options = {});
 
-/// "iez", "si", "xio", "auto"; nullopt for anything else.
+/// "iez", "si", "xio", "pyshoe-vicon", "auto"; nullopt for anything else.
 std::optional<FileFormat> parse_file_format(const std::string& name);
 
 }  // namespace pdr::datasets

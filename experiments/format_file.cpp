@@ -137,7 +137,7 @@ void select_format(const std::string& name_or_path, datasets::LoadOptions& o) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name_or_path, ec))
     throw std::invalid_argument("unknown --format '" + name_or_path +
-                                "' (auto, iez, xio, si, or the path of a format description file)");
+                                "' (auto, iez, xio, si, pyshoe-vicon, or the path of a format description file)");
   o.csv_format = read_format_file(name_or_path);
 }
 

@@ -136,7 +136,7 @@ void add_signature_command(CLI::App& app, int& exit_code) {
   sub->add_option("FILES", o->files, "Recordings (a CSV in one of the --format layouts)")->required();
   sub->add_option("--vs", o->vs, "Second set of recordings to compare with");
   sub->add_option("--imu", o->imu, "IMU of prototype files (1 or 2; default both)")->check(CLI::Range(1, 2));
-  sub->add_option("--format", o->format, "File format of both sets: auto, iez, xio, si, or a format description (YAML) file");
+  sub->add_option("--format", o->format, "File format of both sets: auto, iez, xio, si, pyshoe-vicon, or a format description (YAML) file");
   sub->add_option("--json", o->json, "Also write the summaries as JSON to this file");
   sub->add_flag("--by-config", o->by_config,
                 "Also compare each configuration's medians of the --vs set with the FILES range");
