@@ -1,13 +1,13 @@
 #include "datasets/loader.hpp"
 
-#include <iostream>
-
 #include <filesystem>
+#include <iostream>
 
 #include "datasets/csv_text.hpp"
 #include "datasets/field_datasets.hpp"
 #include "datasets/iez_csv.hpp"
 #include "datasets/input_error.hpp"
+#include "datasets/pyshoe_vicon.hpp"
 #include "datasets/timestamps.hpp"
 
 namespace pdr::datasets {
@@ -21,6 +21,7 @@ CsvFormat resolve_format(std::string_view text, const LoadOptions& o) {
     case FileFormat::kGdin: return gdin_format(text, "the gdin header");
     case FileFormat::kGaitmap: return gaitmap_format(o.imu);
     case FileFormat::kFgo: return fgo_format();
+    case FileFormat::kPyshoeVicon: return pyshoe_vicon_format();
     case FileFormat::kAuto: break;
   }
   return detect_format(text, o.imu);
@@ -77,7 +78,8 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
       return;
     }
     case FileFormat::kAuto:
-    case FileFormat::kSi: return;
+    case FileFormat::kSi:
+    case FileFormat::kPyshoeVicon: return;  // its reader loads the truth with the trial
   }
 }
 
@@ -85,6 +87,15 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
 
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) {
   if (o.imu != 1 && o.imu != 2) throw InputError(path, 0, "IMU must be 1 or 2, got " + std::to_string(o.imu));
+  const bool mat = !o.csv_format && (o.format == FileFormat::kPyshoeVicon ||
+                                      (o.format == FileFormat::kAuto && std::filesystem::path(path).extension() == ".mat"));
+  if (mat) {  // a MAT file, not text
+    LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};
+    if (const auto* t = std::get_if<TrajectoryTruth>(&out.recording.truth))  // D_T: the truth's own path
+      out.recording.true_length_m = horizontal_path_length(t->pos_m);
+    if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
+    return out;
+  }
   const std::string text = read_text_file(path);
   const CsvFormat format = o.format == FileFormat::kGdin && !o.csv_format ? gdin_format(text, path) : resolve_format(text, o);
   const bool counts_need_config = (format.accel.unit == SensorUnit::kCounts && !format.accel.range) ||
@@ -121,6 +132,7 @@ std::optional<FileFormat> parse_file_format(const std::string& name) {
   if (name == "gdin") return FileFormat::kGdin;
   if (name == "gaitmap") return FileFormat::kGaitmap;
   if (name == "fgo") return FileFormat::kFgo;
+  if (name == "pyshoe-vicon") return FileFormat::kPyshoeVicon;
   return std::nullopt;
 }
 

@@ -10,7 +10,8 @@ namespace pdr::datasets {
 
 /// The catalog's field datasets (kGdin, kGaitmap, kFgo) load their ground truth beside the IMU
 /// series (datasets/field_datasets.hpp); kIez knows the circuit's length, kXio its closed loop.
-enum class FileFormat { kAuto, kIez, kSi, kXio, kGdin, kGaitmap, kFgo };
+/// kPyshoeVicon: PyShoe's MAT v5 trials (datasets/pyshoe_vicon.hpp); kAuto picks it for *.mat.
+enum class FileFormat { kAuto, kIez, kSi, kXio, kGdin, kGaitmap, kFgo, kPyshoeVicon };
 
 struct LoadOptions {
   FileFormat format = FileFormat::kAuto;
@@ -35,7 +36,7 @@ struct LoadedRecording {
 };
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& options = {});
 
-/// "iez", "si", "xio", "gdin", "gaitmap", "fgo", "auto"; nullopt for anything else.
+/// "iez", "si", "xio", "gdin", "gaitmap", "fgo", "pyshoe-vicon", "auto"; nullopt for anything else.
 std::optional<FileFormat> parse_file_format(const std::string& name);
 
 }  // namespace pdr::datasets

@@ -19,9 +19,11 @@ std::vector<double> times(const datasets::Recording& rec) {
 TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
                                 const engine::RunResult& run) {
   // Per-sample truth is used as it is; other truth is interpolated to the estimate's times.
-  const auto p_truth = truth.per_imu_sample && truth.pos_m.size() == run.n_pos.size()
-                           ? truth.pos_m
-                           : engine::interpolate_positions(truth.t_s, truth.pos_m, times(rec));
+  auto p_truth = truth.per_imu_sample && truth.pos_m.size() == run.n_pos.size()
+                     ? truth.pos_m
+                     : engine::interpolate_positions(truth.t_s, truth.pos_m, times(rec));
+  if (truth.left_handed)  // PyShoe's VICON frame mirrors a right-handed z-up estimate (pyshoe-vicon README)
+    for (auto& p : p_truth) p.y() = -p.y();
   const auto ate = engine::absolute_trajectory_error(run.n_pos, p_truth);
   return {{"ate_2d_m", ate.ate_2d_m},
           {"ate_3d_m", ate.ate_3d_m},
