@@ -27,7 +27,10 @@ Alignment align_static(const ImuSeries& imu, const AlignmentSettings& s) {
   Alignment a;
   if (s.gyro_bias_from_rest) a.b_gyro = w_sum / count;
   a.pitch = -std::asin(a0.x() / s.gravity);
-  a.roll = std::atan(a0.y() / a0.z());  // plain atan, as the reference
+  // Plain atan, as the reference, for a sensor whose z points up at rest; a z-down mount
+  // (PyShoe's VICON trials, pyshoe-vicon README) needs the roll near 180 degrees, which only
+  // atan2 gives. Both agree wherever a0.z() > 0.
+  a.roll = a0.z() > 0.0 ? std::atan(a0.y() / a0.z()) : std::atan2(a0.y(), a0.z());
   a.yaw = 0.0;
   a.C_nb = euler_to_C_nb(a.roll, a.pitch, a.yaw);
   return a;

@@ -117,37 +117,70 @@ std::vector<std::pair<std::size_t, std::size_t>> stance_phases(const std::vector
   return out;
 }
 
-FootstepResult footstep_error(const std::vector<Vec3>& est, const std::vector<std::uint8_t>& stance,
-                              const std::vector<double>& t_s, const std::vector<Vec3>& truth_steps,
-                              const FootstepSettings& s) {
+namespace {
+
+/// Footsteps of the estimate and of the truth, both from stride 0, the truth turned onto the
+/// estimate's heading stride 0 -> align_stride (gdin README: the owners' rule).
+struct MatchedSteps {
+  std::vector<Vec3> est, truth;
+  std::size_t found = 0, expected = 0;
+};
+MatchedSteps match_footsteps(const std::vector<Vec3>& est, const std::vector<std::uint8_t>& stance,
+                             const std::vector<double>& t_s, const std::vector<Vec3>& truth_steps,
+                             const FootstepSettings& s) {
   if (est.size() != stance.size()) throw std::invalid_argument("footstep_error: estimate and stance differ in size");
   if (truth_steps.empty()) throw std::invalid_argument("footstep_error: no truth footsteps");
   const auto phases = stance_phases(stance, t_s, s);
-  FootstepResult r;
-  r.strides_expected = truth_steps.size() - 1;  // stride 0 is the standing start
-  r.strides_found = phases.empty() ? 0 : phases.size() - 1;
-  r.strides_matched = std::min(r.strides_found, r.strides_expected);
-  if (phases.empty()) return r;
-  const std::size_t n = r.strides_matched + 1;
-  std::vector<Vec3> e(n), t(n);
+  MatchedSteps m;
+  m.expected = truth_steps.size() - 1;  // stride 0 is the standing start
+  m.found = phases.empty() ? 0 : phases.size() - 1;
+  if (phases.empty()) return m;
+  const std::size_t n = std::min(m.found, m.expected) + 1;
   for (std::size_t k = 0; k < n; ++k) {
-    e[k] = est[phases[k].second] - est[phases[0].second];
-    t[k] = truth_steps[k] - truth_steps[0];
+    m.est.push_back(est[phases[k].second] - est[phases[0].second]);
+    m.truth.push_back(truth_steps[k] - truth_steps[0]);
   }
   // Heading from stride 0 to the alignment stride (or the last one compared, on short walks).
   const std::size_t a = std::min(static_cast<std::size_t>(std::max(s.align_stride, 1)), n - 1);
-  const double yaw = a == 0 ? 0.0 : std::atan2(e[a].y(), e[a].x()) - std::atan2(t[a].y(), t[a].x());
+  const double yaw = a == 0 ? 0.0
+                            : std::atan2(m.est[a].y(), m.est[a].x()) - std::atan2(m.truth[a].y(), m.truth[a].x());
+  for (auto& t : m.truth) t = rotate_z(t, yaw);
+  return m;
+}
+
+}  // namespace
+
+FootstepResult footstep_error(const std::vector<Vec3>& est, const std::vector<std::uint8_t>& stance,
+                              const std::vector<double>& t_s, const std::vector<Vec3>& truth_steps,
+                              const FootstepSettings& s) {
+  const auto m = match_footsteps(est, stance, t_s, truth_steps, s);
+  FootstepResult r;
+  r.strides_expected = m.expected;
+  r.strides_found = m.found;
+  r.strides_matched = std::min(m.found, m.expected);
+  if (m.est.empty()) return r;
   double sum = 0.0, sum2 = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 d = rotate_z(t[k], yaw) - e[k];
+  for (std::size_t k = 0; k < m.est.size(); ++k) {
+    const Vec3 d = m.truth[k] - m.est[k];
     const double h = std::hypot(d.x(), d.y());
     sum += h;
     sum2 += h * h;
     r.last_m = h;
   }
-  r.mean_m = sum / static_cast<double>(n);
-  r.rms_m = std::sqrt(sum2 / static_cast<double>(n));
+  const double n = static_cast<double>(m.est.size());
+  r.mean_m = sum / n;
+  r.rms_m = std::sqrt(sum2 / n);
   return r;
+}
+
+std::vector<Vec3> aligned_footsteps(const std::vector<Vec3>& est, const std::vector<std::uint8_t>& stance,
+                                    const std::vector<double>& t_s, const std::vector<Vec3>& truth_steps,
+                                    const FootstepSettings& s) {
+  auto m = match_footsteps(est, stance, t_s, truth_steps, s);
+  const auto phases = stance_phases(stance, t_s, s);
+  const Vec3 origin = phases.empty() ? Vec3::Zero() : est[phases[0].second];
+  for (auto& t : m.truth) t += origin;
+  return m.truth;
 }
 
 }  // namespace pdr::engine

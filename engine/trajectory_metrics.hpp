@@ -74,4 +74,9 @@ FootstepResult footstep_error(const std::vector<Vec3>& est, const std::vector<st
                               const std::vector<double>& t_s, const std::vector<Vec3>& truth_steps,
                               const FootstepSettings& s = kDefaultFootstep);
 
+/// The truth footsteps as footstep_error compares them, in the estimate's frame (for figures).
+std::vector<Vec3> aligned_footsteps(const std::vector<Vec3>& est, const std::vector<std::uint8_t>& stance,
+                                    const std::vector<double>& t_s, const std::vector<Vec3>& truth_steps,
+                                    const FootstepSettings& s = kDefaultFootstep);
+
 }  // namespace pdr::engine

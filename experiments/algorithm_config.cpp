@@ -1,5 +1,6 @@
 #include "experiments/algorithm_config.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -40,7 +41,19 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
 }
 
 void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format) {
+  const auto params = a.parameters();
   for (const auto& [key, value] : format.algorithm_settings) {
+    // A format's defaults set what each algorithm has (ZVR has no stance.window_s); a key no
+    // registered algorithm knows is still an error, so a typo is not silently ignored.
+    const bool has = std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.key == key; });
+    if (!has) {
+      bool known = false;
+      for (auto make : engine::algorithm_factories()) {
+        const auto ps = make()->parameters();
+        known = known || std::any_of(ps.begin(), ps.end(), [&](const auto& p) { return p.key == key; });
+      }
+      if (known) continue;
+    }
     try {
       set_field_parameter(a, key, value);
     } catch (const std::invalid_argument& e) {

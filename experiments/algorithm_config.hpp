@@ -19,6 +19,7 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
 
 /// A file format's algorithm defaults (datasets::CsvFormat::algorithm_settings: the x-io
 /// format's 400 Hz step, for one), applied before a user's own parameters; errors name the format.
+/// A key the algorithm lacks but another registered algorithm has is skipped.
 void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format);
 
 /// "key=value" as given to --set.

@@ -12,6 +12,7 @@
 #include "datasets/loader.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "reports/atomic_file.hpp"
 
 namespace pdr::experiments {
@@ -24,6 +25,7 @@ const char* dataset_kind_name(DatasetKind k) {
     case DatasetKind::kReal: return "real";
     case DatasetKind::kEmulated: return "emulated";
     case DatasetKind::kFiles: return "files";
+    case DatasetKind::kCatalog: return "catalog";
   }
   return "?";
 }
@@ -63,11 +65,35 @@ fs::path project_root(const fs::path& config_file) {
   return dir;
 }
 
-DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& root,
-                         const std::optional<std::string>& data_dir) {
+/// {name: gdin}: a catalog dataset, its files found below the data root.
+DatasetSpec read_catalog_dataset(const Reader& r, const YAML::Node& n, const std::string& data_root) {
+  r.keys(n, "a catalog dataset", {"name"});
   DatasetSpec d;
   d.line = Reader::line_of(n);
-  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind: simulated, real or emulated");
+  d.kind = DatasetKind::kCatalog;
+  d.catalog = r.as<std::string>(n["name"], "name");
+  const auto* e = find_dataset(d.catalog);
+  if (!e) {
+    std::string names;
+    for (const auto& x : dataset_catalog()) names += (names.empty() ? "" : ", ") + x.name;
+    r.fail(n["name"], "unknown dataset '" + d.catalog + "' (the catalog has " + names + ")");
+  }
+  d.format = e->format;
+  d.imus = e->imus;
+  d.align_stride = e->align_stride;
+  for (const auto& f : find_dataset_files(*e, data_root)) d.files.push_back({f.path, f.true_length_m});
+  if (d.files.empty())
+    r.fail(n["name"], "no files of dataset " + d.catalog + " in " + data_root + "/" + e->folder +
+                          " (set the data root with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)");
+  return d;
+}
+
+DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& root,
+                         const std::optional<std::string>& data_dir, const std::string& data_root) {
+  if (n.IsMap() && n["name"] && !n["kind"]) return read_catalog_dataset(r, n, data_root);
+  DatasetSpec d;
+  d.line = Reader::line_of(n);
+  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind (simulated, real, emulated, files) or the name of a catalog dataset");
   const auto kind = r.as<std::string>(n["kind"], "kind");
   if (kind == "simulated") {
     d.kind = DatasetKind::kSimulated;
@@ -232,7 +258,8 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
 }  // namespace
 
 SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
-                               const std::optional<std::string>& data_dir) {
+                               const std::optional<std::string>& data_dir,
+                               const std::optional<std::string>& data_root) {
   const Reader r(path, text);
   const YAML::Node root = r.load(text);
   if (!root.IsMap()) r.fail_line(1, "a sweep config is a map with datasets, algorithms, configurations, ...");
@@ -244,8 +271,14 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   if (root["description"]) c.description = r.as<std::string>(root["description"], "description");
 
   const auto& confs = root["configurations"];
-  if (!confs) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
-  if (confs.IsScalar() && confs.Scalar() == "all") {
+  const auto& ds = root["datasets"];
+  const bool catalog_only = ds && ds.IsSequence() && std::all_of(ds.begin(), ds.end(), [](const YAML::Node& d) {
+    return d.IsMap() && d["name"] && !d["kind"];
+  });
+  if (!confs && !catalog_only) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
+  if (!confs) {
+    // catalog datasets only: each forms its own column
+  } else if (confs.IsScalar() && confs.Scalar() == "all") {
     for (int a = 0; a < 4; ++a)
       for (int g = 0; g < 4; ++g) c.configurations.push_back({a, g});
   } else {
@@ -260,10 +293,10 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
     }
   }
 
-  const auto& ds = root["datasets"];
   if (!ds || !ds.IsSequence() || ds.size() == 0) r.fail(ds ? ds : root, "datasets must be a non-empty list");
   const auto proj = project_root(path);
-  for (const auto& d : ds) c.datasets.push_back(read_dataset(r, d, proj, data_dir));
+  const auto catalog_root = resolve_data_root(data_root);
+  for (const auto& d : ds) c.datasets.push_back(read_dataset(r, d, proj, data_dir, catalog_root));
 
   const auto& algs = root["algorithms"];
   if (!algs || !algs.IsSequence() || algs.size() == 0) r.fail(algs ? algs : root, "algorithms must be a non-empty list");
@@ -291,14 +324,15 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   return c;
 }
 
-SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir) {
+SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir,
+                              const std::optional<std::string>& data_root) {
   std::string text;
   try {
     text = reports::read_file(path);
   } catch (const std::runtime_error&) {
     throw datasets::InputError(path, 0, "cannot read the sweep config");
   }
-  return parse_sweep_config(text, path, data_dir);
+  return parse_sweep_config(text, path, data_dir, data_root);
 }
 
 std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format) {

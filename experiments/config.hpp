@@ -17,7 +17,7 @@
 
 namespace pdr::experiments {
 
-enum class DatasetKind { kSimulated, kReal, kEmulated, kFiles };
+enum class DatasetKind { kSimulated, kReal, kEmulated, kFiles, kCatalog };
 const char* dataset_kind_name(DatasetKind k);
 
 struct DatasetSpec {
@@ -41,6 +41,10 @@ struct DatasetSpec {
   std::vector<File> files;
   std::string format = "auto";            ///< iez, xio, si, auto or a resolved description file
   engine::RangeConfig config;             ///< the configuration column these walks appear in
+  // catalog: a dataset of configs/datasets/ by name ({name: gdin}); its files are found below
+  // the data root and its walks form a column of their own, named after it
+  std::string catalog;
+  int align_stride = 3;                   ///< footstep truth: heading aligned on this stride
 };
 
 struct AlgorithmSpec {
@@ -70,11 +74,15 @@ struct SweepConfig {
 
 /// Reads and validates a sweep configuration. Relative data paths resolve against the project
 /// root (the nearest ancestor of the file holding .git, else the file's folder); `data_dir`
-/// (--data) replaces the path of every real and emulated dataset. Throws datasets::InputError
-/// (file, line, problem) for anything wrong.
-SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir = {});
+/// (--data) replaces the path of every real and emulated dataset; catalog datasets are looked
+/// up below `data_root` (--data-root; resolve_data_root in dataset_catalog.hpp when absent).
+/// `configurations` may be left out when every dataset is a catalog one. Throws
+/// datasets::InputError (file, line, problem) for anything wrong.
+SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir = {},
+                              const std::optional<std::string>& data_root = {});
 SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
-                               const std::optional<std::string>& data_dir = {});
+                               const std::optional<std::string>& data_dir = {},
+                               const std::optional<std::string>& data_root = {});
 
 /// A configured instance of an algorithm entry (already validated by the loader), with a file
 /// format's algorithm defaults applied first when given.

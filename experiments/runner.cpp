@@ -21,6 +21,8 @@
 #include "datasets/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
+#include "experiments/dataset_catalog.hpp"
+#include "experiments/truth_report.hpp"
 #include "reports/build_info.hpp"
 
 #ifndef PDR_VERSION
@@ -148,6 +150,26 @@ std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
   std::vector<RecordingRef> refs;
   for (std::size_t d = 0; d < c.datasets.size(); ++d) {
     const auto& ds = c.datasets[d];
+    if (ds.kind == DatasetKind::kCatalog) {  // its own column, whatever the configurations
+      RecordingRef ref;
+      ref.dataset = d;
+      ref.kind = ds.kind;
+      ref.column = ds.catalog;
+      for (std::size_t i = 0; i < ds.files.size(); ++i)
+        for (int imu : ds.imus) {
+          ref.walk_index = i;
+          ref.imu = imu;
+          ref.path = ds.files[i].path;
+          const auto name = fs::path(ref.path).filename().string();
+          // The loader's recording ids (iez "#imuN", gaitmap "#left"/"#right"), known before loading.
+          ref.id = ds.format == "iez"       ? name + "#imu" + std::to_string(imu)
+                   : ds.format == "gaitmap" ? name + (imu == 2 ? "#right" : "#left")
+                   : ds.imus.size() > 1     ? name + "#imu" + std::to_string(imu)
+                                            : name;
+          refs.push_back(ref);
+        }
+      continue;
+    }
     std::vector<std::string> files;
     if (ds.kind == DatasetKind::kReal || ds.kind == DatasetKind::kEmulated) files = prototype_files(ds.path);
     for (const auto target : c.configurations) {
@@ -155,6 +177,7 @@ std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
       ref.dataset = d;
       ref.kind = ds.kind;
       ref.config = target;
+      ref.column = engine::config_code(target);
       if (ds.kind == DatasetKind::kFiles) {  // listed walks, in their own configuration column only
         if (!(ds.config == target)) continue;
         for (std::size_t i = 0; i < ds.files.size(); ++i)
@@ -222,6 +245,7 @@ Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
       break;
     }
     case DatasetKind::kEmulated: rec = emulate_narrower(ref.path, ref.imu, ref.source_config, ref.config); break;
+    case DatasetKind::kCatalog:
     case DatasetKind::kFiles: {
       datasets::LoadOptions o;
       select_format(ds.format, o);
@@ -282,6 +306,18 @@ reports::SweepResults results_skeleton(const SweepConfig& c) {
       std::string s = "files (" + d.format + ", as " + engine::config_code(d.config) + "):";
       for (const auto& f : d.files) s += " " + f.path;
       p.datasets.push_back(s);
+    } else if (d.kind == DatasetKind::kCatalog) {
+      const auto* e = find_dataset(d.catalog);
+      p.datasets.push_back("catalog " + d.catalog + ": " + std::to_string(d.files.size()) + " files (" + e->origin + ")");
+      if (std::find(r.configurations.begin(), r.configurations.end(), d.catalog) == r.configurations.end())
+        r.configurations.push_back(d.catalog);
+      reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth_kind, {}};
+      for (const auto& f : e->published) {
+        reports::PublishedFigure pf{f.metric, f.value, {}, f.method, f.source};
+        for (const auto& [file, v] : f.per_file) pf.per_file.emplace_back(file, v);
+        fd.published.push_back(std::move(pf));
+      }
+      r.field_datasets.push_back(std::move(fd));
     } else {
       p.datasets.push_back(std::string(dataset_kind_name(d.kind)) + ": " + d.path);
     }
@@ -309,7 +345,25 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   const auto run_recording = [&](std::size_t r) {
     const auto& ref = refs[r];
     // Materialised inside the job: only a few recordings are alive at once.
-    const auto [rec, format] = materialize(c, ref);
+    const auto& ds = c.datasets[ref.dataset];
+    Materialized mat;
+    std::string load_failure;
+    if (ref.kind == DatasetKind::kCatalog) {
+      // A bad file of a catalog dataset fails its walks with the reason; the sweep goes on.
+      try {
+        mat = materialize(c, ref);
+      } catch (const datasets::InputError& e) {
+        load_failure = std::string("cannot load: ") + e.what();
+      } catch (const std::invalid_argument& e) {
+        load_failure = std::string("cannot load: ") + e.what();
+      }
+    } else {
+      mat = materialize(c, ref);
+    }
+    const auto& rec = mat.recording;
+    const auto& format = mat.format;
+    engine::FootstepSettings footsteps = engine::kDefaultFootstep;
+    footsteps.align_stride = ds.align_stride;
     const std::size_t a0 = std::max(begin, r * n_alg) - r * n_alg;
     const std::size_t a1 = std::min(end, (r + 1) * n_alg) - r * n_alg;
     for (std::size_t a = a0; a < a1; ++a) {
@@ -318,14 +372,21 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.job = job;
       w.algorithm = c.algorithms[a].label;
       w.algorithm_id = c.algorithms[a].id;
-      w.config = engine::config_code(ref.config);
-      w.walk = rec.id;
-      w.dataset = dataset_kind_name(ref.kind);
-      w.imu = rec.imu;
+      w.config = ref.column;
+      w.walk = load_failure.empty() ? rec.id : ref.id;
+      w.dataset = ref.kind == DatasetKind::kCatalog ? ds.catalog : dataset_kind_name(ref.kind);
+      w.walk_id = w.dataset + "/" + w.walk;
+      w.imu = load_failure.empty() ? rec.imu : ref.imu;
+      if (!load_failure.empty()) {
+        w.failure = load_failure;
+        progress.add(1);
+        continue;
+      }
       w.samples = rec.samples.size();
       w.true_length_m = rec.true_length_m;
       w.clipped_accel = rec.clipped.accel_samples;
       w.clipped_gyro = rec.clipped.gyro_samples;
+      w.truth_kind = datasets::truth_kind(rec.truth);
       // A format's defaults come first, the sweep's parameters over them (a fresh algorithm per job).
       const bool own = format && !format->algorithm_settings.empty();
       const auto run = own ? build_algorithm(c.algorithms[a], &*format)->run(rec.samples) : algorithms[a]->run(rec.samples);
@@ -340,7 +401,15 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         w.stationary_fraction = rec.samples.empty() ? 0.0
                                                     : static_cast<double>(run.diag.stance_samples) /
                                                           static_cast<double>(rec.samples.size());
-        if (c.outputs.figures) w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
+        TruthPaths paths;
+        if (ref.kind == DatasetKind::kCatalog) w.truth = truth_figures(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
+        if (c.outputs.figures) {
+          w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
+          w.aligned_path = downsample(paths.estimate, c.outputs.trajectory_stride);
+          w.truth_path = std::holds_alternative<datasets::FootstepTruth>(rec.truth)
+                             ? downsample(paths.truth, 1)
+                             : downsample(paths.truth, c.outputs.trajectory_stride);
+        }
       }
       progress.add(1);
     }

@@ -25,6 +25,7 @@ struct RecordingRef {
   std::string path;            ///< real and emulated: the prototype file
   engine::RangeConfig source_config;  ///< emulated: the file's own (wider) configuration
   std::string id;
+  std::string column;          ///< the results column: the configuration's code, or the catalog dataset's name
 };
 
 /// Deterministic: datasets in config order, then configurations in config order, then walks or

@@ -17,7 +17,7 @@ std::vector<double> times(const datasets::Recording& rec) {
 }
 
 TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
-                                const engine::RunResult& run) {
+                                const engine::RunResult& run, TruthPaths* paths) {
   // Per-sample truth is used as it is; other truth is interpolated to the estimate's times.
   auto p_truth = truth.per_imu_sample && truth.pos_m.size() == run.n_pos.size()
                      ? truth.pos_m
@@ -25,6 +25,11 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
   if (truth.left_handed)  // PyShoe's VICON frame mirrors a right-handed z-up estimate (pyshoe-vicon README)
     for (auto& p : p_truth) p.y() = -p.y();
   const auto ate = engine::absolute_trajectory_error(run.n_pos, p_truth);
+  if (paths) {
+    paths->estimate.clear();
+    for (const auto& p : run.n_pos) paths->estimate.push_back(ate.alignment.apply(p));
+    paths->truth = p_truth;
+  }
   return {{"ate_2d_m", ate.ate_2d_m},
           {"ate_3d_m", ate.ate_3d_m},
           {"h_err_mean_m", ate.mean_2d_m},
@@ -35,12 +40,16 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
 }  // namespace
 
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
-                           const engine::FootstepSettings& footsteps) {
+                           const engine::FootstepSettings& footsteps, TruthPaths* paths) {
   if (run.n_pos.empty()) return {};
   const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
-  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth)) return trajectory_figures(*t, rec, run);
+  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth)) return trajectory_figures(*t, rec, run, paths);
   if (const auto* f = std::get_if<datasets::FootstepTruth>(&rec.truth)) {
     const auto r = engine::footstep_error(run.n_pos, run.diag.stance, times(rec), f->pos_m, footsteps);
+    if (paths) {
+      paths->estimate = run.n_pos;
+      paths->truth = engine::aligned_footsteps(run.n_pos, run.diag.stance, times(rec), f->pos_m, footsteps);
+    }
     return {{"footstep_error_mean_m", r.mean_m},      {"footstep_error_rms_m", r.rms_m},
             {"footstep_error_last_m", r.last_m},      {"strides_found", static_cast<double>(r.strides_found)},
             {"strides_matched", static_cast<double>(r.strides_matched)},

@@ -23,10 +23,19 @@ namespace pdr::experiments {
 
 using TruthFigures = std::vector<std::pair<std::string, double>>;
 
+/// For figures: the truth and the estimate in one frame (a trajectory: the estimate moved onto
+/// the truth by the ATE alignment; footsteps: the truth's footsteps turned onto the estimate).
+struct TruthPaths {
+  std::vector<engine::Vec3> truth;
+  std::vector<engine::Vec3> estimate;
+};
+
 /// The figures of `run` on `rec` for its kind of truth (empty for none). `footsteps` sets the
-/// stance-phase rules and the alignment stride of footstep truth.
+/// stance-phase rules and the alignment stride of footstep truth; `paths`, when given, receives
+/// what a figure draws.
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
-                           const engine::FootstepSettings& footsteps = engine::kDefaultFootstep);
+                           const engine::FootstepSettings& footsteps = engine::kDefaultFootstep,
+                           TruthPaths* paths = nullptr);
 
 /// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
 nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,

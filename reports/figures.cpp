@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "reports/tables.hpp"
 #include "stats/descriptive.hpp"
 
 namespace pdr::reports {
@@ -214,10 +215,87 @@ Figure box_figure(const std::string& file, const std::string& title, const std::
   return {file, title + " (all successful walks; whiskers at 1.5 IQR)", svg_document(W, H, body)};
 }
 
-std::vector<double> values(const SweepResults& r, Metric m, const std::string* alg, const std::string* conf) {
+/// One walk of a catalog dataset (its first), the truth in black and each algorithm's estimate
+/// in the truth's frame (footsteps: the measured footsteps turned onto the estimate).
+Figure field_trajectory_figure(const SweepResults& r, const FieldDataset& d) {
+  const WalkRecord* first = nullptr;
+  for (const auto& w : r.walks)
+    if (w.dataset == d.name && w.ok()) {
+      first = &w;
+      break;
+    }
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  const auto path_of = [&](const WalkRecord& w) -> const std::vector<Point2>& {
+    return w.aligned_path.empty() ? w.trajectory : w.aligned_path;
+  };
+  std::vector<const WalkRecord*> runs;
+  if (first)
+    for (const auto& w : r.walks)
+      if (w.dataset == d.name && w.walk == first->walk && w.ok()) runs.push_back(&w);
+  const auto grow = [&](const std::vector<Point2>& pts) {
+    for (const auto& p : pts) {
+      xmin = std::min(xmin, double(p[0]));
+      xmax = std::max(xmax, double(p[0]));
+      ymin = std::min(ymin, double(p[1]));
+      ymax = std::max(ymax, double(p[1]));
+    }
+  };
+  for (const auto* w : runs) grow(path_of(*w));
+  if (first) grow(first->truth_path);
+  if (runs.empty()) xmin = ymin = -1.0, xmax = ymax = 1.0;
+  const double span = std::max(xmax - xmin, ymax - ymin) * 1.08 + 1e-6;
+  const double cx = (xmin + xmax) / 2, cy = (ymin + ymax) / 2;
+  const double side = 520, left = 60, top = 50;
+  Frame f{left, top, side, side, cx - span / 2, cx + span / 2, cy - span / 2, cy + span / 2};
+  const std::string walk = first ? first->walk : "no successful walk";
+  std::string body = text(left + side / 2, 24, d.name + ": " + walk + " against its ground truth", "middle", 15,
+                          " font-weight=\"bold\"");
+  body += axes(f, "x [m]", "y [m]");
+  const auto polyline = [&](const std::vector<Point2>& pts, const char* stroke, double width, double opacity) {
+    std::string out = "<polyline fill=\"none\" stroke=\"" + std::string(stroke) + "\" stroke-opacity=\"" + f1(opacity) +
+                      "\" stroke-width=\"" + f1(width) + "\" points=\"";
+    for (const auto& p : pts) {
+      append_fixed1(out, f.px(p[0]));
+      out += ',';
+      append_fixed1(out, f.py(p[1]));
+      out += ' ';
+    }
+    return out + "\"/>\n";
+  };
+  std::vector<std::pair<std::string, const char*>> legend;
+  if (first && !first->truth_path.empty()) {
+    if (d.truth_kind == "footsteps") {
+      for (const auto& p : first->truth_path)
+        body += "<circle cx=\"" + f1(f.px(p[0])) + "\" cy=\"" + f1(f.py(p[1])) + "\" r=\"3\" fill=\"#000\"/>\n";
+    } else {
+      body += polyline(first->truth_path, "#000", 2.0, 0.9);
+    }
+    legend.emplace_back("ground truth", "#000");
+  }
+  for (const auto* w : runs) {
+    std::size_t a = 0;
+    while (a < r.algorithms.size() && r.algorithms[a].label != w->algorithm) ++a;
+    body += polyline(path_of(*w), color(a), 1.2, 0.8);
+    legend.emplace_back(w->algorithm, color(a));
+  }
+  double ly = top + 14;
+  for (const auto& [name, fill] : legend) {
+    body += "<rect x=\"" + f1(left + side + 20) + "\" y=\"" + f1(ly - 10) + "\" width=\"12\" height=\"12\" fill=\"" + fill +
+            "\"/>\n" + text(left + side + 36, ly, name, "start", 12);
+    ly += 20;
+  }
+  return {"trajectory_" + d.name + ".svg",
+          d.name + ": the first walk, each algorithm against the ground truth (" + d.truth_kind +
+              (d.truth_kind == "trajectory" ? ", estimate moved onto the truth by the ATE alignment)" : ")"),
+          svg_document(left + side + 200, top + side + 60, body)};
+}
+
+std::vector<double> values(const SweepResults& r, Metric m, const std::string* alg, const std::string* conf,
+                           const std::vector<std::string>& columns) {
   std::vector<double> v;
   for (const auto& w : r.walks)
-    if (w.ok() && (!alg || w.algorithm == *alg) && (!conf || w.config == *conf))
+    if (w.ok() && (!alg || w.algorithm == *alg) && (!conf || w.config == *conf) &&
+        std::find(columns.begin(), columns.end(), w.config) != columns.end())
       v.push_back(m == Metric::kEP ? w.EP : std::abs(w.ED));
   return v;
 }
@@ -226,20 +304,37 @@ std::vector<double> values(const SweepResults& r, Metric m, const std::string* a
 
 std::vector<Figure> make_figures(const SweepResults& r) {
   std::vector<Figure> out;
-  for (const auto& conf : r.configurations) out.push_back(trajectory_figure(r, conf));
+  for (const auto& d : r.field_datasets) {
+    out.push_back(field_trajectory_figure(r, d));
+    const auto metrics = field_metrics(d.truth_kind);
+    // The box plot shows the figure the owners publish, else the kind's first.
+    std::string key = d.published.empty() ? metrics.front() : d.published.front().metric;
+    std::vector<Group> groups;
+    for (std::size_t a = 0; a < r.algorithms.size(); ++a) {
+      std::vector<double> v;
+      for (const auto& w : r.walks)
+        if (w.dataset == d.name && w.algorithm == r.algorithms[a].label && w.ok())
+          if (const auto x = w.truth_value(key); x && std::isfinite(*x)) v.push_back(*x);
+      groups.push_back({r.algorithms[a].label, v, color(a)});
+    }
+    out.push_back(box_figure("box_" + d.name + "_" + key + ".svg", d.name + ": " + key + " by algorithm", key, groups, {}));
+  }
+  const auto paper = paper_columns(r);
+  if (paper.empty()) return out;
+  for (const auto& conf : paper) out.push_back(trajectory_figure(r, conf));
   for (Metric m : kMetrics) {
     const std::string key = metric_key(m), title = metric_title(m);
     std::vector<Group> by_alg, by_conf, by_both;
     for (std::size_t a = 0; a < r.algorithms.size(); ++a)
-      by_alg.push_back({r.algorithms[a].label, values(r, m, &r.algorithms[a].label, nullptr), color(a)});
+      by_alg.push_back({r.algorithms[a].label, values(r, m, &r.algorithms[a].label, nullptr, paper), color(a)});
     std::vector<std::pair<std::string, const char*>> legend;
-    for (std::size_t c = 0; c < r.configurations.size(); ++c) {
-      by_conf.push_back({r.configurations[c], values(r, m, nullptr, &r.configurations[c]), color(c)});
-      legend.emplace_back(r.configurations[c], color(c));
+    for (std::size_t c = 0; c < paper.size(); ++c) {
+      by_conf.push_back({paper[c], values(r, m, nullptr, &paper[c], paper), color(c)});
+      legend.emplace_back(paper[c], color(c));
     }
     for (const auto& a : r.algorithms)
-      for (std::size_t c = 0; c < r.configurations.size(); ++c)
-        by_both.push_back({a.label + " " + r.configurations[c], values(r, m, &a.label, &r.configurations[c]), color(c)});
+      for (std::size_t c = 0; c < paper.size(); ++c)
+        by_both.push_back({a.label + " " + paper[c], values(r, m, &a.label, &paper[c], paper), color(c)});
     out.push_back(box_figure("box_" + key + "_by_algorithm.svg", title + " by algorithm", title, by_alg, {}));
     out.push_back(box_figure("box_" + key + "_by_configuration.svg", title + " by configuration", title, by_conf, {}));
     out.push_back(box_figure("box_" + key + "_by_algorithm_configuration.svg", title + " by algorithm and configuration",

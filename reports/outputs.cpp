@@ -20,10 +20,12 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
       "font-size:13px}td:first-child,th:first-child{text-align:left}.note{font-size:13px;color:#333}"
       "figure{display:inline-block;margin:1em 1em 1em 0;vertical-align:top}figcaption{font-size:13px;max-width:700px}"
       "img{max-width:100%;border:1px solid #ddd}</style></head><body>\n<h1>" +
-      r.provenance.config_name + ": Tables III and IV</h1>\n<p>";
+      r.provenance.config_name + (paper_columns(r).empty() ? ": results" : ": Tables III and IV") + "</h1>\n<p>";
   s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, "
        "<a href=\"walks.csv\">walks.csv</a>.</p>\n";
-  s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
+  if (!paper_columns(r).empty()) s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
+  for (const auto& d : r.field_datasets)
+    for (const auto& t : field_tables(r, d)) s += to_html(t);
   if (!figures.empty()) {
     s += "<h2>Figures</h2>\n";
     for (const auto& f : figures)

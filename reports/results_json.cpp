@@ -19,7 +19,11 @@ json cell_ref(const SweepResults& r, std::size_t i) {
 }
 
 json walk_json(const WalkRecord& w) {
+  json truth = {{"kind", w.truth_kind.empty() ? json(nullptr) : json(w.truth_kind)}};
+  for (const auto& [k, v] : w.truth) truth[k] = number(v);
   return {{"job", w.job},
+          {"walk_id", w.walk_id},
+          {"ground_truth", truth},
           {"algorithm", w.algorithm},
           {"algorithm_id", w.algorithm_id},
           {"config", w.config},
@@ -141,6 +145,19 @@ std::string results_to_json(const SweepResults& r) {
   for (const auto& t : r.comparisons) named.push_back(test_json(r, t));
   j["welch_all_pairs"] = std::move(all);
   j["comparisons"] = std::move(named);
+  json field_ds = json::array();
+  for (const auto& d : r.field_datasets) {
+    json pub = json::array();
+    for (const auto& f : d.published) {
+      json per_file = json::object();
+      for (const auto& [file, v] : f.per_file) per_file[file] = v;
+      pub.push_back({{"metric", f.metric}, {"value", opt_number(f.value)}, {"per_file", per_file},
+                     {"method", f.method}, {"source", f.source}});
+    }
+    field_ds.push_back({{"name", d.name}, {"title", d.title}, {"citation", d.citation}, {"origin", d.origin},
+                        {"truth_kind", d.truth_kind}, {"published", pub}});
+  }
+  j["field_datasets"] = std::move(field_ds);
   return j.dump(1) + "\n";
 }
 
@@ -203,8 +220,31 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
     x.clipped_gyro = get<std::size_t>(c, "gyro_samples", name);
     const json& f = field(w, "failure", name);
     x.failure = f.is_null() ? std::string() : f.get<std::string>();
+    x.walk_id = w.contains("walk_id") ? get<std::string>(w, "walk_id", name) : x.dataset + "/" + x.walk;
+    if (w.contains("ground_truth")) {
+      for (const auto& [k, v] : w.at("ground_truth").items()) {
+        if (k == "kind") x.truth_kind = v.is_null() ? "" : v.get<std::string>();
+        else x.truth.emplace_back(k, v.is_null() ? std::nan("") : v.get<double>());
+      }
+    }
     r.walks.push_back(std::move(x));
   }
+  if (j.contains("field_datasets"))
+    for (const auto& d : j.at("field_datasets")) {
+      FieldDataset fd{get<std::string>(d, "name", name), get<std::string>(d, "title", name),
+                      get<std::string>(d, "citation", name), get<std::string>(d, "origin", name),
+                      get<std::string>(d, "truth_kind", name), {}};
+      for (const auto& f : field(d, "published", name)) {
+        PublishedFigure pf;
+        pf.metric = get<std::string>(f, "metric", name);
+        if (!f.at("value").is_null()) pf.value = f.at("value").get<double>();
+        for (const auto& [file, v] : field(f, "per_file", name).items()) pf.per_file.emplace_back(file, v.get<double>());
+        pf.method = get<std::string>(f, "method", name);
+        pf.source = get<std::string>(f, "source", name);
+        fd.published.push_back(std::move(pf));
+      }
+      r.field_datasets.push_back(std::move(fd));
+    }
   return r;
 }
 

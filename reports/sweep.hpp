@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stats/descriptive.hpp"
@@ -33,7 +34,8 @@ struct WalkRecord {
   std::string algorithm_id;
   std::string config;         ///< "C03"
   std::string walk;           ///< recording id
-  std::string dataset;        ///< "simulated", "real", "emulated"
+  std::string dataset;        ///< "simulated", "real", "emulated", "files" or a catalog dataset's name
+  std::string walk_id;        ///< "<dataset>/<walk>": the same walk in another run (paired check)
   int imu = 1;
   std::size_t samples = 0;
   double true_length_m = 0.0;
@@ -46,6 +48,15 @@ struct WalkRecord {
   std::size_t clipped_gyro = 0;
   std::string failure;        ///< empty when the run succeeded
   std::vector<Point2> trajectory;  ///< every `stride`-th sample plus the last; never written to results.json
+  std::string truth_kind;     ///< trajectory, footsteps, closed_loop, length, none (experiments/truth_report.hpp)
+  std::vector<std::pair<std::string, double>> truth;  ///< figures against the ground truth, by name
+  std::vector<Point2> truth_path;     ///< the truth, downsampled, for the figures (not in results.json)
+  std::vector<Point2> aligned_path;   ///< the estimate in the truth's frame, downsampled (not in results.json)
+  std::optional<double> truth_value(const std::string& key) const {
+    for (const auto& [k, v] : truth)
+      if (k == key) return v;
+    return std::nullopt;
+  }
   bool ok() const { return failure.empty(); }
 };
 
@@ -107,6 +118,20 @@ struct StatisticsOptions {
   std::vector<std::pair<std::string, std::string>> comparison_pairs;  ///< "LABEL@CODE"
 };
 
+/// An owners' published figure for a catalog dataset (configs/datasets/*.yaml).
+struct PublishedFigure {
+  std::string metric;  ///< a key of WalkRecord::truth
+  std::optional<double> value;
+  std::vector<std::pair<std::string, double>> per_file;  ///< file name, value
+  std::string method, source;
+};
+
+/// A catalog dataset of the sweep: its column in the results is its name.
+struct FieldDataset {
+  std::string name, title, citation, origin, truth_kind;
+  std::vector<PublishedFigure> published;
+};
+
 struct SweepResults {
   Provenance provenance;
   std::vector<AlgorithmEntry> algorithms;
@@ -116,6 +141,7 @@ struct SweepResults {
   std::vector<Cell> cells;           ///< algorithm-major, in config order
   std::vector<PairTest> all_pairs;   ///< every pair of cells, per metric
   std::vector<PairTest> comparisons; ///< the named comparisons, per metric
+  std::vector<FieldDataset> field_datasets;  ///< catalog datasets run (one column each)
   std::size_t failed() const {
     std::size_t n = 0;
     for (const auto& w : walks)

@@ -1,8 +1,10 @@
 #include "reports/tables.hpp"
 
 #include <boost/math/distributions/students_t.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "reports/paper_tables.hpp"
 
@@ -54,17 +56,132 @@ std::string fixed(double x, int decimals) {
   return buf;
 }
 
+std::vector<std::string> paper_columns(const SweepResults& r) {
+  std::vector<std::string> out;
+  for (const auto& c : r.configurations) {
+    const bool paper_kind = std::any_of(r.walks.begin(), r.walks.end(), [&](const WalkRecord& w) {
+      return w.config == c && (w.dataset == "simulated" || w.dataset == "real" || w.dataset == "emulated");
+    });
+    if (paper_kind) out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<std::string> field_metrics(const std::string& kind) {
+  if (kind == "trajectory") return {"armse_2d_m", "ate_2d_m", "ate_3d_m", "h_err_mean_m", "max_dist_error_m"};
+  if (kind == "footsteps") return {"footstep_error_mean_m", "footstep_error_rms_m", "footstep_error_last_m"};
+  if (kind == "closed_loop") return {"final_displacement_2d_m", "final_displacement_3d_m"};
+  if (kind == "length") return {"EP", "abs_ED"};
+  return {};
+}
+
+namespace {
+/// The file a walk id names ("imu_sample.csv#left" -> "imu_sample.csv").
+std::string walk_file(const std::string& walk) { return walk.substr(0, walk.find('#')); }
+}  // namespace
+
+std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& dataset, const std::string& algorithm,
+                                          const std::string& metric, const std::vector<std::string>& files) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& w : r.walks) {
+    if (w.dataset != dataset || w.algorithm != algorithm || !w.ok()) continue;
+    if (!files.empty() && std::find(files.begin(), files.end(), walk_file(w.walk)) == files.end()) continue;
+    const auto v = w.truth_value(metric);
+    if (!v || !std::isfinite(*v)) continue;
+    sum += *v;
+    ++n;
+  }
+  return {n > 0 ? sum / static_cast<double>(n) : std::nan(""), n};
+}
+
+std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d) {
+  std::vector<std::string> metrics;
+  for (const auto& m : field_metrics(d.truth_kind)) {  // only the figures some walk has
+    const bool any = std::any_of(r.walks.begin(), r.walks.end(),
+                                 [&](const WalkRecord& w) { return w.dataset == d.name && w.truth_value(m); });
+    if (any) metrics.push_back(m);
+  }
+  TextTable ours;
+  ours.title = d.name + ": " + d.title + " (ground truth: " + d.truth_kind + "; mean over walks)";
+  ours.header = {"algorithm", "walks ok"};
+  for (const auto& m : metrics) ours.header.push_back(m);
+  if (d.truth_kind == "footsteps") ours.header.push_back("every stride found");
+  for (const auto& a : r.algorithms) {
+    std::size_t total = 0, ok = 0, all_found = 0;
+    for (const auto& w : r.walks)
+      if (w.dataset == d.name && w.algorithm == a.label) {
+        ++total;
+        ok += w.ok();
+        const auto found = w.truth_value("strides_found"), expected = w.truth_value("strides_expected");
+        all_found += w.ok() && found && expected && *found == *expected;
+      }
+    std::vector<std::string> row{a.label, std::to_string(ok) + "/" + std::to_string(total)};
+    for (const auto& m : metrics) row.push_back(fixed(field_mean(r, d.name, a.label, m).first, 4));
+    if (d.truth_kind == "footsteps") row.push_back(std::to_string(all_found) + "/" + std::to_string(ok));
+    ours.rows.push_back(std::move(row));
+  }
+  ours.notes.push_back("Dataset: " + d.citation + ". Public origin: " + d.origin + ".");
+  std::vector<TextTable> out{ours};
+  if (d.published.empty()) return out;
+  TextTable vs;
+  vs.title = d.name + ": the owners' published figures beside ours (same files)";
+  vs.header = {"figure", "owners' method", "walks", "owners"};
+  for (const auto& a : r.algorithms) vs.header.push_back(a.label);
+  vs.header.push_back("best of ours");
+  for (const auto& f : d.published) {
+    std::vector<std::string> files;
+    double owners = f.value.value_or(0.0);
+    if (!f.value) {  // per file: the owners' mean over the files this run has
+      double sum = 0.0;
+      for (const auto& [file, v] : f.per_file) {
+        const bool present = std::any_of(r.walks.begin(), r.walks.end(),
+                                         [&](const WalkRecord& w) { return w.dataset == d.name && walk_file(w.walk) == file; });
+        if (!present) continue;
+        files.push_back(file);
+        sum += v;
+      }
+      owners = files.empty() ? std::nan("") : sum / static_cast<double>(files.size());
+    }
+    std::vector<std::string> row{f.metric, f.method, files.empty() ? "all" : std::to_string(files.size()) + " files",
+                                 fixed(owners, 4)};
+    std::string best;
+    double best_v = std::numeric_limits<double>::infinity();
+    for (const auto& a : r.algorithms) {
+      const auto [v, n] = field_mean(r, d.name, a.label, f.metric, files);
+      row.push_back(n > 0 ? fixed(v, 4) : "-");
+      if (n > 0 && v < best_v) best_v = v, best = a.label;
+    }
+    row.push_back(best.empty() ? "-" : best + " " + fixed(best_v, 4) + (best_v <= owners ? " (at or below the owners')" : " (above the owners')"));
+    vs.rows.push_back(std::move(row));
+    vs.notes.push_back(f.metric + ", " + f.method + ": " + f.source + ".");
+  }
+  if (d.truth_kind == "footsteps")
+    vs.notes.push_back("Ours is averaged over the same walks whether or not every stride was found (the owners scored a "
+                       "walk only when their detector found every stride); a missed or extra stance shifts the later strides.");
+  out.push_back(std::move(vs));
+  return out;
+}
+
+std::string field_tables_markdown(const SweepResults& r) {
+  std::string s;
+  for (const auto& d : r.field_datasets)
+    for (const auto& t : field_tables(r, d)) s += to_markdown(t);
+  return s;
+}
+
 TextTable main_table(const SweepResults& r, Metric m) {
   const bool ep = m == Metric::kEP;
   TextTable t;
   t.title = ep ? "Table III: mean positioning error EP (ours, paper in parentheses)"
                : "Table IV: mean accumulated distance error |ED| (ours, paper in parentheses)";
   t.header.push_back("algorithm");
-  for (const auto& c : r.configurations) t.header.push_back(c);
+  const auto columns = paper_columns(r);
+  for (const auto& c : columns) t.header.push_back(c);
   std::size_t flagged = 0, compared = 0;
   for (const auto& a : r.algorithms) {
     std::vector<std::string> row{a.label};
-    for (const auto& conf : r.configurations) {
+    for (const auto& conf : columns) {
       const auto i = r.find_cell(a.label, conf);
       const auto& s = r.cells[i].of(m);
       std::string text = s.summary ? fixed(s.summary->mean, 5) : "-";
@@ -203,6 +320,7 @@ std::string to_html(const TextTable& t) {
 }
 
 std::string main_tables_markdown(const SweepResults& r) {
+  if (paper_columns(r).empty()) return "";
   return to_markdown(main_table(r, Metric::kEP)) + to_markdown(main_table(r, Metric::kAbsED));
 }
 
@@ -227,8 +345,11 @@ std::string pairs_paragraph(const SweepResults& r) {
 }
 
 std::string tables_markdown(const SweepResults& r) {
-  std::string s = "# " + r.provenance.config_name + ": Tables III and IV\n\n" + summary_paragraph(r) + "\n\n";
+  const bool paper = !paper_columns(r).empty();
+  std::string s = "# " + r.provenance.config_name + (paper ? ": Tables III and IV" : ": results") + "\n\n" +
+                  summary_paragraph(r) + "\n\n";
   s += main_tables_markdown(r);
+  s += field_tables_markdown(r);
   s += pairs_paragraph(r);
   for (Metric m : kMetrics) s += to_markdown(comparisons_table(r, m));
   for (Metric m : kMetrics) s += to_markdown(cell_statistics_table(r, m));

@@ -32,7 +32,24 @@ std::string to_html(const TextTable& t);
 /// The explicitly named pairs of the config (e.g. the paper's 15IEZ+ZARU@C03 vs @C33), as a list.
 std::string pairs_paragraph(const SweepResults& r);
 
-/// Tables III and IV only (what `pdrbench run` prints on stdout).
+/// The configuration columns whose walks are the paper's kind (simulated, or the prototype's
+/// real or emulated walks): Tables III and IV are shown over these only.
+std::vector<std::string> paper_columns(const SweepResults& r);
+
+/// Per catalog dataset: our mean of each of its ground-truth figures per algorithm, and the
+/// owners' published figures beside ours on the same files.
+std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d);
+/// The ground-truth figures shown for a kind of truth (the column order of field_tables).
+std::vector<std::string> field_metrics(const std::string& truth_kind);
+/// Our mean of `metric` for `algorithm` on dataset `d`, over its walks whose file is in `files`
+/// (all walks when empty), and how many walks that is.
+std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& dataset, const std::string& algorithm,
+                                          const std::string& metric, const std::vector<std::string>& files = {});
+/// Every dataset's field tables (empty when the run has no catalog dataset).
+std::string field_tables_markdown(const SweepResults& r);
+
+/// Tables III and IV only (what `pdrbench run` prints on stdout); empty when the run holds no
+/// walk of the paper's kind.
 std::string main_tables_markdown(const SweepResults& r);
 /// The whole tables.md.
 std::string tables_markdown(const SweepResults& r);

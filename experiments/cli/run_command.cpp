@@ -21,13 +21,15 @@ struct RunCli {
   std::string out;
   std::size_t threads = 0;
   std::string data;
+  std::string data_root;
   std::string shard;
   bool strict_time = false;
 };
 
 int run(const RunCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto config = experiments::load_sweep_config(o.config, o.data.empty() ? std::nullopt : std::optional(o.data));
+  auto config = experiments::load_sweep_config(o.config, o.data.empty() ? std::nullopt : std::optional(o.data),
+                                               o.data_root.empty() ? std::nullopt : std::optional(o.data_root));
   for (auto& d : config.datasets) d.strict_timestamps = o.strict_time;
   experiments::RunOptions ro;
   ro.threads = o.threads;
@@ -37,7 +39,7 @@ int run(const RunCli& o) {
   ro.progress = ::isatty(STDERR_FILENO) != 0;
   ro.command_line = "pdrbench run " + o.config + (o.out.empty() ? "" : " --out " + o.out) +
                     (o.threads ? " --threads " + std::to_string(o.threads) : "") +
-                    (o.data.empty() ? "" : " --data " + o.data) + (o.shard.empty() ? "" : " --shard " + o.shard) +
+                    (o.data.empty() ? "" : " --data " + o.data) + (o.data_root.empty() ? "" : " --data-root " + o.data_root) + (o.shard.empty() ? "" : " --shard " + o.shard) +
                     (o.strict_time ? " --strict-time" : "");
   auto results = experiments::run_sweep(config, ro);
   const auto t1 = std::chrono::steady_clock::now();
@@ -47,7 +49,7 @@ int run(const RunCli& o) {
     experiments::DeferInterrupts hold;  // Ctrl-C now waits until every output file is complete
     reports::write_outputs(out, results, {config.outputs.figures, ro.shard.active()});
   }
-  std::cout << reports::main_tables_markdown(results);
+  std::cout << reports::main_tables_markdown(results) << reports::field_tables_markdown(results);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "pdrbench: " << results.walks.size() << " walk runs"
             << (ro.shard.active() ? " (shard " + ro.shard.text() + " of " + std::to_string(results.provenance.total_jobs) + " jobs)" : "")
@@ -64,6 +66,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--out,-o", o->out, "Output folder (default: outputs.dir of the config)");
   sub->add_option("--threads,-j", o->threads, "Worker threads (default: all cores)");
   sub->add_option("--data", o->data, "Folder of real walks, replacing the path of every real and emulated dataset");
+  sub->add_option("--data-root", o->data_root, "Folder of the catalog datasets (default $PDR_DATA_ROOT, else ../shared/datasets)");
   sub->add_option("--shard", o->shard, "Run only slice K of N of the job list (K/N, 1-based); combine with `pdrbench merge`");
   sub->add_flag("--strict-time", o->strict_time, "Timestamps going back or jumping in a real walk are an error, not a warning");
   sub->callback([o, &exit_code] { exit_code = run(*o); });

@@ -29,3 +29,13 @@ TEST_CASE("C_nb from Euler angles is the Z-Y-X product", "[engine][alignment]") 
   const Mat3 Rx = Eigen::AngleAxisd(0.1, Vec3::UnitX()).toRotationMatrix();
   CHECK((C - Rz * Ry * Rx).cwiseAbs().maxCoeff() < 1e-15);
 }
+
+TEST_CASE("alignment of a sensor mounted z down finds the roll near 180 degrees", "[engine][alignment]") {
+  // PyShoe's VICON trials read about -9.8 m/s^2 on z at rest (pyshoe-vicon README).
+  const Mat3 C_true = euler_to_C_nb(2.9, 0.25, 0.0);
+  ImuSeries imu(200);
+  for (auto& m : imu) m.b_f = C_true.transpose() * Vec3(0, 0, 9.81);
+  const Alignment a = align_static(imu, kDefaultAlignment);
+  CHECK(a.roll == Approx(2.9).margin(1e-12));
+  CHECK((a.C_nb * imu[0].b_f - Vec3(0, 0, 9.81)).norm() < 1e-12);  // gravity up in n
+}

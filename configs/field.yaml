@@ -1,0 +1,28 @@
+# Every registered algorithm on every dataset of the catalog (configs/datasets/), each in its
+# owners' metric, beside the figures they published. The files are found below the data root:
+# `pdrbench run configs/field.yaml --data-root DIR` (or PDR_DATA_ROOT; default
+# ../shared/datasets relative to the working folder); `pdrbench datasets` lists what is found.
+# Each dataset's format brings its own step, alignment length and detector window.
+name: field
+description: Other labs' foot-mounted datasets with ground truth, every algorithm
+datasets:
+  - {name: iez}
+  - {name: xio}
+  - {name: pyshoe-vicon}
+  - {name: gdin}
+  - {name: gaitmap}
+  - {name: fgo}
+algorithms:
+  - {label: 9IEZ, id: 9IEZ}
+  - {label: 9IEZ+MAD, id: 9IEZ+MAD}
+  - {label: 15IEZ+ZARU, id: 15IEZ+ZARU}
+  - {label: 15IEZ+ZARU+MAD, id: 15IEZ+ZARU+MAD}
+  - {label: ZVR, id: ZVR}
+statistics:
+  outliers: {rule: none}
+  alpha: 0.05
+  comparisons: [same_configuration]
+outputs:
+  dir: pdrbench-results/field
+  figures: true
+  trajectory_stride: 5   # samples: keep every 5th point of each walk for the figures
