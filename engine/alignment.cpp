@@ -29,8 +29,8 @@ Alignment align_static(const ImuSeries& imu, const AlignmentSettings& s) {
   a.pitch = -std::asin(a0.x() / s.gravity);
   // Plain atan, as the reference, for a sensor whose z points up at rest; a z-down mount
   // (PyShoe's VICON trials, pyshoe-vicon README) needs the roll near 180 degrees, which only
-  // atan2 gives. Both agree wherever a0.z() > 0.
-  a.roll = a0.z() > 0.0 ? std::atan(a0.y() / a0.z()) : std::atan2(a0.y(), a0.z());
+  // atan2 gives. Both agree wherever a0.z() > 0 (and a recording without any force stays NaN).
+  a.roll = a0.z() < 0.0 ? std::atan2(a0.y(), a0.z()) : std::atan(a0.y() / a0.z());
   a.yaw = 0.0;
   a.C_nb = euler_to_C_nb(a.roll, a.pitch, a.yaw);
   return a;

@@ -59,10 +59,13 @@ std::string fixed(double x, int decimals) {
 std::vector<std::string> paper_columns(const SweepResults& r) {
   std::vector<std::string> out;
   for (const auto& c : r.configurations) {
-    const bool paper_kind = std::any_of(r.walks.begin(), r.walks.end(), [&](const WalkRecord& w) {
-      return w.config == c && (w.dataset == "simulated" || w.dataset == "real" || w.dataset == "emulated");
+    // Not a catalog dataset's column, nor one of listed files only (e.g. the x-io walks).
+    const bool field = std::any_of(r.field_datasets.begin(), r.field_datasets.end(),
+                                   [&](const FieldDataset& d) { return d.name == c; });
+    const bool files_only = std::all_of(r.walks.begin(), r.walks.end(), [&](const WalkRecord& w) {
+      return w.config != c || w.dataset == "files";
     });
-    if (paper_kind) out.push_back(c);
+    if (!field && !files_only) out.push_back(c);
   }
   return out;
 }

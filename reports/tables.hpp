@@ -33,7 +33,8 @@ std::string to_html(const TextTable& t);
 std::string pairs_paragraph(const SweepResults& r);
 
 /// The configuration columns whose walks are the paper's kind (simulated, or the prototype's
-/// real or emulated walks): Tables III and IV are shown over these only.
+/// real or emulated walks; not a catalog dataset's column, nor listed files only such as the
+/// x-io walks): Tables III and IV are shown over these only.
 std::vector<std::string> paper_columns(const SweepResults& r);
 
 /// Per catalog dataset: our mean of each of its ground-truth figures per algorithm, and the

@@ -1,0 +1,80 @@
+#include "experiments/truth_report.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace pdr;
+using engine::Vec3;
+
+namespace {
+datasets::Recording recording(std::size_t n, double rate_hz) {
+  datasets::Recording r;
+  r.samples.resize(n);
+  for (std::size_t k = 0; k < n; ++k) r.samples[k].t_s = static_cast<double>(k) / rate_hz;
+  return r;
+}
+double figure(const experiments::TruthFigures& f, const std::string& key) {
+  for (const auto& [k, v] : f)
+    if (k == key) return v;
+  FAIL("no figure " << key);
+  return 0.0;
+}
+}  // namespace
+
+TEST_CASE("Trajectory truth: a mirrored (left-handed) truth is compared after negating its y", "[experiments][truth_report]") {
+  auto rec = recording(50, 100.0);
+  engine::RunResult run;
+  datasets::TrajectoryTruth t;
+  for (std::size_t k = 0; k < 50; ++k) {
+    const double x = 0.05 * static_cast<double>(k), y = 0.3 * std::sin(0.2 * static_cast<double>(k));
+    run.n_pos.emplace_back(x, y, 0.0);
+    // truth = mirror(R_z(0.5) est + offset): PyShoe's VICON frame (pyshoe-vicon README)
+    const double c = std::cos(0.5), s = std::sin(0.5);
+    t.pos_m.emplace_back(c * x - s * y + 1.0, -(s * x + c * y + 2.0), 0.1);
+    t.t_s.push_back(rec.samples[k].t_s);
+  }
+  t.per_imu_sample = true;
+  t.left_handed = true;
+  rec.truth = t;
+  const auto f = experiments::truth_figures(rec, run);
+  CHECK(figure(f, "ate_2d_m") == Approx(0.0).margin(1e-12));
+  CHECK(figure(f, "ate_3d_m") == Approx(0.0).margin(1e-12));
+  std::get<datasets::TrajectoryTruth>(rec.truth).left_handed = false;  // unmirrored: no rotation fits
+  CHECK(figure(experiments::truth_figures(rec, run), "ate_2d_m") > 0.05);
+}
+
+TEST_CASE("Truth at its own rate is interpolated to the estimate's times", "[experiments][truth_report]") {
+  auto rec = recording(201, 200.0);  // 1 s at 200 Hz
+  engine::RunResult run;
+  for (const auto& s : rec.samples) run.n_pos.emplace_back(2.0 * s.t_s, 0.0, 0.0);
+  datasets::TrajectoryTruth t;  // 100 Hz truth of the same straight line, shifted by 5 m
+  for (int k = 0; k <= 100; ++k) {
+    t.t_s.push_back(0.01 * k);
+    t.pos_m.emplace_back(5.0 + 0.02 * k, 0.0, 0.0);
+  }
+  rec.truth = t;
+  const auto f = experiments::truth_figures(rec, run);
+  CHECK(figure(f, "ate_3d_m") == Approx(0.0).margin(1e-12));
+  CHECK(figure(f, "max_dist_error_m") == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("Closed loop, length and no truth", "[experiments][truth_report]") {
+  auto rec = recording(3, 100.0);
+  engine::RunResult run;
+  run.n_pos = {{0, 0, 0}, {3, 0, 0}, {3, 4, 12}};
+  rec.truth = datasets::ClosedLoopTruth{};
+  auto f = experiments::truth_figures(rec, run);
+  CHECK(figure(f, "final_displacement_2d_m") == Approx(5.0));
+  CHECK(figure(f, "final_displacement_3d_m") == Approx(13.0));
+  rec.true_length_m = 10.0;
+  rec.truth = datasets::LengthTruth{10.0, true};
+  f = experiments::truth_figures(rec, run);
+  CHECK(figure(f, "EP") == Approx(0.5));
+  CHECK(figure(f, "abs_ED") == Approx(0.3));  // walked 7 m of 10
+  const auto j = experiments::truth_report(rec, run);
+  CHECK(j.at("kind") == "length");
+  CHECK(j.at("true_length_m") == 10.0);
+  rec.truth = std::monostate{};
+  CHECK(experiments::truth_figures(rec, run).empty());
+  CHECK(experiments::truth_report(rec, run).at("kind") == "none");
+}
