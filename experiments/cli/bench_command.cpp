@@ -8,6 +8,7 @@
 #include "datasets/loader.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/format_file.hpp"
 
 namespace pdr::cli {
 
@@ -17,6 +18,7 @@ struct BenchOptions {
   int imu = 1;
   std::string algorithm = "9IEZ";
   std::vector<std::string> settings;
+  std::string format = "auto";
   double seconds = 2.0;
 };
 
@@ -30,10 +32,13 @@ double thread_cpu_s() {
 
 int run_bench(const BenchOptions& o) {
   auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);
-  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
   datasets::LoadOptions load;
   load.imu = o.imu;
-  const auto rec = datasets::load_recording(o.file, load);
+  experiments::select_format(o.format, load);
+  const auto loaded = datasets::load_with_format(o.file, load);
+  const auto& rec = loaded.recording;
+  experiments::apply_format_settings(*algorithm, loaded.format);  // the format's defaults first, as walk
+  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
   // A failing run would time the early exit, not the algorithm: refuse it.
   const auto first = algorithm->run(rec.samples);
   if (!first.ok()) {
@@ -70,7 +75,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand("bench", "Time one algorithm on one recording (one thread) and print samples/s as JSON");
   sub->add_option("FILE", o->file, "Recording (prototype CSV or SI CSV with a header)")->required();
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
-  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2)")->check(CLI::Range(1, 2));
+  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2); gaitmap: 1 left, 2 right foot")->check(CLI::Range(1, 2));
+  sub->add_option("--format", o->format, "File format: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon), or a format description file");
   sub->add_option("--seconds", o->seconds, "How long to keep running the algorithm [s]")->check(CLI::Range(0.01, 3600.0));
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->callback([o, &exit_code] { exit_code = run_bench(*o); });

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "datasets/input_error.hpp"
+#include "support/shared_data.hpp"
 
 using pdr::datasets::InputError;
 using pdr::experiments::DatasetKind;
@@ -85,4 +86,36 @@ TEST_CASE("config: --data replaces the folder of real walks", "[shared]") {
   const auto c = parse_sweep_config("datasets: [{kind: real, path: /nonexistent}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n",
                                     "t.yaml", std::string(PDR_SHARED_DIR) + "/datasets/iez");
   CHECK(c.datasets[0].path == std::string(PDR_SHARED_DIR) + "/datasets/iez");
+}
+
+TEST_CASE("config: a catalog dataset by name, found below the data root", "[shared]") {
+  const auto root = pdr::test::shared_dir() + "/datasets";
+  const auto c = parse_sweep_config("datasets:\n  - {name: gdin}\n  - {name: xio}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml",
+                                    std::nullopt, root);
+  REQUIRE(c.datasets.size() == 2);
+  CHECK(c.datasets[0].kind == DatasetKind::kCatalog);
+  CHECK(c.datasets[0].files.size() == 13);
+  CHECK(c.datasets[1].files.size() == 2);
+  CHECK(c.configurations.empty());  // not needed when every dataset is a catalog one
+  std::string msg;
+  try {
+    parse_sweep_config("datasets:\n  - {name: gdim}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, root);
+  } catch (const pdr::datasets::InputError& e) {
+    msg = e.what();
+  }
+  CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("unknown dataset 'gdim'") && Catch::Contains("pyshoe-vicon"));
+  msg.clear();
+  try {
+    parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, "/nonexistent");
+  } catch (const pdr::datasets::InputError& e) {
+    msg = e.what();
+  }
+  CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("no files of dataset gdin in /nonexistent/gdin"));
+  msg.clear();
+  try {
+    parse_sweep_config("datasets:\n  - {name: gdin, walks: 3}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, root);
+  } catch (const pdr::datasets::InputError& e) {
+    msg = e.what();
+  }
+  CHECK_THAT(msg, Catch::Contains("unknown key 'walks'"));
 }

@@ -1,6 +1,8 @@
 #include "experiments/runner.hpp"
 
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "datasets/loader.hpp"
 #include "support/shared_data.hpp"
@@ -112,4 +114,49 @@ TEST_CASE("runner: a file format's algorithm defaults apply first, the sweep's p
   CHECK(plain.ED == listed.ED);
   CHECK(plain.EP < 0.02);  // the x-io short walk closes within 0.5 m with the format's timing
   CHECK(fixed_step.ED != plain.ED);
+}
+
+namespace {
+/// A data root with an fgo folder: both feet standing still for 4 s (truth per sample), the
+/// right foot's file with a field that is not a number on line 5.
+std::string fgo_root(const std::filesystem::path& root) {
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "fgo");
+  std::ofstream l(root / "fgo" / "imuMeasLeft.csv"), r(root / "fgo" / "imuMeasRight.csv"), gt(root / "fgo" / "positionGt.csv");
+  const char* header = "time_index,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z,is_zero_vel\n";
+  l << header;
+  r << header;
+  gt << "time_index,pos_left_x,pos_left_y,pos_left_z,pos_right_x,pos_right_y,pos_right_z\n";
+  for (int k = 0; k < 240; ++k) {
+    l << k << ",0,0,9.81,0,0,0,1\n";
+    r << k << (k == 3 ? ",0,0,9.8x,0,0,0,1\n" : ",0,0,9.81,0,0,0,1\n");
+    gt << k << ",1,2,-0.1,1,2.3,-0.1\n";
+  }
+  return root.string();
+}
+}  // namespace
+
+TEST_CASE("runner: a catalog dataset forms its own column; a file that cannot be read fails its walks with the reason") {
+  const auto root = fgo_root(std::filesystem::temp_directory_path() / "pdr_runner_fgo");
+  const std::string yaml = "name: t\ndatasets: [{name: fgo}]\nalgorithms: [{id: 9IEZ}]\n";
+  const auto c = parse_sweep_config(yaml, "t.yaml", std::nullopt, root);
+  const auto refs = list_recordings(c);
+  REQUIRE(refs.size() == 2);
+  CHECK(refs[0].column == "fgo");
+  const auto r = run_sweep(c, {});
+  REQUIRE(r.walks.size() == 2);
+  CHECK(r.configurations == std::vector<std::string>{"fgo"});
+  const auto& left = r.walks[0];
+  CHECK(left.ok());
+  CHECK(left.dataset == "fgo");
+  CHECK(left.walk_id == "fgo/imuMeasLeft.csv");
+  CHECK(left.truth_kind == "trajectory");
+  CHECK(*left.truth_value("ate_3d_m") == Approx(0.0).margin(1e-9));  // at rest: the truth's point after translation
+  const auto& right = r.walks[1];
+  CHECK_FALSE(right.ok());
+  CHECK_THAT(right.failure, Catch::Contains("cannot load") && Catch::Contains("imuMeasRight.csv:5") && Catch::Contains("9.8x"));
+  CHECK(right.walk_id == "fgo/imuMeasRight.csv");
+  REQUIRE(r.field_datasets.size() == 1);
+  CHECK(r.field_datasets[0].published.size() == 2);
+  std::filesystem::remove_all(root);
 }

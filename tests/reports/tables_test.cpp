@@ -79,3 +79,37 @@ TEST_CASE("tables: the config's named pairs are listed with their verdict") {
   r.comparisons[0].p_holm = 0.2;
   CHECK_THAT(pairs_paragraph(r), Catch::Contains("not significantly different"));
 }
+
+TEST_CASE("tables: a catalog dataset gets its own table, the owners' per-file figures beside ours on the same files") {
+  SweepResults r;
+  r.algorithms = {{"A", "9IEZ", {}}, {"B", "9IEZ+MAD", {}}};
+  r.configurations = {"d"};
+  FieldDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "footsteps", {}};
+  d.published.push_back({"footstep_error_mean_m", std::nullopt, {{"a.csv", 1.0}, {"b.csv", 3.0}, {"z.csv", 9.0}}, "theirs", "log"});
+  r.field_datasets = {d};
+  const std::vector<std::pair<std::string, double>> values{{"a.csv", 0.5}, {"b.csv", 1.5}, {"c.csv", 10.0}};
+  for (const auto& alg : {"A", "B"})
+    for (const auto& [file, v] : values) {
+      WalkRecord w;
+      w.algorithm = alg;
+      w.config = "d";
+      w.dataset = "d";
+      w.walk = file;
+      w.truth = {{"footstep_error_mean_m", std::string(alg) == "A" ? v : 2 * v}, {"strides_found", 3}, {"strides_expected", 3}};
+      r.walks.push_back(w);
+    }
+  CHECK(paper_columns(r).empty());
+  CHECK(main_tables_markdown(r).empty());  // no Tables III and IV for other labs' walks
+  const auto t = field_tables(r, d);
+  REQUIRE(t.size() == 2);
+  CHECK(t[0].rows[0][2] == "4.0000");  // A over all three walks
+  CHECK(t[0].rows[0].back() == "3/3");
+  // Against the owners: their mean over the files this run has (a, b: 2.0), ours on those (1.0).
+  REQUIRE(t[1].rows.size() == 1);
+  CHECK(t[1].rows[0][2] == "2 files");
+  CHECK(t[1].rows[0][3] == "2.0000");
+  CHECK(t[1].rows[0][4] == "1.0000");
+  CHECK(t[1].rows[0][5] == "2.0000");
+  CHECK_THAT(t[1].rows[0][6], Catch::Contains("A 1.0000 (at or below the owners')"));
+  CHECK_THAT(tables_markdown(r), Catch::Contains("# ") && !Catch::Contains("Tables III and IV"));
+}
