@@ -124,6 +124,10 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
     if (d.truth_kind == "footsteps") row.push_back(std::to_string(all_found) + "/" + std::to_string(ok));
     ours.rows.push_back(std::move(row));
   }
+  if (d.truth_kind == "trajectory")
+    ours.notes.push_back("ate_2d_m, ate_3d_m and h_err_mean_m are taken after the least-squares rotation about z and "
+                         "translation (no scale); max_dist_error_m needs no alignment. Owners who start their filter from "
+                         "the true position and heading and do not align score a harder test than ours.");
   ours.notes.push_back("Dataset: " + d.citation + ". Public origin: " + d.origin + ".");
   std::vector<TextTable> out{ours};
   if (d.published.empty()) return out;
