@@ -1,0 +1,58 @@
+// End-to-end: `pdrbench walk FILE --format <catalog dataset>` prints the ground_truth object and
+// keeps --trajectory one unaligned row per input sample.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/pdrbench_exe.hpp"
+#include "tests/support/shared_data.hpp"
+
+using pdr::test::run_pdrbench;
+using pdr::test::TempDir;
+
+TEST_CASE("walk --format gaitmap prints the trajectory truth figures; --trajectory stays unaligned", "[shared]") {
+  TempDir d;
+  const auto imu = pdr::test::shared_file("datasets/gaitmap/imu_sample.csv");
+  const auto out = d.file("t.csv");
+  const auto r = run_pdrbench(d, {"walk", imu, "--format", "gaitmap", "--imu", "2", "--algorithm", "15IEZ+ZARU", "--trajectory", out});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& g = j.at("ground_truth");
+  CHECK(g.at("kind") == "trajectory");
+  CHECK(g.at("truth_samples") == 3870);
+  for (const char* k : {"ate_2d_m", "ate_3d_m", "h_err_mean_m", "max_dist_error_m"}) {
+    CHECK(g.at(k).get<double>() > 0.0);
+    CHECK(g.at(k).get<double>() < 1.0);  // a 40 m walk reconstructed within a metre
+  }
+  CHECK(g.at("ate_3d_m").get<double>() >= g.at("ate_2d_m").get<double>());
+  CHECK(j.at("true_length_m").get<double>() == Approx(41.7).margin(0.1));  // the toe marker's path, not 22.1 m
+  std::ifstream t(out);
+  std::string line;
+  std::size_t rows = 0;
+  std::getline(t, line);
+  CHECK(line == "t,x,y,z");
+  std::getline(t, line);
+  CHECK(line.rfind("0,0,0,0", 0) == 0);  // unaligned: the estimate starts at the origin
+  ++rows;
+  while (std::getline(t, line)) ++rows;
+  CHECK(rows == 7928);
+}
+
+TEST_CASE("walk --format gdin prints the footstep figures; a missing footstep file is exit 2", "[shared]") {
+  TempDir d;
+  const auto r = run_pdrbench(d, {"walk", pdr::test::shared_file("datasets/gdin/SensorConnectData_31.csv"), "--format", "gdin",
+                                  "--algorithm", "15IEZ+ZARU"});
+  REQUIRE(r.exit_code == 0);
+  const auto g = nlohmann::json::parse(r.out).at("ground_truth");
+  CHECK(g.at("kind") == "footsteps");
+  CHECK(g.at("strides_expected") == 33);
+  CHECK(g.at("strides_matched") == 33);
+  CHECK(g.at("footstep_error_mean_m").get<double>() < 1.0);  // the owners' PyShoe+LSTM: 0.3122 m
+  const auto copy = d.write("SensorConnectData_31.csv", "Time,d:scaledAccelX,d:scaledAccelY,d:scaledAccelZ,d:scaledGyroX,"
+                                                        "d:scaledGyroY,d:scaledGyroZ\n0,0,0,-1,0,0,0\n");
+  const auto bad = run_pdrbench(d, {"walk", copy, "--format", "gdin"});
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("SensorConnectData_31.gcp.csv does not exist"));
+}
