@@ -21,7 +21,6 @@ Recording read_pyshoe_vicon(const std::string& path) {
   Recording r;
   r.id = std::filesystem::path(path).filename().string();
   r.source = path;
-  r.true_length_m = 0.0;  // no walk length: the truth is a trajectory
   r.samples.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     auto& s = r.samples[k];
@@ -33,6 +32,9 @@ Recording read_pyshoe_vicon(const std::string& path) {
   truth.t_s = ts;
   truth.pos_m.resize(n);
   for (std::size_t k = 0; k < n; ++k) truth.pos_m[k] = {gt(k, 0), gt(k, 1), gt(k, 2)};
+  // D_T of EP/ED (eqs. 30-31): the track's horizontal path, drop-out jumps included (README "path m").
+  r.true_length_m = 0.0;
+  for (std::size_t k = 1; k < n; ++k) r.true_length_m += (truth.pos_m[k] - truth.pos_m[k - 1]).head<2>().norm();
   truth.per_imu_sample = true;
   truth.z_up = true;
   truth.left_handed = true;

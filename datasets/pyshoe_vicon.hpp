@@ -14,7 +14,7 @@ inline constexpr const char* kPyshoeDetectors[] = {"shoe", "ared", "amvd", "mbgt
 
 /// Reads one trial:
 /// - `imu` (N x 6: specific force m/s^2, angular rate rad/s) -> samples, t from `ts` (1 x N, s);
-/// - `gt` (N x 3, m) -> TrajectoryTruth per IMU sample, VICON room frame, z up, left-handed
+/// - `gt` (N x 3, m) -> TrajectoryTruth per IMU sample (and true_length_m = its horizontal path), VICON room frame, z up, left-handed
 ///   relative to a right-handed estimate from this IMU (README "Axes, frames");
 /// - `zv_<d>_opt` (1 x N integer, nonzero = stance) -> labels["zv_<d>_opt"];
 /// - `G_<d>_opt` -> scalars["G_<d>_opt"] (the detector's own unit), `best_error` ->

@@ -36,6 +36,8 @@ TEST_CASE("pyshoe-vicon reads a trial as scipy.io.loadmat does", "[datasets][pys
   CHECK(gt.pos_m[1234].y() == -0.646449370599);
   CHECK(gt.pos_m[3246].z() == 0.0965154620685);
   CHECK(gt.t_s[0] == 0.005184945);
+  // the README's "path m" of trial 56: 5.39 m
+  CHECK(r.true_length_m == Approx(5.39).margin(0.005));
   // d["zv_<d>_opt"].sum() and d["G_<d>_opt"]
   const auto count = [&](const std::string& name) {
     const auto& v = r.labels.at(name);
