@@ -10,6 +10,7 @@
 
 #include "datasets/ground_truth.hpp"
 #include "engine/mpu6050.hpp"
+#include "engine/run_input.hpp"
 #include "engine/types.hpp"
 
 namespace pdr::datasets {
@@ -37,5 +38,15 @@ struct Recording {
   /// Named numbers stored with the recording (e.g. PyShoe's per-trial thresholds `G_shoe_opt`).
   std::map<std::string, double> scalars;
 };
+
+/// What an algorithm runs on for this recording: the samples, the stored stance labels, and the
+/// truth positions when the truth is a trajectory sampled with the IMU (VICON detector).
+inline engine::RunInput run_input(const Recording& r) {
+  engine::RunInput in(r.samples);
+  in.labels = &r.labels;
+  if (const auto* t = std::get_if<TrajectoryTruth>(&r.truth); t && t->per_imu_sample && t->pos_m.size() == r.samples.size())
+    in.truth_pos = &t->pos_m;
+  return in;
+}
 
 }  // namespace pdr::datasets

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/parameter_info.hpp"
+#include "engine/run_input.hpp"
 #include "engine/types.hpp"
 
 namespace pdr::engine {
@@ -31,6 +32,15 @@ struct RunResult {
   bool ok() const { return diag.failure.empty(); }
 };
 
+/// Design (issue 15): `run` takes a RunInput, the IMU series plus what the recording stores
+/// beside it (stance labels, truth positions for the VICON detector). RunInput converts
+/// implicitly from an ImuSeries, so every caller's `a.run(imu)` is unchanged; an algorithm
+/// written against the older `run(const ImuSeries& imu)` becomes `run(const RunInput& in)` and
+/// reads `in.imu` (mechanical). Parameters stay numeric (set_parameter, SI) with two kinds
+/// beside them: a choice among names (stance.detector) and a text naming something of the
+/// recording (stance.labels), set through set_text_parameter; a number that may name a
+/// recording value (stance.threshold=G_shoe_opt, ParameterInfo::from_recording) is resolved to
+/// its number by the config layer before the run, so the engine only ever sees doubles.
 class Algorithm {
  public:
   virtual ~Algorithm() = default;
@@ -39,15 +49,19 @@ class Algorithm {
   virtual std::vector<ParameterInfo> parameters() const = 0;
   /// Sets one parameter by key in SI units; returns false when the key is unknown.
   virtual bool set_parameter(std::string_view key, double value_si) = 0;
+  /// Sets a kChoice or kName parameter; false when the key is not one or the value is refused.
+  virtual bool set_text_parameter(std::string_view key, std::string_view value) = 0;
   /// Runs over one recording. Data problems (too short, never at rest, divergence) come back
   /// as diag.failure, never as an exception or a crash.
-  virtual RunResult run(const ImuSeries& imu) const = 0;
+  virtual RunResult run(const RunInput& in) const = 0;
   virtual std::unique_ptr<Algorithm> clone() const = 0;
 };
 
 /// Implements the parameter plumbing for an algorithm whose settings struct has a
 /// `visit_parameters(Settings&, F)` overload calling F(ParameterInfo, field&) for each tunable
-/// field (double, int or bool); Derived only writes id, description and run.
+/// field: double, int or bool (numbers), or a type with parameter_text/parse_parameter_text
+/// overloads (an enumeration, a ParameterText: engine/stance.hpp); Derived only writes id,
+/// description and run.
 template <class Derived, class Settings>
 class AlgorithmWith : public Algorithm {
  public:
@@ -56,10 +70,22 @@ class AlgorithmWith : public Algorithm {
     std::vector<ParameterInfo> out;
     Settings copy = settings_;
     visit_parameters(copy, [&](ParameterInfo info, auto& value) {
-      info.value_si = static_cast<double>(value);
+      using T = std::decay_t<decltype(value)>;
+      if constexpr (std::is_arithmetic_v<T>) info.value_si = static_cast<double>(value);
+      else info.text = parameter_text(value);
       out.push_back(std::move(info));
     });
     return out;
+  }
+  bool set_text_parameter(std::string_view key, std::string_view text) override {
+    bool done = false;
+    visit_parameters(settings_, [&](const ParameterInfo& info, auto& value) {
+      using T = std::decay_t<decltype(value)>;
+      if constexpr (!std::is_arithmetic_v<T>) {
+        if (info.key == key) done = parse_parameter_text(text, value);
+      }
+    });
+    return done;
   }
   bool set_parameter(std::string_view key, double value_si) override {
     bool found = false;
@@ -68,8 +94,8 @@ class AlgorithmWith : public Algorithm {
         using T = std::decay_t<decltype(value)>;
         if constexpr (std::is_same_v<T, bool>) value = value_si != 0.0;
         else if constexpr (std::is_integral_v<T>) value = static_cast<T>(std::lround(value_si));
-        else value = value_si;
-        found = true;
+        else if constexpr (std::is_floating_point_v<T>) value = value_si;
+        found = std::is_arithmetic_v<T>;
       }
     });
     return found;

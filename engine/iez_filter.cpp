@@ -24,7 +24,8 @@ VecN<L::kSize> process_noise(const IezSettings& s, double dt) {
 }
 
 template <class L>
-RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation orientation) {
+RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orientation) {
+  const ImuSeries& imu = in.imu;
   RunResult out;
   auto& diag = out.diag;
   const std::size_t n = imu.size();
@@ -33,7 +34,12 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
                    std::to_string(s.alignment.samples) + " at rest plus one";
     return out;
   }
-  diag.stance = detect_stance(imu, s.stance);
+  auto detected = detect(s.stance, in, s.dt);
+  if (!detected.failure.empty()) {
+    diag.failure = detected.failure;
+    return out;
+  }
+  diag.stance = std::move(detected.stance);
   for (auto st : diag.stance) diag.stance_samples += st;
 
   const Alignment align = align_static(imu, s.alignment);
@@ -139,12 +145,11 @@ RunResult run_layout(const ImuSeries& imu, const IezSettings& s, Orientation ori
 
 }  // namespace
 
-RunResult run_iez(const ImuSeries& imu, const IezSettings& given, int states, Orientation orientation) {
+RunResult run_iez(const RunInput& in, const IezSettings& given, int states, Orientation orientation) {
   IezSettings s = given;  // durations in seconds become samples at the nominal rate
   if (s.alignment_s > 0.0) s.alignment.samples = samples_in(s.alignment_s, s.dt);
-  if (s.stance_window_s > 0.0) s.stance.window = samples_in(s.stance_window_s, s.dt);
-  if (states == 15) return run_layout<ErrorState15>(imu, s, orientation);
-  return run_layout<ErrorState9>(imu, s, orientation);
+  if (states == 15) return run_layout<ErrorState15>(in, s, orientation);
+  return run_layout<ErrorState9>(in, s, orientation);
 }
 
 }  // namespace pdr::engine

@@ -6,7 +6,7 @@
 #include "engine/alignment.hpp"
 #include "engine/madgwick.hpp"
 #include "engine/mpu6050.hpp"
-#include "engine/stance_detector.hpp"
+#include "engine/stance.hpp"
 #include "engine/time_step.hpp"
 
 namespace pdr::engine {
@@ -15,11 +15,10 @@ enum class Orientation { kIntegration, kMadgwick };  ///< eq. (5) or eq. (26)
 
 struct IezSettings {
   AlignmentSettings alignment = kDefaultAlignment;
-  StanceDetectorSettings stance = kDefaultStanceDetector;
+  StanceSettings stance = kDefaultStance;  ///< the detector component (engine/stance.hpp)
   double dt = 0.01;               ///< fixed integration step [s] (reference semantics); the nominal step with time.use_timestamps
   TimeStepSettings time = kDefaultTimeSteps;  ///< integrate with the recorded timestamps (time_step.hpp)
   double alignment_s = 0.0;       ///< alignment length [s] when > 0, replaces alignment.samples at the nominal rate
-  double stance_window_s = 0.0;   ///< detector window [s] when > 0, replaces stance.window at the nominal rate
   double gravity = kReferenceGravity;  ///< [m/s^2]
   double sigma_gyro = 0.01;       ///< attitude process noise, Q = (sigma dt)^2 [rad/s]
   double sigma_accel = 0.1;       ///< velocity process noise, Q = (sigma dt)^2 [m/s^2]
@@ -44,7 +43,6 @@ void visit_parameters(IezSettings& s, F&& f) {
   visit_parameters(s.stance, f);
   f(ParameterInfo{"dt", "s", 1.0, "fixed integration step (nominal step with time.use_timestamps)"}, s.dt);
   f(ParameterInfo{"alignment.seconds", "s", 1.0, "alignment length when > 0 (replaces alignment.samples)"}, s.alignment_s);
-  f(ParameterInfo{"stance.window_s", "s", 1.0, "detector window when > 0 (replaces stance.window)"}, s.stance_window_s);
   f(ParameterInfo{"time.use_timestamps", "bool", 1.0, "integrate over the recorded steps instead of dt"}, s.time.use_timestamps);
   f(ParameterInfo{"time.bad_step_policy", "code", 1.0, "step <= 0: 0 drop sample, 1 nominal dt, 2 fail"}, s.time.bad_step_policy);
   f(ParameterInfo{"time.gap_steps", "steps", 1.0, "a step longer than this many nominal steps is a gap"}, s.time.gap_steps);
@@ -63,7 +61,7 @@ void visit_parameters(IezSettings& s, F&& f) {
 }
 
 /// Runs the filter with the 9-state (ZUPT) or 15-state (ZUPT+ZARU) layout.
-RunResult run_iez(const ImuSeries& imu, const IezSettings& s, int states, Orientation orientation);
+RunResult run_iez(const RunInput& in, const IezSettings& s, int states, Orientation orientation);
 
 /// One IEZ variant as a registry entry.
 class IezAlgorithm : public AlgorithmWith<IezAlgorithm, IezSettings> {
@@ -74,7 +72,7 @@ class IezAlgorithm : public AlgorithmWith<IezAlgorithm, IezSettings> {
         states_(states), orientation_(orientation) {}
   std::string id() const override { return id_; }
   std::string description() const override { return description_; }
-  RunResult run(const ImuSeries& imu) const override { return run_iez(imu, settings_, states_, orientation_); }
+  RunResult run(const RunInput& in) const override { return run_iez(in, settings_, states_, orientation_); }
 
  private:
   std::string id_, description_;

@@ -11,7 +11,8 @@ namespace pdr::engine {
   X(make_9iez_mad)        \
   X(make_15iez_zaru)      \
   X(make_15iez_zaru_mad)  \
-  X(make_zvr)
+  X(make_zvr)            \
+  X(make_pyshoe)
 
 #define PDR_DECLARE(name) std::unique_ptr<Algorithm> name();
 PDR_ALGORITHMS(PDR_DECLARE)

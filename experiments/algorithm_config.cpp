@@ -1,5 +1,7 @@
 #include "experiments/algorithm_config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -15,11 +17,40 @@ std::unique_ptr<engine::Algorithm> make_algorithm_or_throw(std::string_view id) 
   throw std::invalid_argument("unknown algorithm '" + std::string(id) + "' (registered: " + known + ")");
 }
 
-void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value) {
+bool names_a_value(std::string_view value) {
+  if (value.empty() || !(std::isalpha(static_cast<unsigned char>(value[0])) || value[0] == '_')) return false;
+  return std::all_of(value.begin(), value.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value,
+                         const RecordingValues* recording) {
   for (const auto& p : a.parameters()) {
     if (p.key != key) continue;
+    if (p.type == engine::ParameterType::kChoice) {
+      std::string names;
+      for (const auto& c : p.choices) names += (names.empty() ? "" : ", ") + c;
+      if (std::find(p.choices.begin(), p.choices.end(), value) == p.choices.end() || !a.set_text_parameter(p.key, value))
+        throw std::invalid_argument("parameter " + p.key + " is one of " + names + ", got '" + std::string(value) + "'");
+      return;
+    }
+    if (p.type == engine::ParameterType::kName) {
+      if (!names_a_value(value) || !a.set_text_parameter(p.key, value))
+        throw std::invalid_argument("parameter " + p.key + " needs a variable name (letters, digits, _; at most 63), got '" + std::string(value) + "'");
+      return;
+    }
     double v = 0.0;
-    if (p.unit == "bool") {
+    if (p.from_recording && names_a_value(value)) {
+      if (!recording) return;  // checked per recording, when it is read
+      const auto it = recording->find(std::string(value));
+      if (it == recording->end()) {
+        std::string have;
+        for (const auto& [name, x] : *recording) have += (have.empty() ? "" : ", ") + name;
+        throw std::invalid_argument("parameter " + p.key + " names the recording value '" + std::string(value) +
+                                    "', which the recording does not have (it has: " + (have.empty() ? "none" : have) + ")");
+      }
+      v = it->second;
+      if (!(v > 0.0)) throw std::invalid_argument("parameter " + p.key + " from the recording value " + std::string(value) + " must be positive, got " + std::to_string(v));
+    } else if (p.unit == "bool") {
       if (value == "true" || value == "1") v = 1.0;
       else if (value == "false" || value == "0") v = 0.0;
       else throw std::invalid_argument("parameter " + p.key + " takes true or false, got '" + std::string(value) + "'");
@@ -49,11 +80,11 @@ void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& form
   }
 }
 
-void apply_assignment(engine::Algorithm& a, std::string_view assignment) {
+void apply_assignment(engine::Algorithm& a, std::string_view assignment, const RecordingValues* recording) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
     throw std::invalid_argument("--set needs key=value, got '" + std::string(assignment) + "'");
-  set_field_parameter(a, assignment.substr(0, eq), assignment.substr(eq + 1));
+  set_field_parameter(a, assignment.substr(0, eq), assignment.substr(eq + 1), recording);
 }
 
 }  // namespace pdr::experiments

@@ -1,6 +1,7 @@
 #pragma once
 // Algorithm parameters from the outside world: "key=value" strings in the field units the
 // registry documents, converted to SI here and only here.
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -13,15 +14,26 @@ namespace pdr::experiments {
 /// Creates a registered algorithm; throws std::invalid_argument naming the known ids.
 std::unique_ptr<engine::Algorithm> make_algorithm_or_throw(std::string_view id);
 
-/// Sets `key` from a value in the parameter's field unit ("0.05", "true"); throws
-/// std::invalid_argument with the list of keys when the key is unknown or the value bad.
-void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value);
+/// Named numbers of one recording (datasets::Recording::scalars, e.g. PyShoe's G_shoe_opt).
+using RecordingValues = std::map<std::string, double>;
+
+/// Sets `key` from a value in the parameter's field unit ("0.05", "true"), one of a choice
+/// parameter's names (stance.detector=shoe) or a text (stance.labels=zv_vicon_opt); throws
+/// std::invalid_argument with the list of keys when the key is unknown or the value bad. A
+/// number that may come from the recording (ParameterInfo::from_recording) may instead name a
+/// recording value: with `recording` it is looked up (missing: an error naming it), without
+/// (a config checked before any recording is read) it is accepted as a name and left unset.
+void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value,
+                         const RecordingValues* recording = nullptr);
+
+/// Whether `value` is written as a name (letter or _ first), not a number.
+bool names_a_value(std::string_view value);
 
 /// A file format's algorithm defaults (datasets::CsvFormat::algorithm_settings: the x-io
 /// format's 400 Hz step, for one), applied before a user's own parameters; errors name the format.
 void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format);
 
 /// "key=value" as given to --set.
-void apply_assignment(engine::Algorithm& a, std::string_view assignment);
+void apply_assignment(engine::Algorithm& a, std::string_view assignment, const RecordingValues* recording = nullptr);
 
 }  // namespace pdr::experiments

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -137,8 +138,44 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
   return d;
 }
 
-AlgorithmSpec read_algorithm(const Reader& r, const YAML::Node& n) {
-  r.keys(n, "an algorithm entry", {"label", "id", "parameters"});
+std::string grid_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+/// `grid: {KEY: [v1, v2, ...]}` or `grid: {KEY: {from: a, to: b, count: n, scale: linear|log}}`:
+/// the values of one parameter, as written (field unit), in order.
+std::pair<std::string, std::vector<std::string>> read_grid(const Reader& r, const YAML::Node& g) {
+  if (!g.IsMap() || g.size() != 1) r.fail(g, "grid must map one parameter to its values: {KEY: [v1, v2]} or {KEY: {from, to, count, scale}}");
+  const auto& kv = *g.begin();
+  const auto key = r.as<std::string>(kv.first, "grid: a parameter name");
+  std::vector<std::string> values;
+  const auto& v = kv.second;
+  if (v.IsSequence()) {
+    for (const auto& x : v) values.push_back(r.as<std::string>(x, "grid value"));
+  } else if (v.IsMap()) {
+    r.keys(v, "a grid range", {"from", "to", "count", "scale"});
+    if (!v["from"] || !v["to"] || !v["count"]) r.fail(v, "a grid range needs from, to and count");
+    const double from = r.as<double>(v["from"], "grid from"), to = r.as<double>(v["to"], "grid to");
+    const auto count = r.as<long long>(v["count"], "grid count");
+    if (count < 2 || count > 10000) r.fail(v["count"], "grid count must lie in 2 .. 10000");
+    const std::string scale = v["scale"] ? r.as<std::string>(v["scale"], "grid scale") : "linear";
+    if (scale != "linear" && scale != "log") r.fail(v["scale"], "grid scale is linear or log, got " + scale);
+    if (scale == "log" && !(from > 0.0 && to > 0.0)) r.fail(v, "a log grid needs from and to above 0");
+    for (long long i = 0; i < count; ++i) {
+      const double f = static_cast<double>(i) / static_cast<double>(count - 1);
+      values.push_back(grid_number(scale == "log" ? from * std::pow(to / from, f) : from + (to - from) * f));
+    }
+  } else {
+    r.fail(v, "grid values are a list or {from, to, count, scale}");
+  }
+  if (values.empty()) r.fail(v, "grid needs at least one value");
+  return {key, values};
+}
+
+std::vector<AlgorithmSpec> read_algorithm(const Reader& r, const YAML::Node& n) {
+  r.keys(n, "an algorithm entry", {"label", "id", "parameters", "grid"});
   AlgorithmSpec a;
   a.line = Reader::line_of(n);
   if (!n["id"]) r.fail(n, "an algorithm entry needs an id");
@@ -168,12 +205,29 @@ AlgorithmSpec read_algorithm(const Reader& r, const YAML::Node& n) {
       // "# deg/s" for a rad/s parameter would otherwise be silently 57 times off.
       const auto unit = r.unit_comment(kv.second);
       const auto info = std::find_if(infos.begin(), infos.end(), [&](const auto& i) { return i.key == key; });
-      if (!unit.empty() && info != infos.end() && unit != info->unit)
+      if (!unit.empty() && info != infos.end() && unit != info->unit &&
+          std::find(info->other_units.begin(), info->other_units.end(), unit) == info->other_units.end())
         r.fail(kv.second, "parameter " + key + " is given in " + info->unit + ", but the comment says " + unit);
       a.parameters.emplace_back(key, value);
     }
   }
-  return a;
+  if (!n["grid"]) return {a};
+  const auto [key, values] = read_grid(r, n["grid"]);
+  std::vector<AlgorithmSpec> out;
+  for (const auto& value : values) {
+    AlgorithmSpec g = a;
+    try {
+      set_field_parameter(*alg->clone(), key, value);
+    } catch (const std::invalid_argument& e) {
+      r.fail(n["grid"], e.what());
+    }
+    g.parameters.emplace_back(key, value);
+    g.label = a.label + "[" + key + "=" + value + "]";
+    g.grid_base = a.label;
+    g.grid_value = value;
+    out.push_back(std::move(g));
+  }
+  return out;
 }
 
 std::pair<std::string, std::string> split_cell(const Reader& r, const YAML::Node& n) {
@@ -268,12 +322,12 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   const auto& algs = root["algorithms"];
   if (!algs || !algs.IsSequence() || algs.size() == 0) r.fail(algs ? algs : root, "algorithms must be a non-empty list");
   std::set<std::string> labels;
-  for (const auto& a : algs) {
-    auto spec = read_algorithm(r, a);
-    if (!labels.insert(spec.label).second)
-      r.fail(a, "label '" + spec.label + "' used twice; give each parameter variant its own label");
-    c.algorithms.push_back(std::move(spec));
-  }
+  for (const auto& a : algs)
+    for (auto& spec : read_algorithm(r, a)) {
+      if (!labels.insert(spec.label).second)
+        r.fail(a, "label '" + spec.label + "' used twice; give each parameter variant its own label");
+      c.algorithms.push_back(std::move(spec));
+    }
 
   read_statistics(r, root["statistics"], c);
 
@@ -301,10 +355,11 @@ SweepConfig load_sweep_config(const std::string& path, const std::optional<std::
   return parse_sweep_config(text, path, data_dir);
 }
 
-std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format) {
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format,
+                                                   const RecordingValues* recording) {
   auto a = make_algorithm_or_throw(spec.id);
   if (format) apply_format_settings(*a, *format);
-  for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v);
+  for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v, recording);
   return a;
 }
 

@@ -4,6 +4,7 @@
 // parameters go through set_field_parameter (field units -> SI); lengths are metres.
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +49,8 @@ struct AlgorithmSpec {
   std::string id;     ///< registered algorithm id
   std::vector<std::pair<std::string, std::string>> parameters;  ///< key, value in field units
   std::size_t line = 0;
+  std::string grid_base;   ///< expanded from a `grid:`: the entry's own label
+  std::string grid_value;  ///< and this run's grid value, as written
 };
 
 struct OutputSpec {
@@ -78,7 +81,10 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
 
 /// A configured instance of an algorithm entry (already validated by the loader), with a file
 /// format's algorithm defaults applied first when given.
-std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format = nullptr);
+/// `recording`: the values a parameter may name (stance.threshold: G_shoe_opt); without, such
+/// parameters stay at their defaults.
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format = nullptr,
+                                                   const std::map<std::string, double>* recording = nullptr);
 
 /// FNV-1a 64-bit hash as 16 hex digits (config provenance).
 std::string fnv1a_hex(std::string_view text);

@@ -21,6 +21,7 @@
 #include "datasets/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
+#include "experiments/truth_metrics.hpp"
 #include "reports/build_info.hpp"
 
 #ifndef PDR_VERSION
@@ -327,8 +328,21 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.clipped_accel = rec.clipped.accel_samples;
       w.clipped_gyro = rec.clipped.gyro_samples;
       // A format's defaults come first, the sweep's parameters over them (a fresh algorithm per job).
-      const bool own = format && !format->algorithm_settings.empty();
-      const auto run = own ? build_algorithm(c.algorithms[a], &*format)->run(rec.samples) : algorithms[a]->run(rec.samples);
+      // Per recording too when the recording holds values a parameter may name (G_shoe_opt).
+      const bool own = (format && !format->algorithm_settings.empty()) || !rec.scalars.empty();
+      engine::RunResult run;
+      w.grid_base = c.algorithms[a].grid_base;
+      w.grid_value = c.algorithms[a].grid_value;
+      try {
+        std::unique_ptr<engine::Algorithm> mine;
+        if (own) mine = build_algorithm(c.algorithms[a], format ? &*format : nullptr, &rec.scalars);
+        const auto& algorithm = own ? *mine : *algorithms[a];
+        w.detector = detector_of(algorithm);
+        w.stored_armse_2d_m = stored_figure(rec, w.detector);
+        run = algorithm.run(datasets::run_input(rec));
+      } catch (const std::invalid_argument& e) {  // a recording value the config names is missing
+        run.diag.failure = e.what();
+      }
       if (!run.ok()) {
         w.failure = run.diag.failure;
       } else {
@@ -341,6 +355,10 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
                                                     : static_cast<double>(run.diag.stance_samples) /
                                                           static_cast<double>(rec.samples.size());
         if (c.outputs.figures) w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
+        if (const auto score = pyshoe_truth_score(rec, run)) {
+          w.armse_2d_m = score->armse_2d_m;
+          w.armse_3d_m = score->armse_3d_m;
+        }
       }
       progress.add(1);
     }

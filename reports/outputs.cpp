@@ -7,6 +7,7 @@
 #include "reports/results_json.hpp"
 #include "reports/tables.hpp"
 #include "reports/walks_csv.hpp"
+#include "reports/armse_tables.hpp"
 
 namespace pdr::reports {
 
@@ -41,6 +42,8 @@ void write_outputs(const std::string& dir, const SweepResults& r, const OutputOp
   write_file_atomic((d / "results.json").string(), results_to_json(r));
   write_file_atomic((d / "tables.md").string(), tables_markdown(r));
   write_file_atomic((d / "walks.csv").string(), walks_csv(r));
+  if (const auto armse = armse_table_markdown(r) + grid_best_markdown(r); !armse.empty())
+    write_file_atomic((d / "armse.md").string(), armse);  // trajectory-truth sweeps (PyShoe's VICON trials)
   if (o.trajectories) write_file_atomic((d / "trajectories.json").string(), trajectories_to_json(r));
   std::vector<Figure> figures;
   if (o.figures) {

@@ -34,7 +34,21 @@ json walk_json(const WalkRecord& w) {
           {"displacement_m", number(w.displacement_m)},
           {"stationary_fraction", number(w.stationary_fraction)},
           {"clipped", {{"accel_samples", w.clipped_accel}, {"gyro_samples", w.clipped_gyro}}},
-          {"failure", w.failure.empty() ? json(nullptr) : json(w.failure)}};
+          {"failure", w.failure.empty() ? json(nullptr) : json(w.failure)},
+          {"armse_2d_m", opt_number(w.armse_2d_m)},
+          {"armse_3d_m", opt_number(w.armse_3d_m)},
+          {"detector", w.detector},
+          {"stored_armse_2d_m", opt_number(w.stored_armse_2d_m)},
+          {"grid_base", w.grid_base},
+          {"grid_value", w.grid_value}};
+}
+
+std::optional<double> get_optional(const json& w, const char* key) {
+  if (!w.contains(key) || !w[key].is_number()) return std::nullopt;  // older results: absent
+  return w[key].get<double>();
+}
+std::string get_text(const json& w, const char* key) {
+  return w.contains(key) && w[key].is_string() ? w[key].get<std::string>() : std::string();
 }
 
 json metric_json(const MetricStats& m) {
@@ -203,6 +217,12 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
     x.clipped_gyro = get<std::size_t>(c, "gyro_samples", name);
     const json& f = field(w, "failure", name);
     x.failure = f.is_null() ? std::string() : f.get<std::string>();
+    x.armse_2d_m = get_optional(w, "armse_2d_m");
+    x.armse_3d_m = get_optional(w, "armse_3d_m");
+    x.detector = get_text(w, "detector");
+    x.stored_armse_2d_m = get_optional(w, "stored_armse_2d_m");
+    x.grid_base = get_text(w, "grid_base");
+    x.grid_value = get_text(w, "grid_value");
     r.walks.push_back(std::move(x));
   }
   return r;

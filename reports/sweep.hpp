@@ -45,6 +45,12 @@ struct WalkRecord {
   std::size_t clipped_accel = 0;  ///< samples with an accelerometer axis saturated
   std::size_t clipped_gyro = 0;
   std::string failure;        ///< empty when the run succeeded
+  // Against a per-sample trajectory truth (PyShoe's metric, pyshoe.md s6-s7), when there is one.
+  std::optional<double> armse_2d_m, armse_3d_m;
+  std::string detector;                    ///< the run's stance detector (zv_<d>_opt labels: d)
+  std::optional<double> stored_armse_2d_m; ///< the recording's own figure for that detector (PyShoe's trial_error)
+  std::string grid_base;                   ///< threshold search: the entry's label before the grid value
+  std::string grid_value;                  ///< and the value, as written
   std::vector<Point2> trajectory;  ///< every `stride`-th sample plus the last; never written to results.json
   bool ok() const { return failure.empty(); }
 };

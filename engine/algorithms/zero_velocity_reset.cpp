@@ -4,14 +4,14 @@
 #include "engine/alignment.hpp"
 #include "engine/algorithm.hpp"
 #include "engine/mpu6050.hpp"
-#include "engine/stance_detector.hpp"
+#include "engine/stance.hpp"
 #include "engine/strapdown.hpp"
 
 namespace pdr::engine {
 
 struct ZvrSettings {
   AlignmentSettings alignment = kDefaultAlignment;
-  StanceDetectorSettings stance = kDefaultStanceDetector;
+  StanceSettings stance = kDefaultStance;
   double dt = 0.01;                    ///< integration step [s]
   double gravity = kReferenceGravity;  ///< [m/s^2]
 };
@@ -31,14 +31,20 @@ class ZeroVelocityReset : public AlgorithmWith<ZeroVelocityReset, ZvrSettings> {
   std::string id() const override { return "ZVR"; }
   std::string description() const override { return "strapdown INS, velocity reset to zero at stance (no filter)"; }
 
-  RunResult run(const ImuSeries& imu) const override {
+  RunResult run(const RunInput& in) const override {
+    const ImuSeries& imu = in.imu;
     const auto& s = settings_;
     RunResult out;
     if (s.alignment.samples < 1 || imu.size() <= static_cast<std::size_t>(s.alignment.samples)) {
       out.diag.failure = "too few samples for the alignment";
       return out;
     }
-    out.diag.stance = detect_stance(imu, s.stance);
+    auto detected = detect(s.stance, in, s.dt);
+    if (!detected.failure.empty()) {
+      out.diag.failure = detected.failure;
+      return out;
+    }
+    out.diag.stance = std::move(detected.stance);
     for (auto st : out.diag.stance) out.diag.stance_samples += st;
     const Alignment align = align_static(imu, s.alignment);
     NavState nav;

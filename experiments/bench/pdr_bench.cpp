@@ -6,15 +6,20 @@
 //   simulator             simulated walks/s (both IMUs)
 //   statistics/16_cells   statistics of the paper sweep (4 algorithms x 4 configurations x 30 walks)
 //   paper_sweep/threads:N configs/paper.yaml end to end (simulation, runs, statistics, reports)
+//   pyshoe/<what>         samples/s on PyShoe's VICON trial 2017-11-22-11-22-03 (6490 samples):
+//                         PYSHOE with SHOE at the stored threshold, PYSHOE on the stored labels
+//                         (the filter alone), and the MBGTD and SHOE statistics alone (W = 5)
 // A benchmark whose input is missing reports an error naming the file and is skipped.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "datasets/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/registry.hpp"
+#include "engine/zv_detectors.hpp"
 #include "experiments/config.hpp"
 #include "experiments/results.hpp"
 #include "experiments/runner.hpp"
@@ -129,6 +134,52 @@ void BM_paper_sweep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(runs));  // walk runs/s
 }
 BENCHMARK(BM_paper_sweep)->Name("paper_sweep")->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+const std::string kPyshoeTrial = std::string(PDR_SHARED_DIR) + "/datasets/pyshoe-vicon/2017-11-22-11-22-03.mat";
+
+const datasets::Recording* pyshoe_trial(benchmark::State& state) {
+  static const std::optional<datasets::Recording> rec = []() -> std::optional<datasets::Recording> {
+    try {
+      return datasets::load_recording(kPyshoeTrial);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }();
+  if (!rec) state.SkipWithError(("missing or bad " + kPyshoeTrial).c_str());
+  return rec ? &*rec : nullptr;
+}
+
+void BM_pyshoe(benchmark::State& state, bool stored_labels) {
+  const auto* rec = pyshoe_trial(state);
+  if (!rec) return;
+  auto a = engine::make_algorithm("PYSHOE");
+  if (stored_labels) {
+    a->set_text_parameter("stance.detector", "labels");
+    a->set_text_parameter("stance.labels", "zv_shoe_opt");
+  } else {
+    a->set_parameter("stance.threshold", rec->scalars.at("G_shoe_opt"));
+  }
+  const auto in = datasets::run_input(*rec);
+  if (!a->run(in).ok()) {
+    state.SkipWithError("PYSHOE fails on the trial");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(a->run(in));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(rec->samples.size()));
+}
+BENCHMARK_CAPTURE(BM_pyshoe, shoe, false)->Name("pyshoe/PYSHOE_shoe")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_pyshoe, labels, true)->Name("pyshoe/PYSHOE_stored_labels")->Unit(benchmark::kMillisecond);
+
+void BM_pyshoe_statistic(benchmark::State& state, bool mbgtd) {
+  const auto* rec = pyshoe_trial(state);
+  if (!rec) return;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(mbgtd ? engine::mbgtd_statistic(rec->samples, 5)
+                                   : engine::shoe_statistic(rec->samples, 5, 0.00098 * 0.00098, 8.7266463e-5 * 8.7266463e-5, 9.8029));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(rec->samples.size()));
+}
+BENCHMARK_CAPTURE(BM_pyshoe_statistic, mbgtd, true)->Name("pyshoe/mbgtd_W5")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_pyshoe_statistic, shoe, false)->Name("pyshoe/shoe_W5")->Unit(benchmark::kMicrosecond);
 
 // One benchmark per registered algorithm and walk kind.
 const bool registered = [] {

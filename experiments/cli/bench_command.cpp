@@ -8,6 +8,7 @@
 #include "datasets/loader.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/format_file.hpp"
 
 namespace pdr::cli {
 
@@ -16,6 +17,7 @@ struct BenchOptions {
   std::string file;
   int imu = 1;
   std::string algorithm = "9IEZ";
+  std::string format = "auto";
   std::vector<std::string> settings;
   double seconds = 2.0;
 };
@@ -30,12 +32,16 @@ double thread_cpu_s() {
 
 int run_bench(const BenchOptions& o) {
   auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);
-  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
   datasets::LoadOptions load;
   load.imu = o.imu;
-  const auto rec = datasets::load_recording(o.file, load);
+  experiments::select_format(o.format, load);
+  const auto loaded = datasets::load_with_format(o.file, load);
+  const auto& rec = loaded.recording;
+  experiments::apply_format_settings(*algorithm, loaded.format);  // as walk: the format's defaults first
+  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s, &rec.scalars);
+  const auto input = datasets::run_input(rec);
   // A failing run would time the early exit, not the algorithm: refuse it.
-  const auto first = algorithm->run(rec.samples);
+  const auto first = algorithm->run(input);
   if (!first.ok()) {
     std::cerr << "pdrbench: " << o.file << ": " << algorithm->id() << " failed: " << first.diag.failure << "\n";
     return 2;
@@ -47,7 +53,7 @@ int run_bench(const BenchOptions& o) {
   std::size_t runs = 0;
   std::size_t checksum = 0;  // keeps the optimiser from dropping the runs
   do {
-    checksum += algorithm->run(rec.samples).diag.updates;
+    checksum += algorithm->run(input).diag.updates;
     ++runs;
   } while (Clock::now() - start < budget);
   const double cpu = thread_cpu_s() - cpu_start;
@@ -72,6 +78,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2)")->check(CLI::Range(1, 2));
   sub->add_option("--seconds", o->seconds, "How long to keep running the algorithm [s]")->check(CLI::Range(0.01, 3600.0));
+  sub->add_option("--format", o->format, "File format as for walk: auto, iez, xio, si, pyshoe-vicon, or a format description (YAML) file");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->callback([o, &exit_code] { exit_code = run_bench(*o); });
 }

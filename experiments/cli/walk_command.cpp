@@ -3,8 +3,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
 #include "engine/metrics.hpp"
+#include "experiments/truth_metrics.hpp"
 #include "engine/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/algorithm_params.hpp"
@@ -64,6 +66,18 @@ nlohmann::json time_report(const std::string& file, const datasets::Recording& r
           {"longest_gaps", gaps}};
 }
 
+/// PyShoe's ARMSE against a trajectory truth (issue 15; the ground_truth object of issue 14
+/// may absorb these keys).
+void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const engine::RunResult& result) {
+  const auto s = experiments::pyshoe_truth_score(rec, result);
+  if (!s) return;
+  j["armse_2d_m"] = s->armse_2d_m;
+  j["armse_3d_m"] = s->armse_3d_m;
+  j["armse_2d_rounded_m"] = s->armse_2d_rounded_m;
+  j["armse_3d_rounded_m"] = s->armse_3d_rounded_m;
+  j["align_index"] = s->align_index;
+}
+
 int run_walk(const WalkOptions& o) {
   datasets::LoadOptions load;
   load.imu = o.imu;
@@ -79,9 +93,17 @@ int run_walk(const WalkOptions& o) {
   const auto& rec = loaded.recording;
   experiments::apply_format_settings(*algorithm, loaded.format);  // the format's defaults first
   if (!o.params.empty()) experiments::apply_algorithm_params(*algorithm, experiments::load_algorithm_params(o.params));
-  for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s);
+  for (const auto& s : o.settings) {
+    try {
+      experiments::apply_assignment(*algorithm, s, &rec.scalars);
+    } catch (const std::invalid_argument& e) {  // a recording value it names is missing: the file's problem
+      if (s.find('=') != std::string::npos && experiments::names_a_value(s.substr(s.find('=') + 1)))
+        throw datasets::InputError(o.file, 0, e.what());
+      throw;
+    }
+  }
   const auto time_steps = time_report(o.file, rec, *algorithm);
-  const auto result = algorithm->run(rec.samples);
+  const auto result = algorithm->run(datasets::run_input(rec));
   if (!result.ok()) {
     std::cerr << "pdrbench: " << o.file << ": " << algorithm->id() << " failed: " << result.diag.failure << "\n";
     return 2;
@@ -95,6 +117,7 @@ int run_walk(const WalkOptions& o) {
   j["algorithm"] = algorithm->id();
   j["samples"] = rec.samples.size();
   j["stationary_samples"] = result.diag.stance_samples;
+  j["stance_samples"] = result.diag.stance_samples;
   j["updates"] = result.diag.updates;
   j["final_position"] = {m.final_position.x(), m.final_position.y(), m.final_position.z()};
   j["distance_m"] = m.D_E;
@@ -105,6 +128,7 @@ int run_walk(const WalkOptions& o) {
   j["true_length_m"] = rec.true_length_m;
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
   j["time_steps"] = time_steps;
+  add_pyshoe_metric(j, rec, result);
   if (!o.trajectory.empty()) {
     const std::string tmp = o.trajectory + ".tmp";
     {

@@ -1,7 +1,7 @@
 # libFuzzer targets (issue 8), built only with -DPDR_BUILD_FUZZERS=ON and clang:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DPDR_BUILD_FUZZERS=ON \
 #         -DPDR_BUILD_TESTS=OFF -DPDR_BUILD_BENCHMARKS=OFF
-#   ninja -C build-fuzz fuzz_iez_csv fuzz_csv_format fuzz_sweep_config
+#   ninja -C build-fuzz fuzz_iez_csv fuzz_csv_format fuzz_sweep_config fuzz_mat_file
 #   build-fuzz/fuzz_iez_csv -max_len=4096 -timeout=10 experiments/fuzz/corpus/iez_csv
 # Every pdrbench target gets coverage instrumentation and ASan+UBSan, so a finding in any
 # library aborts the run with a reproducer file.
@@ -24,3 +24,4 @@ endfunction()
 pdr_fuzzer(iez_csv pdr::datasets)
 pdr_fuzzer(csv_format pdr::datasets)
 pdr_fuzzer(sweep_config pdr::experiments)
+pdr_fuzzer(mat_file pdr::experiments)

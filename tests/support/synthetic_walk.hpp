@@ -3,6 +3,7 @@
 // are derived exactly from a known pose (level heading, pitch about y during the swing).
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "engine/types.hpp"
 
@@ -91,6 +92,40 @@ inline ImuSeries make_straight_walk(const WalkSpec& s) {
       m.b_omega[i] += s.noise_gyro * noise.normal();
     }
     out.push_back(m);
+  }
+  return out;
+}
+
+/// The true foot position of make_straight_walk per sample (n frame, z up) and whether the foot
+/// is at rest (not in a swing): the truth a VICON-like detector and stored labels come from.
+struct StraightWalkTruth {
+  std::vector<Vec3> n_pos;
+  std::vector<std::uint8_t> at_rest;
+};
+inline StraightWalkTruth straight_walk_truth(const WalkSpec& s) {
+  StraightWalkTruth out;
+  const double dt = 1.0 / s.rate_hz;
+  const double stride_s = s.stance_s + s.swing_s;
+  const double total = s.rest_s + s.strides * stride_s + s.end_rest_s;
+  const auto n = static_cast<std::size_t>(total * s.rate_hz);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double tw = static_cast<double>(k) * dt - s.rest_s;
+    Vec3 p = Vec3::Zero();
+    bool rest = true;
+    if (tw >= s.strides * stride_s) {
+      p.x() = s.strides * s.stride_m;
+    } else if (tw >= 0.0) {
+      const double done = std::floor(tw / stride_s), in_stride = std::fmod(tw, stride_s) - s.stance_s;
+      p.x() = done * s.stride_m;
+      if (in_stride > 0.0) {
+        const double tau = in_stride / s.swing_s;
+        p.x() += s.stride_m * (tau - std::sin(kTwoPi * tau) / kTwoPi);
+        p.z() = s.swing_height * (1.0 - std::cos(kTwoPi * tau)) / 2.0;
+        rest = false;
+      }
+    }
+    out.n_pos.push_back(p);
+    out.at_rest.push_back(rest);
   }
   return out;
 }

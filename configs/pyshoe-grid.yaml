@@ -1,0 +1,30 @@
+# Threshold search as PyShoe's run_threshold_optimization.py does it, here for PYSHOE with SHOE on
+# the first eight VICON trials: the grid expands into one labelled run per value, and armse.md lists
+# per trial the value with the smallest 2-D ARMSE rounded to mm (ties to the later value).
+name: pyshoe-grid
+description: PYSHOE's SHOE threshold searched on a log grid, best value per trial
+datasets:
+  - kind: files
+    format: pyshoe-vicon
+    config: C33                    # a column label only
+    files:
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-22-03.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-22-46.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-23-25.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-25-20.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-26-05.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-26-46.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-27-30.mat}
+      - {path: ../shared/datasets/pyshoe-vicon/2017-11-22-11-28-03.mat}
+algorithms:
+  - label: PYSHOE/shoe
+    id: PYSHOE
+    parameters: {stance.detector: shoe}
+    grid: {stance.threshold: {from: 1e6, to: 1e9, count: 13, scale: log}}   # 1 (SHOE is dimensionless)
+configurations: [C33]
+statistics:
+  outliers: {rule: none}
+  comparisons: [same_configuration]
+outputs:
+  dir: pdrbench-results/pyshoe-grid
+  figures: false

@@ -1,0 +1,172 @@
+#include "engine/pyshoe_ins.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <string>
+
+namespace pdr::engine {
+
+namespace {
+using Mat9 = Eigen::Matrix<double, kPyStates, kPyStates>;
+using Vec9 = Eigen::Matrix<double, kPyStates, 1>;
+using Mat4 = Eigen::Matrix4d;
+using Mat93 = Eigen::Matrix<double, kPyStates, 3>;
+
+/// s3: the symmetric K / 3 of Bar-Itzhack's method (both triangles filled).
+Mat4 bar_itzhack(const Mat3& M) {
+  Mat4 K;
+  K(0, 0) = M(0, 0) - M(1, 1) - M(2, 2);
+  K(1, 1) = M(1, 1) - M(0, 0) - M(2, 2);
+  K(2, 2) = M(2, 2) - M(0, 0) - M(1, 1);
+  K(3, 3) = M(0, 0) + M(1, 1) + M(2, 2);
+  K(1, 0) = K(0, 1) = M(0, 1) + M(1, 0);
+  K(2, 0) = K(0, 2) = M(0, 2) + M(2, 0);
+  K(2, 1) = K(1, 2) = M(1, 2) + M(2, 1);
+  K(3, 0) = K(0, 3) = M(2, 1) - M(1, 2);
+  K(3, 1) = K(1, 3) = M(0, 2) - M(2, 0);
+  K(3, 2) = K(2, 3) = M(1, 0) - M(0, 1);
+  return K / 3.0;
+}
+
+/// v = (x, y, z, w) eigenvector -> q = (w, x, y, z) with w >= 0.
+Vec4 to_quat(const Vec4& v) {
+  Vec4 q(v(3), v(0), v(1), v(2));
+  return q(0) < 0.0 ? Vec4(-q) : q;
+}
+}  // namespace
+
+Mat3 pyshoe_quat_to_matrix(const Vec4& q) {
+  const double w = q(0), x = q(1), y = q(2), z = q(3);
+  const double n = w * w + x * x + y * y + z * z;
+  if (n < 2.220446049250313e-16) return Mat3::Identity();
+  const double s = 2.0 / n;
+  const double X = x * s, Y = y * s, Z = z * s;
+  const double wX = w * X, wY = w * Y, wZ = w * Z, xX = x * X, xY = x * Y, xZ = x * Z;
+  const double yY = y * Y, yZ = y * Z, zZ = z * Z;
+  Mat3 R;
+  R << 1.0 - (yY + zZ), xY - wZ, xZ + wY,  //
+      xY + wZ, 1.0 - (xX + zZ), yZ - wX,   //
+      xZ - wY, yZ + wX, 1.0 - (xX + yY);
+  return R;
+}
+
+Vec4 pyshoe_matrix_to_quat_eigen(const Mat3& M) {
+  const Eigen::SelfAdjointEigenSolver<Mat4> es(bar_itzhack(M));
+  return to_quat(es.eigenvectors().col(3));  // eigenvalues ascending: the last is the largest
+}
+
+Vec4 pyshoe_matrix_to_quat(const Mat3& M, const Vec4& hint) {
+  // K/3 + I/3 has the wanted eigenvalue near 4/3 and the other three near 0 (within the
+  // matrix's distance from orthogonality), so power iteration from a nearby quaternion
+  // contracts the error by that ratio per step.
+  Mat4 A = bar_itzhack(M);
+  A.diagonal().array() += 1.0 / 3.0;
+  Vec4 v(hint(1), hint(2), hint(3), hint(0));
+  v.normalize();
+  for (int it = 0; it < 40; ++it) {
+    Vec4 next = A * v;
+    next.normalize();
+    const double change = (next - v).cwiseAbs().maxCoeff();
+    v = next;
+    if (change < 4e-16) return to_quat(v);
+  }
+  return pyshoe_matrix_to_quat_eigen(M);  // not converged (a badly non-orthogonal M)
+}
+
+RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& zv, const PyshoeInsSettings& s) {
+  RunResult out;
+  const std::size_t n = imu.size();
+  const auto init = static_cast<std::size_t>(std::max(s.init_samples, 1));
+  if (n < init || n < 2) {
+    out.diag.failure = "too few samples: " + std::to_string(n) + ", the initialisation needs " + std::to_string(init);
+    return out;
+  }
+  if (zv.size() != n) {
+    out.diag.failure = "stance labels have " + std::to_string(zv.size()) + " values for " + std::to_string(n) + " samples";
+    return out;
+  }
+  const double dt = s.dt, g = s.gravity;
+  // s4.1: P0, Q (fixed, independent of the SHOE variances), R.
+  Mat9 P = Mat9::Zero();
+  P.diagonal().segment<6>(0).setConstant(1e-10);
+  P.diagonal().segment<3>(kPyAtt).setConstant((0.1 * kPi / 180.0) * (0.1 * kPi / 180.0));
+  const double q_accel = dt * dt * s.sigma_accel * s.sigma_accel;  // G Q G^T blocks: dt^2 R Q R^T
+  const double q_gyro = dt * dt * s.sigma_gyro * s.sigma_gyro;
+  const Mat3 R_zupt = Mat3::Identity() * (s.sigma_zupt * s.sigma_zupt);
+
+  // s4.2: roll and pitch from the mean of the first samples, yaw 0.
+  Vec3 m = Vec3::Zero();
+  for (std::size_t k = 0; k < init; ++k) m += imu[k].b_f;
+  m /= static_cast<double>(init);
+  const double roll = std::atan2(-m.y(), -m.z());
+  const double pitch = std::atan2(m.x(), std::sqrt(m.y() * m.y() + m.z() * m.z()));
+  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
+  Vec4 q(cp * cr, cp * sr, sp * cr, -sp * sr);
+
+  Vec3 pos = Vec3::Zero(), vel = Vec3::Zero();
+  Mat3 R_prev = pyshoe_quat_to_matrix(q);  // R(q[k-1]) for the covariance (keep)
+  out.n_pos.resize(n);
+  out.n_pos[0] = Vec3(0.0, -0.0, -0.0);
+  out.diag.P_trace.resize(n);
+  out.diag.P_trace[0] = P.trace();
+  const Eigen::DiagonalMatrix<double, 3> to_n(1.0, -1.0, -1.0);  // z-down -> right-handed z-up
+  Mat3 R_k = R_prev;
+  for (std::size_t k = 1; k < n; ++k) {
+    const Vec3& f = imu[k].b_f;
+    const Vec3& w = imu[k].b_omega;
+    // s4.3 quaternion: q[k] = (cos(a/2) I + sin(a/2)/|w| Omega(w)) q[k-1], a = dt |w|.
+    const double wn = std::sqrt(w.x() * w.x() + w.y() * w.y() + w.z() * w.z());
+    if (wn * dt != 0.0) {
+      const double c = std::cos(dt * wn / 2.0), sw = std::sin(dt * wn / 2.0) / wn;
+      const Vec4 Oq(-w.x() * q(1) - w.y() * q(2) - w.z() * q(3), w.x() * q(0) + w.z() * q(2) - w.y() * q(3),
+                    w.y() * q(0) - w.z() * q(1) + w.x() * q(3), w.z() * q(0) + w.y() * q(1) - w.x() * q(2));
+      q = c * q + sw * Oq;
+    }
+    R_k = pyshoe_quat_to_matrix(q);  // the new quaternion
+    const Vec3 a_n = R_k * f + Vec3(0.0, 0.0, g);
+    vel += dt * a_n;
+    pos += dt * vel + 0.5 * dt * dt * a_n;  // keep: the updated velocity
+
+    // s4.4 with R_p = R(q[k-1]): F = I + dt E_pv - dt skew(R_p f) E_va, blockwise.
+    const Mat3 S = skew(R_prev * f);
+    Mat9 T = P;
+    T.middleRows<3>(kPyPos) += dt * P.middleRows<3>(kPyVel);
+    T.middleRows<3>(kPyVel) -= dt * S * P.middleRows<3>(kPyAtt);
+    P = T;
+    P.middleCols<3>(kPyPos) += dt * T.middleCols<3>(kPyVel);
+    P.middleCols<3>(kPyVel) -= dt * T.middleCols<3>(kPyAtt) * S.transpose();
+    const Mat3 RRt = R_prev * R_prev.transpose();
+    P.block<3, 3>(kPyVel, kPyVel) += q_accel * RRt;
+    P.block<3, 3>(kPyAtt, kPyAtt) += q_gyro * RRt;
+    P = (0.5 * (P + P.transpose())).eval();
+
+    if (zv[k]) {  // s4.5 ZUPT
+      const Mat3 S_inn = P.block<3, 3>(kPyVel, kPyVel) + R_zupt;
+      const Mat93 K = P.middleCols<3>(kPyVel) * S_inn.inverse();
+      const Vec9 dx = K * (-vel);
+      pos += dx.segment<3>(kPyPos);
+      vel += dx.segment<3>(kPyVel);
+      const Mat3 R_new = (Mat3::Identity() + skew(dx.segment<3>(kPyAtt))) * R_k;  // keep: +, left, no re-orthogonalisation
+      q = pyshoe_matrix_to_quat(R_new, q);
+      const Eigen::Matrix<double, 3, kPyStates> HP = P.middleRows<3>(kPyVel);
+      P -= K * HP;
+      P = (0.5 * (P + P.transpose())).eval();
+      R_prev = pyshoe_quat_to_matrix(q);
+      ++out.diag.updates;
+    } else {
+      R_prev = R_k;
+    }
+    if (!pos.allFinite() || !vel.allFinite()) {
+      out.diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
+      out.n_pos.resize(k);
+      return out;
+    }
+    out.n_pos[k] = to_n * pos;
+    out.diag.P_trace[k] = P.trace();
+  }
+  if (out.diag.updates == 0) out.diag.failure = "no zero-velocity update: the detector never found the foot at rest";
+  out.C_nb_final = to_n * pyshoe_quat_to_matrix(q);
+  return out;
+}
+
+}  // namespace pdr::engine

@@ -1,0 +1,95 @@
+#include "engine/stance.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "engine/time_step.hpp"
+#include "engine/zv_detectors.hpp"
+
+namespace pdr::engine {
+
+bool ParameterText::assign(std::string_view s) {
+  if (s.size() >= chars.size()) return false;
+  chars.fill('\0');
+  std::copy(s.begin(), s.end(), chars.begin());
+  return true;
+}
+
+std::string parameter_text(StanceDetectorKind k) { return kStanceDetectorNames[static_cast<std::size_t>(k)]; }
+
+bool parse_parameter_text(std::string_view text, StanceDetectorKind& k) {
+  for (std::size_t i = 0; i < kStanceDetectorNames.size(); ++i)
+    if (text == kStanceDetectorNames[i]) {
+      k = static_cast<StanceDetectorKind>(i);
+      return true;
+    }
+  return false;
+}
+
+StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
+  StanceOutcome out;
+  const auto kind = static_cast<std::size_t>(s.detector);
+  const double G = s.threshold > 0.0 ? s.threshold : kDefaultStanceThresholds[kind];
+  const int W = s.lrt_window;
+  if (s.detector != StanceDetectorKind::kPaper && s.detector != StanceDetectorKind::kLabels && W < 1) {
+    out.failure = "stance.lrt_window must be at least 1 sample";
+    return out;
+  }
+  switch (s.detector) {
+    case StanceDetectorKind::kPaper: {
+      StanceDetectorSettings p = s.paper;
+      if (s.paper_window_s > 0.0) p.window = samples_in(s.paper_window_s, dt);
+      out.stance = detect_stance(in.imu, p);
+      break;
+    }
+    case StanceDetectorKind::kShoe:
+      out.stance = labels_below(shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity), G);
+      break;
+    case StanceDetectorKind::kAred: out.stance = labels_below(ared_statistic(in.imu, W), G); break;
+    case StanceDetectorKind::kAmvd: out.stance = labels_below(amvd_statistic(in.imu, W), G); break;
+    case StanceDetectorKind::kMbgtd:
+      if (W < 2) {
+        out.failure = "MBGTD needs stance.lrt_window of at least 2 samples";
+        return out;
+      }
+      out.stance = labels_below(mbgtd_statistic(in.imu, W), G);
+      break;
+    case StanceDetectorKind::kVicon:
+      if (!in.truth_pos || in.truth_pos->size() != in.imu.size()) {
+        out.failure = "the VICON detector needs a truth position per IMU sample, which this recording does not have";
+        return out;
+      }
+      if (W % 2 == 0) {
+        out.failure = "the VICON detector needs an odd stance.lrt_window, got " + std::to_string(W);
+        return out;
+      }
+      if (in.imu.size() < static_cast<std::size_t>(W) + 2) {
+        out.failure = "too few samples for the VICON detector's moving average";
+        return out;
+      }
+      out.stance = labels_below(vicon_statistic(*in.truth_pos, in.imu, W), G);
+      break;
+    case StanceDetectorKind::kLabels: {
+      const std::string name(s.labels.view());
+      std::string known;
+      if (in.labels)
+        for (const auto& [n, v] : *in.labels) known += (known.empty() ? "" : ", ") + n;
+      const auto it = in.labels ? in.labels->find(name) : StanceLabelSet::const_iterator{};
+      if (name.empty() || !in.labels || it == in.labels->end()) {
+        out.failure = name.empty() ? "stance.detector=labels needs stance.labels=<label variable>"
+                                   : "the recording has no stance labels '" + name + "' (it has: " + (known.empty() ? "none" : known) + ")";
+        return out;
+      }
+      if (it->second.size() != in.imu.size()) {
+        out.failure = "stance labels '" + name + "' have " + std::to_string(it->second.size()) + " values for " +
+                      std::to_string(in.imu.size()) + " samples";
+        return out;
+      }
+      out.stance = it->second;
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace pdr::engine

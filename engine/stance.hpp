@@ -1,0 +1,85 @@
+#pragma once
+// The stance (zero-velocity) detector as a component every algorithm shares: the paper's
+// detector (eqs. 27-28, engine/stance_detector.hpp), PyShoe's SHOE, ARED, AMVD, MBGTD and
+// VICON (engine/zv_detectors.hpp, pyshoe.md s5), or labels stored with the recording.
+// Parameters: stance.detector, stance.threshold (the chosen detector's unit), stance.lrt_window
+// (PyShoe's W), stance.labels (a label variable of the recording), and the paper detector's own.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/parameter_info.hpp"
+#include "engine/run_input.hpp"
+#include "engine/stance_detector.hpp"
+
+namespace pdr::engine {
+
+enum class StanceDetectorKind { kPaper, kShoe, kAred, kAmvd, kMbgtd, kVicon, kLabels };
+inline constexpr std::array<const char*, 7> kStanceDetectorNames{"paper", "shoe", "ared", "amvd", "mbgtd", "vicon", "labels"};
+/// Each detector's threshold unit, in kStanceDetectorNames order ("-": no single threshold).
+inline constexpr std::array<const char*, 7> kStanceThresholdUnits{"-", "1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s", "-"};
+/// Threshold when stance.threshold is 0: near the median of PyShoe's per-trial optima on its
+/// VICON trials (G_<d>_opt: SHOE 2.9e7, ARED 0.21, AMVD 0.038, MBGTD 0.42, VICON 0.094).
+inline constexpr std::array<double, 7> kDefaultStanceThresholds{0.0, 3e7, 0.2, 0.04, 0.4, 0.1, 0.0};
+
+/// A short text held by value, so settings stay constexpr-constructible.
+struct ParameterText {
+  std::array<char, 64> chars{};
+  std::string_view view() const { return {chars.data(), std::char_traits<char>::length(chars.data())}; }
+  bool assign(std::string_view s);  ///< false when longer than 63 characters
+};
+
+struct StanceSettings {
+  StanceDetectorKind detector = StanceDetectorKind::kPaper;
+  StanceDetectorSettings paper = kDefaultStanceDetector;  ///< eqs. (27)-(28)
+  double paper_window_s = 0.0;  ///< paper window [s] when > 0, replaces paper.window at the step dt
+  int lrt_window = 5;           ///< W of PyShoe's detectors [samples] (pyshoe.md s5)
+  double threshold = 0.0;       ///< G in the detector's unit (kStanceThresholdUnits); 0 = default
+  double shoe_sigma_a = 0.00098;       ///< SHOE accelerometer noise [m/s^2] (pyshoe.md s4.1)
+  double shoe_sigma_w = 8.7266463e-5;  ///< SHOE gyro noise [rad/s]
+  double shoe_gravity = 9.8029;        ///< SHOE gravity [m/s^2]
+  ParameterText labels{};       ///< label variable of the recording (detector "labels")
+};
+inline constexpr StanceSettings kDefaultStance{};
+
+/// The tunable fields, for an algorithm's visit_parameters (engine/algorithm.hpp).
+template <class F>
+void visit_parameters(StanceSettings& s, F&& f) {
+  std::vector<std::string> names(kStanceDetectorNames.begin(), kStanceDetectorNames.end());
+  ParameterInfo det{"stance.detector", "", 1.0, "stance detector: paper (eqs. 27-28), PyShoe's shoe, ared, amvd, mbgtd, vicon (needs the truth), or labels (stored with the recording)"};
+  det.type = ParameterType::kChoice;
+  det.choices = names;
+  f(det, s.detector);
+  visit_parameters(s.paper, f);
+  f(ParameterInfo{"stance.window_s", "s", 1.0, "paper detector window when > 0 (replaces stance.window)"}, s.paper_window_s);
+  f(ParameterInfo{"stance.lrt_window", "samples", 1.0, "window W of shoe, ared, amvd, mbgtd, vicon"}, s.lrt_window);
+  ParameterInfo g{"stance.threshold", "detector unit", 1.0,
+                  "G of shoe [1], ared [rad^2/s^2], amvd [m^2/s^4], mbgtd [m/s^2], vicon [m/s]; stance if below; 0 = default; or a recording value (e.g. G_shoe_opt)"};
+  g.from_recording = true;
+  g.other_units = {"1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s"};
+  f(g, s.threshold);
+  f(ParameterInfo{"stance.shoe_sigma_a", "m/s^2", 1.0, "SHOE accelerometer noise"}, s.shoe_sigma_a);
+  f(ParameterInfo{"stance.shoe_sigma_w", "rad/s", 1.0, "SHOE gyro noise"}, s.shoe_sigma_w);
+  f(ParameterInfo{"stance.shoe_gravity", "m/s^2", 1.0, "SHOE gravity"}, s.shoe_gravity);
+  ParameterInfo lab{"stance.labels", "", 1.0, "label variable of the recording for detector labels (e.g. zv_vicon_opt)"};
+  lab.type = ParameterType::kName;
+  f(lab, s.labels);
+}
+
+/// Enumerated and text fields as the visitor sees them (engine/algorithm.hpp AlgorithmWith).
+std::string parameter_text(StanceDetectorKind k);
+bool parse_parameter_text(std::string_view text, StanceDetectorKind& k);
+inline std::string parameter_text(const ParameterText& t) { return std::string(t.view()); }
+inline bool parse_parameter_text(std::string_view text, ParameterText& t) { return t.assign(text); }
+
+struct StanceOutcome {
+  std::vector<std::uint8_t> stance;  ///< 1 = at rest, one per sample
+  std::string failure;               ///< empty on success (missing labels or truth, bad window)
+};
+
+/// Runs the chosen detector on the input; `dt` converts the paper window in seconds.
+StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt);
+
+}  // namespace pdr::engine

@@ -1,0 +1,120 @@
+// PYSHOE and PyShoe's detectors against PyShoe's own outputs (shared/spec/reference_pyshoe.json,
+// pyshoe.md s2): stance counts, alignment index, aligned trajectory every 100th sample to 1e-9 m
+// and ARMSE to 1e-12 m on three trials; and the stored labels of all 56 trials x 5 detectors
+// recomputed from imu (and gt, ts for VICON) with W = 5 and the stored G.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "datasets/pyshoe_vicon.hpp"
+#include "engine/pyshoe_ins.hpp"
+#include "engine/pyshoe_metrics.hpp"
+#include "engine/registry.hpp"
+#include "engine/stance.hpp"
+#include "tests/support/shared_data.hpp"
+
+using namespace pdr::engine;
+using pdr::datasets::Recording;
+using pdr::datasets::TrajectoryTruth;
+
+namespace {
+const std::vector<Vec3>& truth_of(const Recording& r) { return std::get<TrajectoryTruth>(r.truth).pos_m; }
+
+RunInput input_of(const Recording& r) {
+  RunInput in(r.samples);
+  in.labels = &r.labels;
+  in.truth_pos = &truth_of(r);
+  return in;
+}
+
+std::unique_ptr<Algorithm> pyshoe_with(const std::string& detector, double G) {
+  auto a = make_algorithm("PYSHOE");
+  REQUIRE(a->set_text_parameter("stance.detector", detector));
+  REQUIRE(a->set_parameter("stance.threshold", G));
+  return a;
+}
+
+/// PyShoe's frame: the engine's right-handed z-up output with y negated back (s4.6).
+std::vector<Vec3> pyshoe_frame(std::vector<Vec3> p) {
+  for (auto& x : p) x.y() = -x.y();
+  return p;
+}
+}  // namespace
+
+TEST_CASE("matrix -> quaternion: the power iteration finds the eigenvector the solver finds", "[engine][pyshoe]") {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vec4 q = Vec4(nd(rng), nd(rng), nd(rng), nd(rng)).normalized();
+    const double scale = i < 100 ? 1e-3 : 0.1;  // small and large injected rotations
+    const Vec3 dtheta(scale * nd(rng), scale * nd(rng), scale * nd(rng));
+    const Mat3 M = (Mat3::Identity() + skew(dtheta)) * pyshoe_quat_to_matrix(q);  // not orthogonal
+    const Vec4 a = pyshoe_matrix_to_quat(M, q), b = pyshoe_matrix_to_quat_eigen(M);
+    REQUIRE((a - b).cwiseAbs().maxCoeff() < 1e-14);
+    REQUIRE(a(0) >= 0.0);
+  }
+}
+
+TEST_CASE("PYSHOE reproduces PyShoe on the three reference trials", "[engine][pyshoe][shared]") {
+  std::ifstream in(pdr::test::shared_file("spec/reference_pyshoe.json"));
+  const auto ref = nlohmann::json::parse(in);
+  for (const auto& [file, trial] : ref["trials"].items()) {
+    const auto rec = pdr::datasets::read_pyshoe_vicon(pdr::test::shared_file("datasets/pyshoe-vicon/" + file));
+    REQUIRE(rec.samples.size() == trial["N"].get<std::size_t>());
+    for (const auto& [det, r] : trial["det"].items()) {
+      INFO(file << " " << det);
+      const double G = r["G"];
+      CHECK(G == rec.scalars.at("G_" + det + "_opt"));
+      // labels recomputed by the detector (the run uses them) equal the stored ones
+      const auto run = pyshoe_with(det, G)->run(input_of(rec));
+      REQUIRE(run.ok());
+      CHECK(run.diag.stance == rec.labels.at("zv_" + det + "_opt"));
+      CHECK(run.diag.stance_samples == r["stance_count"].get<std::size_t>());
+      const auto a = pyshoe_align(pyshoe_frame(run.n_pos), truth_of(rec));
+      CHECK(a.index == r["align_index"].get<std::size_t>());
+      const auto& traj = r["traj_every_100"];
+      double worst = 0.0;
+      for (std::size_t j = 0; j < traj.size(); ++j)
+        for (std::size_t c = 0; c < 3; ++c)
+          worst = std::max(worst, std::abs(a.estimate[100 * j][static_cast<Eigen::Index>(c)] - traj[j][c].get<double>()));
+      for (std::size_t c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(a.estimate.back()[static_cast<Eigen::Index>(c)] - r["final_aligned_pos"][c].get<double>()));
+      CHECK(worst < 1e-9);  // m (pyshoe.md: reference-compatible within 1e-9 m)
+      CHECK(std::abs(pyshoe_armse(a.estimate, a.truth, 2) - r["armse_2d"].get<double>()) < 1e-12);
+      CHECK(std::abs(pyshoe_armse(a.estimate, a.truth, 3) - r["armse_3d"].get<double>()) < 1e-12);
+      // and the run on the stored labels is the same run
+      auto stored = make_algorithm("PYSHOE");
+      REQUIRE(stored->set_text_parameter("stance.detector", "labels"));
+      REQUIRE(stored->set_text_parameter("stance.labels", "zv_" + det + "_opt"));
+      const auto run2 = stored->run(input_of(rec));
+      REQUIRE(run2.ok());
+      CHECK(run2.n_pos.back() == run.n_pos.back());
+    }
+  }
+}
+
+TEST_CASE("PyShoe's detectors reproduce the stored labels of all 56 trials x 5 detectors", "[engine][pyshoe][shared]") {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(pdr::test::shared_file("datasets/pyshoe-vicon")))
+    if (e.path().extension() == ".mat") files.push_back(e.path().string());
+  REQUIRE(files.size() == 56);
+  std::size_t cases = 0, equal = 0;
+  for (const auto& f : files) {
+    const auto rec = pdr::datasets::read_pyshoe_vicon(f);
+    for (const char* det : pdr::datasets::kPyshoeDetectors) {
+      StanceSettings s;
+      REQUIRE(parse_parameter_text(det, s.detector));
+      s.threshold = rec.scalars.at(std::string("G_") + det + "_opt");
+      s.lrt_window = 5;
+      const auto out = detect(s, input_of(rec), 0.005);
+      REQUIRE(out.failure.empty());
+      ++cases;
+      if (out.stance == rec.labels.at(std::string("zv_") + det + "_opt")) ++equal;
+      else WARN(f << " " << det << ": labels differ");
+    }
+  }
+  CHECK(cases == 280);
+  CHECK(equal == 280);
+}
