@@ -23,6 +23,7 @@
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "experiments/truth_report.hpp"
+#include "experiments/truth_metrics.hpp"
 #include "reports/build_info.hpp"
 
 #ifndef PDR_VERSION
@@ -388,8 +389,21 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.clipped_gyro = rec.clipped.gyro_samples;
       w.truth_kind = datasets::truth_kind(rec.truth);
       // A format's defaults come first, the sweep's parameters over them (a fresh algorithm per job).
-      const bool own = format && !format->algorithm_settings.empty();
-      const auto run = own ? build_algorithm(c.algorithms[a], &*format)->run(rec.samples) : algorithms[a]->run(rec.samples);
+      // Per recording too when the recording holds values a parameter may name (G_shoe_opt).
+      const bool own = (format && !format->algorithm_settings.empty()) || !rec.scalars.empty();
+      engine::RunResult run;
+      w.grid_base = c.algorithms[a].grid_base;
+      w.grid_value = c.algorithms[a].grid_value;
+      try {
+        std::unique_ptr<engine::Algorithm> mine;
+        if (own) mine = build_algorithm(c.algorithms[a], format ? &*format : nullptr, &rec.scalars);
+        const auto& algorithm = own ? *mine : *algorithms[a];
+        w.detector = detector_of(algorithm);
+        w.stored_armse_2d_m = stored_figure(rec, w.detector);
+        run = algorithm.run(datasets::run_input(rec));
+      } catch (const std::invalid_argument& e) {  // a recording value the config names is missing
+        run.diag.failure = e.what();
+      }
       if (!run.ok()) {
         w.failure = run.diag.failure;
       } else {
@@ -409,6 +423,10 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
           w.truth_path = std::holds_alternative<datasets::FootstepTruth>(rec.truth)
                              ? downsample(paths.truth, 1)
                              : downsample(paths.truth, c.outputs.trajectory_stride);
+        }
+        if (const auto score = pyshoe_truth_score(rec, run)) {
+          w.armse_2d_m = score->armse_2d_m;
+          w.armse_3d_m = score->armse_3d_m;
         }
       }
       progress.add(1);

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "engine/metrics.hpp"
+#include "experiments/truth_metrics.hpp"
 
 namespace pdr::experiments {
 
@@ -30,11 +31,20 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
     for (const auto& p : run.n_pos) paths->estimate.push_back(ate.alignment.apply(p));
     paths->truth = p_truth;
   }
-  return {{"ate_2d_m", ate.ate_2d_m},
-          {"ate_3d_m", ate.ate_3d_m},
-          {"h_err_mean_m", ate.mean_2d_m},
-          {"max_dist_error_m", engine::max_distance_from_start_error(run.n_pos, p_truth)},
-          {"truth_samples", static_cast<double>(truth.pos_m.size())}};
+  TruthFigures f{{"ate_2d_m", ate.ate_2d_m},
+                 {"ate_3d_m", ate.ate_3d_m},
+                 {"h_err_mean_m", ate.mean_2d_m},
+                 {"max_dist_error_m", engine::max_distance_from_start_error(run.n_pos, p_truth)},
+                 {"truth_samples", static_cast<double>(truth.pos_m.size())}};
+  // PyShoe's own alignment and ARMSE (pyshoe.md s6-s7) where the truth is per sample; its 2D
+  // figure divides the horizontal error by sqrt(2), so sqrt(2) ARMSE_2D is the mean horizontal
+  // error after aligning the start and the heading at 0.8 m only.
+  if (const auto s = pyshoe_truth_score(rec, run)) {
+    f.emplace_back("armse_2d_m", s->armse_2d_m);
+    f.emplace_back("armse_3d_m", s->armse_3d_m);
+    f.emplace_back("h_err_start_aligned_m", std::sqrt(2.0) * s->armse_2d_m);
+  }
+  return f;
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // it under "ground_truth" and the sweep stores it per walk: named figures in metres, computed by
 // the pure functions of engine/trajectory_metrics.hpp. Kinds and their figures:
 //   trajectory:  ate_2d_m, ate_3d_m, h_err_mean_m (mean horizontal error after the same
-//                alignment), max_dist_error_m (gaitmap's score), truth_samples
+//                alignment), max_dist_error_m (gaitmap's score), truth_samples; with truth per
+//                sample also armse_2d_m, armse_3d_m (PyShoe's alignment and metric) and
+//                h_err_start_aligned_m (mean horizontal error after that start alignment)
 //   footsteps:   footstep_error_mean_m, footstep_error_rms_m, footstep_error_last_m,
 //                strides_found, strides_matched, strides_expected
 //   closed_loop: final_displacement_2d_m, final_displacement_3d_m

@@ -71,7 +71,8 @@ std::vector<std::string> paper_columns(const SweepResults& r) {
 }
 
 std::vector<std::string> field_metrics(const std::string& kind) {
-  if (kind == "trajectory") return {"armse_2d_m", "ate_2d_m", "ate_3d_m", "h_err_mean_m", "max_dist_error_m"};
+  if (kind == "trajectory")
+    return {"armse_2d_m", "armse_3d_m", "ate_2d_m", "ate_3d_m", "h_err_mean_m", "h_err_start_aligned_m", "max_dist_error_m"};
   if (kind == "footsteps") return {"footstep_error_mean_m", "footstep_error_rms_m", "footstep_error_last_m"};
   if (kind == "closed_loop") return {"final_displacement_2d_m", "final_displacement_3d_m"};
   if (kind == "length") return {"EP", "abs_ED"};
@@ -126,8 +127,10 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
   }
   if (d.truth_kind == "trajectory")
     ours.notes.push_back("ate_2d_m, ate_3d_m and h_err_mean_m are taken after the least-squares rotation about z and "
-                         "translation (no scale); max_dist_error_m needs no alignment. Owners who start their filter from "
-                         "the true position and heading and do not align score a harder test than ours.");
+                         "translation (no scale); armse_* and h_err_start_aligned_m after PyShoe's alignment (start on "
+                         "start, heading matched where the estimate is 0.8 m from it); max_dist_error_m needs no "
+                         "alignment. Owners who start their filter from the true position and heading score a harder "
+                         "test than a least-squares fit.");
   ours.notes.push_back("Dataset: " + d.citation + ". Public origin: " + d.origin + ".");
   std::vector<TextTable> out{ours};
   if (d.published.empty()) return out;

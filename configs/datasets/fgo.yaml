@@ -14,11 +14,11 @@ ground_truth:
 closed_loop: false
 flat_floor: true
 published:
-  - metric: h_err_mean_m
+  - metric: h_err_start_aligned_m
     per_file: {imuMeasRight.csv: 0.446, imuMeasLeft.csv: 1.788}  # m
     method: FGO-ZUPT, each foot alone, started from the true position and yaw 0
     source: results/statistics_report_hor.csv (H-Err R / L Mean)
-  - metric: h_err_mean_m
+  - metric: h_err_start_aligned_m
     per_file: {imuMeasRight.csv: 3.367, imuMeasLeft.csv: 1.241}  # m
     method: EKF-ZUPT, feet swapped back as the dataset README recomputes (published 1.310 / 3.338 pair each foot with the other's truth)
     source: results/results_ekf_zupt.csv against positionGt.csv (dataset README)

@@ -11,7 +11,7 @@
 using pdr::test::run_pdrbench;
 using pdr::test::TempDir;
 
-TEST_CASE("walk --format gaitmap prints the trajectory truth figures; --trajectory stays unaligned", "[shared]") {
+TEST_CASE("walk --format gaitmap prints the trajectory truth figures, --trajectory stays unaligned", "[shared]") {
   TempDir d;
   const auto imu = pdr::test::shared_file("datasets/gaitmap/imu_sample.csv");
   const auto out = d.file("t.csv");
@@ -40,7 +40,7 @@ TEST_CASE("walk --format gaitmap prints the trajectory truth figures; --trajecto
   CHECK(rows == 7928);
 }
 
-TEST_CASE("walk --format gdin prints the footstep figures; a missing footstep file is exit 2", "[shared]") {
+TEST_CASE("walk --format gdin prints the footstep figures, a missing footstep file is exit 2", "[shared]") {
   TempDir d;
   const auto r = run_pdrbench(d, {"walk", pdr::test::shared_file("datasets/gdin/SensorConnectData_31.csv"), "--format", "gdin",
                                   "--algorithm", "15IEZ+ZARU"});
