@@ -18,6 +18,7 @@ algorithms:
   - {label: 15IEZ+ZARU, id: 15IEZ+ZARU}
   - {label: 15IEZ+ZARU+MAD, id: 15IEZ+ZARU+MAD}
   - {label: ZVR, id: ZVR}
+  - {label: PYSHOE, id: PYSHOE}
 statistics:
   outliers: {rule: none}
   alpha: 0.05

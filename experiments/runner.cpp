@@ -424,7 +424,9 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
                              ? downsample(paths.truth, 1)
                              : downsample(paths.truth, c.outputs.trajectory_stride);
         }
-        if (const auto score = pyshoe_truth_score(rec, run)) {
+        // PyShoe's alignment is undefined (0/0) when the estimate is still at its start at the
+        // fallback index (ZVR on the crawling trial 2018-02-09-11-16-53): no figure, not NaN.
+        if (const auto score = pyshoe_truth_score(rec, run); score && std::isfinite(score->armse_2d_m)) {
           w.armse_2d_m = score->armse_2d_m;
           w.armse_3d_m = score->armse_3d_m;
         }
