@@ -1,8 +1,11 @@
 #include "experiments/config.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "datasets/input_error.hpp"
+#include "engine/registry.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "support/shared_data.hpp"
 
 using pdr::datasets::InputError;
@@ -118,4 +121,14 @@ TEST_CASE("config: a catalog dataset by name, found below the data root", "[shar
     msg = e.what();
   }
   CHECK_THAT(msg, Catch::Contains("unknown key 'walks'"));
+}
+
+TEST_CASE("config: configs/field.yaml runs every registered algorithm on every catalog dataset", "[shared]") {
+  const auto c = pdr::experiments::load_sweep_config(std::string(PDR_SOURCE_DIR) + "/configs/field.yaml", std::nullopt,
+                                                     pdr::test::shared_dir() + "/datasets");
+  CHECK(c.datasets.size() == pdr::experiments::dataset_catalog().size());
+  std::vector<std::string> ids;
+  for (const auto& a : c.algorithms) ids.push_back(a.id);
+  for (auto make : pdr::engine::algorithm_factories())
+    CHECK(std::find(ids.begin(), ids.end(), make()->id()) != ids.end());
 }
