@@ -148,6 +148,8 @@ TEST_CASE("Field bad input: truth shorter than the IMU series, a header of neith
   LoadOptions o;
   o.format = FileFormat::kFgo;
   CHECK_THROWS_WITH(load_with_format(path, o), Catch::Contains("positionGt.csv") && Catch::Contains("8 rows, fewer than the 10"));
+  const auto unnamed = s.write("imu.csv", imu);
+  CHECK_THROWS_WITH(load_with_format(unnamed, o), Catch::Contains("imu.csv: an fgo IMU file names its foot"));
   TrajectoryTruth t;
   t.t_s = {0.0, 0.01, 0.02};
   t.pos_m.assign(3, pdr::engine::Vec3::Zero());
