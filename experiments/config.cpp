@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "datasets/loader.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "reports/atomic_file.hpp"
 
 namespace pdr::experiments {
@@ -24,6 +26,7 @@ const char* dataset_kind_name(DatasetKind k) {
     case DatasetKind::kReal: return "real";
     case DatasetKind::kEmulated: return "emulated";
     case DatasetKind::kFiles: return "files";
+    case DatasetKind::kCatalog: return "catalog";
   }
   return "?";
 }
@@ -63,11 +66,35 @@ fs::path project_root(const fs::path& config_file) {
   return dir;
 }
 
-DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& root,
-                         const std::optional<std::string>& data_dir) {
+/// {name: gdin}: a catalog dataset, its files found below the data root.
+DatasetSpec read_catalog_dataset(const Reader& r, const YAML::Node& n, const std::string& data_root) {
+  r.keys(n, "a catalog dataset", {"name"});
   DatasetSpec d;
   d.line = Reader::line_of(n);
-  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind: simulated, real or emulated");
+  d.kind = DatasetKind::kCatalog;
+  d.catalog = r.as<std::string>(n["name"], "name");
+  const auto* e = find_dataset(d.catalog);
+  if (!e) {
+    std::string names;
+    for (const auto& x : dataset_catalog()) names += (names.empty() ? "" : ", ") + x.name;
+    r.fail(n["name"], "unknown dataset '" + d.catalog + "' (the catalog has " + names + ")");
+  }
+  d.format = e->format;
+  d.imus = e->imus;
+  d.align_stride = e->align_stride;
+  for (const auto& f : find_dataset_files(*e, data_root)) d.files.push_back({f.path, f.true_length_m});
+  if (d.files.empty())
+    r.fail(n["name"], "no files of dataset " + d.catalog + " in " + data_root + "/" + e->folder +
+                          " (set the data root with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)");
+  return d;
+}
+
+DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& root,
+                         const std::optional<std::string>& data_dir, const std::string& data_root) {
+  if (n.IsMap() && n["name"] && !n["kind"]) return read_catalog_dataset(r, n, data_root);
+  DatasetSpec d;
+  d.line = Reader::line_of(n);
+  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind (simulated, real, emulated, files) or the name of a catalog dataset");
   const auto kind = r.as<std::string>(n["kind"], "kind");
   if (kind == "simulated") {
     d.kind = DatasetKind::kSimulated;
@@ -137,8 +164,44 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
   return d;
 }
 
-AlgorithmSpec read_algorithm(const Reader& r, const YAML::Node& n) {
-  r.keys(n, "an algorithm entry", {"label", "id", "parameters"});
+std::string grid_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+/// `grid: {KEY: [v1, v2, ...]}` or `grid: {KEY: {from: a, to: b, count: n, scale: linear|log}}`:
+/// the values of one parameter, as written (field unit), in order.
+std::pair<std::string, std::vector<std::string>> read_grid(const Reader& r, const YAML::Node& g) {
+  if (!g.IsMap() || g.size() != 1) r.fail(g, "grid must map one parameter to its values: {KEY: [v1, v2]} or {KEY: {from, to, count, scale}}");
+  const auto& kv = *g.begin();
+  const auto key = r.as<std::string>(kv.first, "grid: a parameter name");
+  std::vector<std::string> values;
+  const auto& v = kv.second;
+  if (v.IsSequence()) {
+    for (const auto& x : v) values.push_back(r.as<std::string>(x, "grid value"));
+  } else if (v.IsMap()) {
+    r.keys(v, "a grid range", {"from", "to", "count", "scale"});
+    if (!v["from"] || !v["to"] || !v["count"]) r.fail(v, "a grid range needs from, to and count");
+    const double from = r.as<double>(v["from"], "grid from"), to = r.as<double>(v["to"], "grid to");
+    const auto count = r.as<long long>(v["count"], "grid count");
+    if (count < 2 || count > 10000) r.fail(v["count"], "grid count must lie in 2 .. 10000");
+    const std::string scale = v["scale"] ? r.as<std::string>(v["scale"], "grid scale") : "linear";
+    if (scale != "linear" && scale != "log") r.fail(v["scale"], "grid scale is linear or log, got " + scale);
+    if (scale == "log" && !(from > 0.0 && to > 0.0)) r.fail(v, "a log grid needs from and to above 0");
+    for (long long i = 0; i < count; ++i) {
+      const double f = static_cast<double>(i) / static_cast<double>(count - 1);
+      values.push_back(grid_number(scale == "log" ? from * std::pow(to / from, f) : from + (to - from) * f));
+    }
+  } else {
+    r.fail(v, "grid values are a list or {from, to, count, scale}");
+  }
+  if (values.empty()) r.fail(v, "grid needs at least one value");
+  return {key, values};
+}
+
+std::vector<AlgorithmSpec> read_algorithm(const Reader& r, const YAML::Node& n) {
+  r.keys(n, "an algorithm entry", {"label", "id", "parameters", "grid"});
   AlgorithmSpec a;
   a.line = Reader::line_of(n);
   if (!n["id"]) r.fail(n, "an algorithm entry needs an id");
@@ -168,12 +231,29 @@ AlgorithmSpec read_algorithm(const Reader& r, const YAML::Node& n) {
       // "# deg/s" for a rad/s parameter would otherwise be silently 57 times off.
       const auto unit = r.unit_comment(kv.second);
       const auto info = std::find_if(infos.begin(), infos.end(), [&](const auto& i) { return i.key == key; });
-      if (!unit.empty() && info != infos.end() && unit != info->unit)
+      if (!unit.empty() && info != infos.end() && unit != info->unit &&
+          std::find(info->other_units.begin(), info->other_units.end(), unit) == info->other_units.end())
         r.fail(kv.second, "parameter " + key + " is given in " + info->unit + ", but the comment says " + unit);
       a.parameters.emplace_back(key, value);
     }
   }
-  return a;
+  if (!n["grid"]) return {a};
+  const auto [key, values] = read_grid(r, n["grid"]);
+  std::vector<AlgorithmSpec> out;
+  for (const auto& value : values) {
+    AlgorithmSpec g = a;
+    try {
+      set_field_parameter(*alg->clone(), key, value);
+    } catch (const std::invalid_argument& e) {
+      r.fail(n["grid"], e.what());
+    }
+    g.parameters.emplace_back(key, value);
+    g.label = a.label + "[" + key + "=" + value + "]";
+    g.grid_base = a.label;
+    g.grid_value = value;
+    out.push_back(std::move(g));
+  }
+  return out;
 }
 
 std::pair<std::string, std::string> split_cell(const Reader& r, const YAML::Node& n) {
@@ -232,7 +312,8 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
 }  // namespace
 
 SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
-                               const std::optional<std::string>& data_dir) {
+                               const std::optional<std::string>& data_dir,
+                               const std::optional<std::string>& data_root) {
   const Reader r(path, text);
   const YAML::Node root = r.load(text);
   if (!root.IsMap()) r.fail_line(1, "a sweep config is a map with datasets, algorithms, configurations, ...");
@@ -244,8 +325,14 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   if (root["description"]) c.description = r.as<std::string>(root["description"], "description");
 
   const auto& confs = root["configurations"];
-  if (!confs) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
-  if (confs.IsScalar() && confs.Scalar() == "all") {
+  const auto& ds = root["datasets"];
+  const bool catalog_only = ds && ds.IsSequence() && std::all_of(ds.begin(), ds.end(), [](const YAML::Node& d) {
+    return d.IsMap() && d["name"] && !d["kind"];
+  });
+  if (!confs && !catalog_only) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
+  if (!confs) {
+    // catalog datasets only: each forms its own column
+  } else if (confs.IsScalar() && confs.Scalar() == "all") {
     for (int a = 0; a < 4; ++a)
       for (int g = 0; g < 4; ++g) c.configurations.push_back({a, g});
   } else {
@@ -260,20 +347,20 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
     }
   }
 
-  const auto& ds = root["datasets"];
   if (!ds || !ds.IsSequence() || ds.size() == 0) r.fail(ds ? ds : root, "datasets must be a non-empty list");
   const auto proj = project_root(path);
-  for (const auto& d : ds) c.datasets.push_back(read_dataset(r, d, proj, data_dir));
+  const auto catalog_root = resolve_data_root(data_root);
+  for (const auto& d : ds) c.datasets.push_back(read_dataset(r, d, proj, data_dir, catalog_root));
 
   const auto& algs = root["algorithms"];
   if (!algs || !algs.IsSequence() || algs.size() == 0) r.fail(algs ? algs : root, "algorithms must be a non-empty list");
   std::set<std::string> labels;
-  for (const auto& a : algs) {
-    auto spec = read_algorithm(r, a);
-    if (!labels.insert(spec.label).second)
-      r.fail(a, "label '" + spec.label + "' used twice; give each parameter variant its own label");
-    c.algorithms.push_back(std::move(spec));
-  }
+  for (const auto& a : algs)
+    for (auto& spec : read_algorithm(r, a)) {
+      if (!labels.insert(spec.label).second)
+        r.fail(a, "label '" + spec.label + "' used twice; give each parameter variant its own label");
+      c.algorithms.push_back(std::move(spec));
+    }
 
   read_statistics(r, root["statistics"], c);
 
@@ -291,20 +378,22 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   return c;
 }
 
-SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir) {
+SweepConfig load_sweep_config(const std::string& path, const std::optional<std::string>& data_dir,
+                              const std::optional<std::string>& data_root) {
   std::string text;
   try {
     text = reports::read_file(path);
   } catch (const std::runtime_error&) {
     throw datasets::InputError(path, 0, "cannot read the sweep config");
   }
-  return parse_sweep_config(text, path, data_dir);
+  return parse_sweep_config(text, path, data_dir, data_root);
 }
 
-std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format) {
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format,
+                                                   const RecordingValues* recording) {
   auto a = make_algorithm_or_throw(spec.id);
   if (format) apply_format_settings(*a, *format);
-  for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v);
+  for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v, recording);
   return a;
 }
 

@@ -3,11 +3,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "datasets/input_error.hpp"
 #include "engine/metrics.hpp"
 #include "engine/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/algorithm_params.hpp"
 #include "experiments/format_file.hpp"
+#include "experiments/truth_metrics.hpp"
+#include "experiments/truth_report.hpp"
 
 namespace pdr::experiments {
 
@@ -69,17 +72,39 @@ datasets::LoadedRecording load_walk(const WalkInput& in) {
 }
 
 void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                              const std::vector<std::string>& assignments) {
+                              const std::vector<std::string>& assignments, const datasets::Recording* rec) {
   if (format) apply_format_settings(a, *format);  // the format's defaults first
   if (!params_file.empty()) apply_algorithm_params(a, load_algorithm_params(params_file));
-  for (const auto& s : assignments) apply_assignment(a, s);
+  for (const auto& s : assignments) {
+    try {
+      apply_assignment(a, s, rec ? &rec->scalars : nullptr);
+    } catch (const std::invalid_argument& e) {  // a recording value it names is missing: the file's problem
+      const auto eq = s.find('=');
+      if (rec && eq != std::string::npos && names_a_value(s.substr(eq + 1))) throw datasets::InputError(rec->source, 0, e.what());
+      throw;
+    }
+  }
 }
+
+namespace {
+/// PyShoe's ARMSE against a per-sample trajectory truth (pyshoe.md s6-s7), at the top level of
+/// the record as PyShoe reports it; the ground_truth object carries it too.
+void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const engine::RunResult& result) {
+  const auto s = pyshoe_truth_score(rec, result);
+  if (!s) return;
+  j["armse_2d_m"] = s->armse_2d_m;
+  j["armse_3d_m"] = s->armse_3d_m;
+  j["armse_2d_rounded_m"] = s->armse_2d_rounded_m;
+  j["armse_3d_rounded_m"] = s->armse_3d_rounded_m;
+  j["align_index"] = s->align_index;
+}
+}  // namespace
 
 WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
                      const std::string& format_name) {
   WalkOutcome out;
   const auto time_steps = time_report(file, rec, a, out.warnings);
-  out.result = a.run(rec.samples);
+  out.result = a.run(datasets::run_input(rec));
   const auto& result = out.result;
   if (!result.ok()) {
     out.failure = file + ": " + a.id() + " failed: " + result.diag.failure;
@@ -94,6 +119,7 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["algorithm"] = a.id();
   j["samples"] = rec.samples.size();
   j["stationary_samples"] = result.diag.stance_samples;
+  j["stance_samples"] = result.diag.stance_samples;
   j["updates"] = result.diag.updates;
   j["final_position"] = {m.final_position.x(), m.final_position.y(), m.final_position.z()};
   j["distance_m"] = m.D_E;
@@ -104,6 +130,8 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["true_length_m"] = rec.true_length_m;
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
   j["time_steps"] = time_steps;
+  add_pyshoe_metric(j, rec, result);
+  j["ground_truth"] = truth_report(rec, result);
   return out;
 }
 

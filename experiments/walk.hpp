@@ -27,10 +27,11 @@ datasets::LoadedRecording load_walk(const WalkInput& in);
 
 /// Sets `a` (from make_algorithm_or_throw) in walk's order: the format's defaults (when `format`
 /// is given), the parameter file's values (configs/algorithms.yaml layout; empty = none), then the
-/// "key=value" assignments in field units as --set takes them. Throws std::invalid_argument or
-/// datasets::InputError naming the key, value or file:line.
+/// "key=value" assignments in field units as --set takes them. An assignment may name a value of
+/// `rec` (stance.threshold=G_shoe_opt); one it lacks is an InputError naming the recording. Throws
+/// std::invalid_argument or datasets::InputError naming the key, value or file:line.
 void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                              const std::vector<std::string>& assignments);
+                              const std::vector<std::string>& assignments, const datasets::Recording* rec = nullptr);
 
 struct WalkOutcome {
   engine::RunResult result;

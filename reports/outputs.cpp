@@ -7,6 +7,7 @@
 #include "reports/results_json.hpp"
 #include "reports/tables.hpp"
 #include "reports/walks_csv.hpp"
+#include "reports/armse_tables.hpp"
 
 namespace pdr::reports {
 
@@ -20,10 +21,12 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
       "font-size:13px}td:first-child,th:first-child{text-align:left}.note{font-size:13px;color:#333}"
       "figure{display:inline-block;margin:1em 1em 1em 0;vertical-align:top}figcaption{font-size:13px;max-width:700px}"
       "img{max-width:100%;border:1px solid #ddd}</style></head><body>\n<h1>" +
-      r.provenance.config_name + ": Tables III and IV</h1>\n<p>";
+      r.provenance.config_name + (paper_columns(r).empty() ? ": results" : ": Tables III and IV") + "</h1>\n<p>";
   s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, "
        "<a href=\"walks.csv\">walks.csv</a>.</p>\n";
-  s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
+  if (!paper_columns(r).empty()) s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
+  for (const auto& d : r.field_datasets)
+    for (const auto& t : field_tables(r, d)) s += to_html(t);
   if (!figures.empty()) {
     s += "<h2>Figures</h2>\n";
     for (const auto& f : figures)
@@ -41,6 +44,8 @@ void write_outputs(const std::string& dir, const SweepResults& r, const OutputOp
   write_file_atomic((d / "results.json").string(), results_to_json(r));
   write_file_atomic((d / "tables.md").string(), tables_markdown(r));
   write_file_atomic((d / "walks.csv").string(), walks_csv(r));
+  if (const auto armse = armse_table_markdown(r) + grid_best_markdown(r); !armse.empty())
+    write_file_atomic((d / "armse.md").string(), armse);  // trajectory-truth sweeps (PyShoe's VICON trials)
   if (o.trajectories) write_file_atomic((d / "trajectories.json").string(), trajectories_to_json(r));
   std::vector<Figure> figures;
   if (o.figures) {

@@ -33,7 +33,8 @@ class XioGaitTracking : public AlgorithmWith<XioGaitTracking, XioSettings> {
     return "x-io Gait-Tracking: Fusion AHRS, moving periods with margins, linear velocity drift removal (offline)";
   }
 
-  RunResult run(const ImuSeries& imu) const override {
+  RunResult run(const RunInput& input) const override {
+    const auto& imu = input.imu;
     const auto& s = settings_;
     RunResult out;
     const double fs = s.dt > 0.0 ? std::round(1.0 / s.dt) : 0.0;

@@ -15,7 +15,7 @@ struct WalkOptions {
   std::string trajectory;
   std::vector<std::string> settings;
   std::string params;  ///< parameter file (configs/algorithms.yaml layout)
-  double true_length = 22.1;
+  std::optional<double> true_length;  ///< D_T; else the format's truth, else the circuit's 22.1 m
 };
 
 void write_trajectory(const std::string& path, const datasets::Recording& rec, const engine::RunResult& result) {
@@ -36,7 +36,7 @@ int run_walk(WalkOptions o) {
   o.input.true_length_m = o.true_length;
   auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);  // an unknown id before any reading
   const auto loaded = experiments::load_walk(o.input);
-  experiments::configure_walk_algorithm(*algorithm, &loaded.format, o.params, o.settings);
+  experiments::configure_walk_algorithm(*algorithm, &loaded.format, o.params, o.settings, &loaded.recording);
   const auto walk = experiments::run_walk(*algorithm, loaded.recording, o.input.file, loaded.format.name);
   for (const auto& w : walk.warnings) std::cerr << "pdrbench: warning: " << w << "\n";
   if (!walk.failure.empty()) {
@@ -53,10 +53,10 @@ void add_walk_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<WalkOptions>();
   auto* sub = app.add_subcommand("walk", "Reconstruct one recording and print its metrics as JSON");
   sub->add_option("FILE", o->input.file, "Recording (a CSV in one of the --format layouts)")->required();
-  sub->add_option("--imu", o->input.imu, "IMU of a prototype file (1 or 2)")->check(CLI::Range(1, 2));
+  sub->add_option("--imu", o->input.imu, "IMU of a prototype file (1 or 2); gaitmap: 1 left, 2 right foot")->check(CLI::Range(1, 2));
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--config,-c", o->input.config, "Range configuration C<a><g>, overriding the file name");
-  sub->add_option("--format", o->input.format, "File format: auto, iez, xio, si, or a format description (YAML) file");
+  sub->add_option("--format", o->input.format, "File format: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon; see `pdrbench datasets`), or a format description (YAML) file");
   sub->add_option("--params", o->params, "Algorithm parameter file in field units (e.g. configs/algorithms.yaml)");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);

@@ -1,0 +1,46 @@
+#pragma once
+// The estimate against the recording's ground truth (datasets/ground_truth.hpp), as walk prints
+// it under "ground_truth" and the sweep stores it per walk: named figures in metres, computed by
+// the pure functions of engine/trajectory_metrics.hpp. Kinds and their figures:
+//   trajectory:  ate_2d_m, ate_3d_m, h_err_mean_m (mean horizontal error after the same
+//                alignment), max_dist_error_m (gaitmap's score), truth_samples; with truth per
+//                sample also armse_2d_m, armse_3d_m (PyShoe's alignment and metric) and
+//                h_err_start_aligned_m (mean horizontal error after that start alignment)
+//   footsteps:   footstep_error_mean_m, footstep_error_rms_m, footstep_error_last_m,
+//                strides_found, strides_matched, strides_expected
+//   closed_loop: final_displacement_2d_m, final_displacement_3d_m
+//   length:      EP, abs_ED (eqs. 30-31 with the dataset's own length)
+// The estimate is compared in the truth's z-up frame; --trajectory output stays unaligned.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "datasets/recording.hpp"
+#include "engine/algorithm.hpp"
+#include "engine/trajectory_metrics.hpp"
+
+namespace pdr::experiments {
+
+using TruthFigures = std::vector<std::pair<std::string, double>>;
+
+/// For figures: the truth and the estimate in one frame (a trajectory: the estimate moved onto
+/// the truth by the ATE alignment; footsteps: the truth's footsteps turned onto the estimate).
+struct TruthPaths {
+  std::vector<engine::Vec3> truth;
+  std::vector<engine::Vec3> estimate;
+};
+
+/// The figures of `run` on `rec` for its kind of truth (empty for none). `footsteps` sets the
+/// stance-phase rules and the alignment stride of footstep truth; `paths`, when given, receives
+/// what a figure draws.
+TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
+                           const engine::FootstepSettings& footsteps = engine::kDefaultFootstep,
+                           TruthPaths* paths = nullptr);
+
+/// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
+nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
+                            const engine::FootstepSettings& footsteps = engine::kDefaultFootstep);
+
+}  // namespace pdr::experiments
