@@ -28,6 +28,43 @@ Mat4 bar_itzhack(const Mat3& M) {
   return K / 3.0;
 }
 
+/// P = (P + P^T) / 2 in place, entry by entry (the same arithmetic, no temporary).
+void symmetrize(Mat9& P) {
+  for (int j = 1; j < kPyStates; ++j)
+    for (int i = 0; i < j; ++i) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
+}
+
+/// s4.4 on a symmetric P: P = F P F^T + G Q G^T, then (P + P^T) / 2, with F = I + dt E_pv -
+/// dtS E_va. Worked on the upper 3x3 blocks only and mirrored (the lower ones equal their
+/// transposes up to summation order, which the symmetrisation averages away). G Q G^T is
+/// dt^2 blockdiag(sa^2 R R^T, sg^2 R R^T) with R R^T = I to rounding (R from a quaternion by s3).
+void propagate(Mat9& P, const Mat3& dtS, double dt, double q_accel, double q_gyro) {
+  const Mat3 A = P.block<3, 3>(kPyPos, kPyPos), B = P.block<3, 3>(kPyPos, kPyVel), C = P.block<3, 3>(kPyPos, kPyAtt);
+  const Mat3 D = P.block<3, 3>(kPyVel, kPyVel), E = P.block<3, 3>(kPyVel, kPyAtt), Fa = P.block<3, 3>(kPyAtt, kPyAtt);
+  const Mat3 dtSt = dtS.transpose();
+  // rows of F P (position rows gain dt x velocity rows; velocity rows lose dtS x attitude rows)
+  const Mat3 X00 = A + dt * B.transpose(), X01 = B + dt * D, X02 = C + dt * E;
+  const Mat3 X11 = D - dtS.lazyProduct(E.transpose()), X12 = E - dtS.lazyProduct(Fa);
+  // columns of (F P) F^T
+  Mat3 pp = X00 + dt * X01;
+  const Mat3 pv = X01 - X02.lazyProduct(dtSt);
+  Mat3 vv = X11 - X12.lazyProduct(dtSt);
+  vv.diagonal().array() += q_accel;
+  Mat3 aa = Fa;
+  aa.diagonal().array() += q_gyro;
+  pp = (0.5 * (pp + pp.transpose())).eval();
+  vv = (0.5 * (vv + vv.transpose())).eval();
+  P.block<3, 3>(kPyPos, kPyPos) = pp;
+  P.block<3, 3>(kPyPos, kPyVel) = pv;
+  P.block<3, 3>(kPyVel, kPyPos) = pv.transpose();
+  P.block<3, 3>(kPyPos, kPyAtt) = X02;
+  P.block<3, 3>(kPyAtt, kPyPos) = X02.transpose();
+  P.block<3, 3>(kPyVel, kPyVel) = vv;
+  P.block<3, 3>(kPyVel, kPyAtt) = X12;
+  P.block<3, 3>(kPyAtt, kPyVel) = X12.transpose();
+  P.block<3, 3>(kPyAtt, kPyAtt) = aa;
+}
+
 /// v = (x, y, z, w) eigenvector -> q = (w, x, y, z) with w >= 0.
 Vec4 to_quat(const Vec4& v) {
   Vec4 q(v(3), v(0), v(1), v(2));
@@ -128,17 +165,7 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
     pos += dt * vel + 0.5 * dt * dt * a_n;  // keep: the updated velocity
 
     // s4.4 with R_p = R(q[k-1]): F = I + dt E_pv - dt skew(R_p f) E_va, blockwise.
-    const Mat3 S = skew(R_prev * f);
-    Mat9 T = P;
-    T.middleRows<3>(kPyPos) += dt * P.middleRows<3>(kPyVel);
-    T.middleRows<3>(kPyVel) -= dt * S * P.middleRows<3>(kPyAtt);
-    P = T;
-    P.middleCols<3>(kPyPos) += dt * T.middleCols<3>(kPyVel);
-    P.middleCols<3>(kPyVel) -= dt * T.middleCols<3>(kPyAtt) * S.transpose();
-    const Mat3 RRt = R_prev * R_prev.transpose();
-    P.block<3, 3>(kPyVel, kPyVel) += q_accel * RRt;
-    P.block<3, 3>(kPyAtt, kPyAtt) += q_gyro * RRt;
-    P = (0.5 * (P + P.transpose())).eval();
+    propagate(P, dt * skew(R_prev * f), dt, q_accel, q_gyro);
 
     if (zv[k]) {  // s4.5 ZUPT
       const Mat3 S_inn = P.block<3, 3>(kPyVel, kPyVel) + R_zupt;
@@ -149,8 +176,8 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
       const Mat3 R_new = (Mat3::Identity() + skew(dx.segment<3>(kPyAtt))) * R_k;  // keep: +, left, no re-orthogonalisation
       q = pyshoe_matrix_to_quat(R_new, q);
       const Eigen::Matrix<double, 3, kPyStates> HP = P.middleRows<3>(kPyVel);
-      P -= K * HP;
-      P = (0.5 * (P + P.transpose())).eval();
+      P.noalias() -= K.lazyProduct(HP);  // coefficient-wise: Eigen would take its GEMM path at this size
+      symmetrize(P);
       R_prev = pyshoe_quat_to_matrix(q);
       ++out.diag.updates;
     } else {
