@@ -1,6 +1,8 @@
 // ZVR: strapdown INS whose velocity is simply reset to zero at every stance sample - the
 // baseline that every ZUPT-aided filter must beat, and the worked example of README.md
 // "Adding an algorithm": one file like this plus one line in engine/registry.cpp.
+#include <string>
+
 #include "engine/alignment.hpp"
 #include "engine/algorithm.hpp"
 #include "engine/mpu6050.hpp"
@@ -60,6 +62,11 @@ class ZeroVelocityReset : public AlgorithmWith<ZeroVelocityReset, ZvrSettings> {
         nav.n_vel.setZero();
         nav.n_pos = n_pos_prev;
         ++out.diag.updates;
+      }
+      if (!nav.n_pos.allFinite() || !nav.n_vel.allFinite()) {  // absurd readings overflow (fuzz finding)
+        out.diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
+        out.n_pos.resize(k);
+        return out;
       }
       out.n_pos[k] = nav.n_pos;
     }

@@ -136,6 +136,16 @@ TEST_CASE("battery: every algorithm with every stance detector walks straight", 
     }
 }
 
+TEST_CASE("battery: absurd finite readings fail the run instead of returning non-finite positions", "[engine][battery]") {
+  auto imu = pdr::test::make_rest(5.0, 0.0, 0.0, 0.0);
+  for (std::size_t k = 250; k < imu.size(); ++k) imu[k].b_f.x() = 1e308;  // m/s^2, finite: the velocity overflows (libFuzzer, MAT path)
+  for_each_algorithm([&](const Algorithm& a) {
+    const auto r = a.run(imu);
+    if (!r.ok()) return;
+    for (const auto& p : r.n_pos) REQUIRE(p.allFinite());
+  });
+}
+
 TEST_CASE("every algorithm takes the stance component's parameters", "[engine][registry]") {
   for (auto make : algorithm_factories()) {
     auto a = make();
