@@ -80,7 +80,8 @@ void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* f
       apply_assignment(a, s, rec ? &rec->scalars : nullptr);
     } catch (const std::invalid_argument& e) {  // a recording value it names is missing: the file's problem
       const auto eq = s.find('=');
-      if (rec && eq != std::string::npos && names_a_value(s.substr(eq + 1))) throw datasets::InputError(rec->source, 0, e.what());
+      const bool missing_value = std::string_view(e.what()).find("which the recording does not have") != std::string_view::npos;
+      if (rec && eq != std::string::npos && missing_value) throw datasets::InputError(rec->source, 0, e.what());
       throw;
     }
   }

@@ -78,10 +78,11 @@ def test_recording_fields():
     assert rec.true_length_m == 22.1
 
 
-def test_the_prototype_csv_has_no_truth(walk_c33):
-    # readers of datasets with ground truth fill datasets::Recording::truth; this format has none
+def test_the_prototype_csv_knows_its_course(walk_c33):
+    # the paper's walks: a closed 22.1 m course (datasets::LengthTruth), no labels, no values
     rec = pdrbench.load(walk_c33)
-    assert (rec.truth, rec.labels, rec.scalars) == (None, {}, {})
+    assert (rec.truth.kind, rec.truth.length_m, rec.truth.closed_loop) == ("length", 22.1, True)
+    assert (rec.labels, rec.scalars) == ({}, {})
 
 
 GOOD = dict(t=np.arange(4) * 0.01, accel=np.zeros((4, 3)), gyro=np.zeros((4, 3)))
