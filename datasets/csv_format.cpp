@@ -16,7 +16,6 @@ namespace {
 constexpr std::array<const char*, 3> kAxis{"x", "y", "z"};
 
 Column numbered(std::size_t n) { return Column{"", n, 1.0}; }
-Column named(std::string s) { return Column{std::move(s), 0, 1.0}; }
 
 AxisColumns numbered_axes(std::size_t first, SensorUnit unit) {
   return AxisColumns{{numbered(first), numbered(first + 1), numbered(first + 2)}, unit, std::nullopt};
@@ -114,11 +113,11 @@ CsvFormat xio_format() {
   CsvFormat f;
   f.name = "xio";
   f.header = true;
-  f.time = named("Time (s)");
+  f.time = column_named("Time (s)");
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string axis(1, static_cast<char>('X' + i));
-    f.gyro.axes[i] = named("Gyroscope " + axis + " (deg/s)");
-    f.accel.axes[i] = named("Accelerometer " + axis + " (g)");
+    f.gyro.axes[i] = column_named("Gyroscope " + axis + " (deg/s)");
+    f.accel.axes[i] = column_named("Accelerometer " + axis + " (g)");
   }
   f.gyro.unit = SensorUnit::kDegps;
   f.accel.unit = SensorUnit::kG;
@@ -140,10 +139,10 @@ CsvFormat si_format() {
   CsvFormat f;
   f.name = "si";
   f.header = true;
-  f.time = named("t");
+  f.time = column_named("t");
   for (std::size_t i = 0; i < 3; ++i) {
-    f.accel.axes[i] = named(std::string("a") + kAxis[i]);
-    f.gyro.axes[i] = named(std::string("g") + kAxis[i]);
+    f.accel.axes[i] = column_named(std::string("a") + kAxis[i]);
+    f.gyro.axes[i] = column_named(std::string("g") + kAxis[i]);
   }
   return f;
 }

@@ -27,6 +27,9 @@ struct Column {
   double sign = 1.0;  ///< +1 or -1: multiplies the converted value (axis flips)
 };
 
+/// The column with this header name (a built-in or dataset format's description).
+inline Column column_named(std::string name, double sign = 1.0) { return Column{std::move(name), 0, sign}; }
+
 /// Three columns giving the body x, y, z axes (so the axis order is the order listed here).
 struct AxisColumns {
   std::array<Column, 3> axes;

@@ -10,7 +10,6 @@ namespace pdr::datasets {
 
 namespace {
 
-Column named(std::string s, double sign = 1.0) { return Column{std::move(s), 0, sign}; }
 
 /// Defaults every field dataset shares: a fixed step of the nominal rate (gdin walk 40's Time
 /// column is irregular and the owners integrate with a fixed step; gaitmap and fgo have no
@@ -70,7 +69,7 @@ CsvFormat gdin_format(std::string_view text, const std::string& file) {
   };
   CsvFormat f;
   f.header = true;
-  f.time = named("Time");
+  f.time = column_named("Time");
   std::string acc, gyr;
   if (const auto p = prefix_of(":scaledAccelX")) {  // layout A, walks 31-40
     f.name = "gdin (layout A)";
@@ -93,8 +92,8 @@ CsvFormat gdin_format(std::string_view text, const std::string& file) {
   const char* axis[] = {"X", "Y", "Z"};
   for (std::size_t i = 0; i < 3; ++i) {
     const double sign = i == 0 ? 1.0 : -1.0;  // z down -> z up: turn 180 degrees about x
-    f.accel.axes[i] = named(acc + axis[i], sign);
-    f.gyro.axes[i] = named(gyr + axis[i], sign);
+    f.accel.axes[i] = column_named(acc + axis[i], sign);
+    f.gyro.axes[i] = column_named(gyr + axis[i], sign);
   }
   return f;
 }
@@ -109,8 +108,8 @@ CsvFormat gaitmap_format(int imu) {
   f.time_unit = TimeUnit::kSamples;
   const char* axis[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
-    f.accel.axes[i] = named(sensor + "/acc_" + axis[i]);
-    f.gyro.axes[i] = named(sensor + "/gyr_" + axis[i]);
+    f.accel.axes[i] = column_named(sensor + "/acc_" + axis[i]);
+    f.gyro.axes[i] = column_named(sensor + "/gyr_" + axis[i]);
   }
   f.accel.unit = SensorUnit::kMps2;
   f.gyro.unit = SensorUnit::kDegps;
@@ -123,12 +122,12 @@ CsvFormat fgo_format() {
   CsvFormat f;
   f.name = "fgo";
   f.header = true;
-  f.time = named("time_index");
+  f.time = column_named("time_index");
   f.time_unit = TimeUnit::kSamples;
   const char* axis[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
-    f.accel.axes[i] = named(std::string("acc_") + axis[i]);
-    f.gyro.axes[i] = named(std::string("gyro_") + axis[i]);
+    f.accel.axes[i] = column_named(std::string("acc_") + axis[i]);
+    f.gyro.axes[i] = column_named(std::string("gyro_") + axis[i]);
   }
   f.accel.unit = SensorUnit::kMps2;
   f.gyro.unit = SensorUnit::kRadps;

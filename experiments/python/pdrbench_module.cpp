@@ -281,7 +281,10 @@ py::list simulate(const std::string& config, int walks, std::uint64_t seed, int 
       auto& rec = r->rec = datasets::sim::to_recording(walk, imu, req.config);
       const auto& truth = walk.truth;
       // The true path at the samples, on the IMU's clock (the simulator counts from the first sample).
-      datasets::TrajectoryTruth path{{}, truth.n_pos, true, true, "simulated course, z up"};
+      datasets::TrajectoryTruth path;
+      path.pos_m = truth.n_pos;
+      path.per_imu_sample = true;
+      path.frame = "simulated course, z up";
       for (const auto& sample : rec.samples) path.t_s.push_back(sample.t_s);
       rec.truth = std::move(path);
       rec.scalars = {{"path_length_m", truth.path_length_m}, {"speed_mps", truth.speed_mps},

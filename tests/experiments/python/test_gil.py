@@ -58,6 +58,9 @@ def test_python_runs_while_a_walk_runs(long_walk):
     assert gaps.max() < 0.25 * walk, f"the main thread stopped for {gaps.max():.3f} s of a {walk:.3f} s walk"
 
 
+# A timing, so opt-in (PDR_TIMING_TESTS=1 on a quiet machine): on a shared machine it measures the
+# load, not the module. The test above guards the GIL release whatever the load.
+@pytest.mark.skipif(os.environ.get("PDR_TIMING_TESTS") != "1", reason="timing test: set PDR_TIMING_TESTS=1 on a quiet machine")
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="parallel runs need 2 cores")
 def test_two_threads_take_about_one_walk(long_walk):
     # With the GIL held two threads take 2x one walk; released, about 1x on 2 free cores. Other
