@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "engine/registry.hpp"
@@ -45,7 +46,7 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
       if (it == recording->end()) {
         std::string have;
         for (const auto& [name, x] : *recording) have += (have.empty() ? "" : ", ") + name;
-        throw std::invalid_argument("parameter " + p.key + " names the recording value '" + std::string(value) +
+        throw MissingRecordingValue("parameter " + p.key + " names the recording value '" + std::string(value) +
                                     "', which the recording does not have (it has: " + (have.empty() ? "none" : have) + ")");
       }
       v = it->second;
@@ -76,17 +77,25 @@ bool declares(const engine::Algorithm& a, std::string_view key) {
     if (p.key == key) return true;
   return false;
 }
+
+/// Every parameter key of the registry, gathered once (the sweep applies a format's defaults to
+/// every walk and algorithm).
+bool some_algorithm_declares(std::string_view key) {
+  static const std::set<std::string, std::less<>> keys = [] {
+    std::set<std::string, std::less<>> out;
+    for (auto make : engine::algorithm_factories())
+      for (const auto& p : make()->parameters()) out.insert(p.key);
+    return out;
+  }();
+  return keys.find(key) != keys.end();
+}
 }  // namespace
 
 void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format) {
   for (const auto& [key, value] : format.algorithm_settings) {
     // A format's defaults serve every algorithm: a key this one lacks (XIO has no alignment)
     // is skipped when another registered algorithm declares it; a key none declares is a typo.
-    if (!declares(a, key)) {
-      bool anywhere = false;
-      for (auto make : engine::algorithm_factories()) anywhere = anywhere || declares(*make(), key);
-      if (anywhere) continue;
-    }
+    if (!declares(a, key) && some_algorithm_declares(key)) continue;
     try {
       set_field_parameter(a, key, value);
     } catch (const std::invalid_argument& e) {

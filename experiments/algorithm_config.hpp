@@ -2,6 +2,7 @@
 // Algorithm parameters from the outside world: "key=value" strings in the field units the
 // registry documents, converted to SI here and only here.
 #include <map>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -17,11 +18,17 @@ std::unique_ptr<engine::Algorithm> make_algorithm_or_throw(std::string_view id);
 /// Named numbers of one recording (datasets::Recording::scalars, e.g. PyShoe's G_shoe_opt).
 using RecordingValues = std::map<std::string, double>;
 
+/// A parameter names a recording value (stance.threshold=G_shoe_opt) the recording lacks: the
+/// recording's problem, which a caller may report against its file.
+struct MissingRecordingValue : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 /// Sets `key` from a value in the parameter's field unit ("0.05", "true"), one of a choice
 /// parameter's names (stance.detector=shoe) or a text (stance.labels=zv_vicon_opt); throws
 /// std::invalid_argument with the list of keys when the key is unknown or the value bad. A
 /// number that may come from the recording (ParameterInfo::from_recording) may instead name a
-/// recording value: with `recording` it is looked up (missing: an error naming it), without
+/// recording value: with `recording` it is looked up (missing: MissingRecordingValue), without
 /// (a config checked before any recording is read) it is accepted as a name and left unset.
 void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value,
                          const RecordingValues* recording = nullptr);

@@ -78,11 +78,8 @@ void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* f
   for (const auto& s : assignments) {
     try {
       apply_assignment(a, s, rec ? &rec->scalars : nullptr);
-    } catch (const std::invalid_argument& e) {  // a recording value it names is missing: the file's problem
-      const auto eq = s.find('=');
-      const bool missing_value = std::string_view(e.what()).find("which the recording does not have") != std::string_view::npos;
-      if (rec && eq != std::string::npos && missing_value) throw datasets::InputError(rec->source, 0, e.what());
-      throw;
+    } catch (const MissingRecordingValue& e) {  // only thrown with a recording: the file's problem
+      throw datasets::InputError(rec->source, 0, e.what());
     }
   }
 }
