@@ -126,7 +126,8 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
     ekf.P.diagonal().template segment<3>(L::kGyroBias).setConstant(s.prior_gyro_bias * s.prior_gyro_bias);
     ekf.P.diagonal().template segment<3>(L::kAccelBias).setConstant(s.prior_accel_bias * s.prior_accel_bias);
   }
-  double dt = s.dt;  // per step from the timestamps when s.time.use_timestamps (time_step.hpp)
+  const double step_scale = 1.0 + s.fault.step_error;  // 1 unless a fault is injected
+  double dt = s.dt * step_scale;  // per step from the timestamps when s.time.use_timestamps (time_step.hpp)
   VecN<L::kSize> q_diag = process_noise<L>(s, dt);
   const TimeSteps steps = s.time.use_timestamps ? compute_time_steps(imu, s.dt, s.time) : TimeSteps{};
   if (!steps.report.failure.empty()) {
@@ -161,8 +162,8 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   if (q_ahead) q_next = madgwick_update(q, imu[1].b_omega - b_gyro, imu[1].b_f - b_accel, s.madgwick.beta, dt);
 
   for (std::size_t k = 1; k < n; ++k) {
-    if (s.time.use_timestamps && steps.dt[k] != dt) {
-      dt = steps.dt[k];
+    if (s.time.use_timestamps && steps.dt[k] * step_scale != dt) {
+      dt = steps.dt[k] * step_scale;
       q_diag = process_noise<L>(s, dt);
     }
     if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
@@ -188,6 +189,7 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
       C_new = rotation_update(nav.C_nb, w, dt);  // eq. (5)
     }
     const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);  // eqs. (6)-(8), trapezoid
+    if (s.fault.velocity_bias != 0.0) nav.n_pos.x() += s.fault.velocity_bias * dt;  // an injected fault only
     ekf.predict(transition_blocks<L>(n_f, nav.C_nb, dt), q_diag);  // blockwise F P F^T
     if (s.smoother_rts) log[k] = StepLog<L>{C_nb_to_quat(nav.C_nb), n_f, dt, StanceResidual<L>::Zero()};
 
@@ -245,6 +247,14 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
 RunResult run_iez(const RunInput& in, const IezSettings& given, int states, Orientation orientation) {
   IezSettings s = given;  // durations in seconds become samples at the nominal rate
   if (s.alignment_s > 0.0) s.alignment.samples = samples_in(s.alignment_s, s.dt);
+  if (s.fault.alignment_shortfall != 0.0) {
+    s.alignment.samples -= samples_in(s.fault.alignment_shortfall, s.dt);
+    if (s.alignment.samples < 1) {
+      RunResult out;
+      out.diag.failure = "fault.alignment_shortfall leaves no alignment window";
+      return out;
+    }
+  }
   if (states == 15) return run_layout<ErrorState15>(in, s, orientation);
   return run_layout<ErrorState9>(in, s, orientation);
 }

@@ -4,6 +4,7 @@
 // algorithms are this filter with different layouts and settings.
 #include "engine/algorithm.hpp"
 #include "engine/alignment.hpp"
+#include "engine/fault_injection.hpp"
 #include "engine/madgwick.hpp"
 #include "engine/mpu6050.hpp"
 #include "engine/stance.hpp"
@@ -34,6 +35,7 @@ struct IezSettings {
   bool smoother_rts = false;  ///< offline: fixed-interval RTS smoothing after the forward pass (rts_smoother.hpp)
   bool floor_level = false;   ///< level floor: at every stance the height equals the first stance's (measurements.hpp)
   double sigma_floor = 0.01;  ///< level-floor noise [m] (a centimetre of foot-flat height repeatability; not tuned)
+  FaultSettings fault = kNoFaults;  ///< injected faults for testing the CI gate (fault_injection.hpp); none by default
 };
 inline constexpr IezSettings kDefaultIez{};
 
@@ -64,6 +66,7 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"}, s.smoother_rts);
   f(ParameterInfo{"floor.level", "bool", 1.0, "level floor: stance height = first stance height (flat floors only)"}, s.floor_level);
   f(ParameterInfo{"floor.sigma", "m", 1.0, "level-floor measurement noise"}, s.sigma_floor);
+  visit_parameters(s.fault, f);
 }
 
 /// Runs the filter with the 9-state (ZUPT) or 15-state (ZUPT+ZARU) layout.

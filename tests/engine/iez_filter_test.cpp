@@ -261,3 +261,47 @@ TEST_CASE("level floor on simulated flat-floor walks: the final height error shr
     CHECK(worst_stance_height < 0.01);  // m, one floor sigma; measured 3.5 mm (20-40 mm without the floor in the replay)
   }
 }
+
+TEST_CASE("injected faults: a velocity bias drifts the position by b t, a step error equals a longer dt, "
+          "an alignment shortfall a shorter window", "[engine][iez][fault]") {
+  pdr::test::WalkSpec spec;
+  spec.noise_accel = 0.02;
+  spec.noise_gyro = 0.0017;
+  const auto imu = pdr::test::make_straight_walk(spec);  // 100 Hz, dt = 0.01 s
+  const auto run = [&](const IezSettings& s, int states) { return run_iez(imu, s, states, Orientation::kIntegration); };
+  for (const int states : {9, 15}) {
+    INFO(states << " states");
+    const auto plain = run(kDefaultIez, states);
+    REQUIRE(plain.ok());
+    // Nothing reads the position back (no level floor): the bias adds b dt to x at every one of
+    // the n - 1 steps and changes nothing else. 1e-9 m: rounding of ~1e3 additions of ~1e-5 m.
+    IezSettings biased = kDefaultIez;
+    biased.fault.velocity_bias = 0.001;  // m/s
+    const auto b = run(biased, states);
+    REQUIRE(b.ok());
+    const double t_end = static_cast<double>(imu.size() - 1) * kDefaultIez.dt;
+    const Vec3 shift = b.n_pos.back() - plain.n_pos.back();
+    CHECK(shift.x() == Approx(0.001 * t_end).margin(1e-9));
+    CHECK(std::abs(shift.y()) < 1e-9);
+    CHECK(std::abs(shift.z()) < 1e-9);
+    // Every step 1 % long is the step 0.0101 s: the same filter up to the rounding of 0.01 x 1.01.
+    IezSettings stepped = kDefaultIez, longer = kDefaultIez;
+    stepped.fault.step_error = 0.01;
+    longer.dt = 0.0101;  // s
+    const auto st = run(stepped, states), lo = run(longer, states);
+    REQUIRE(st.ok());
+    CHECK((st.n_pos.back() - lo.n_pos.back()).norm() < 1e-9);
+    CHECK((st.n_pos.back() - plain.n_pos.back()).norm() > 1e-3);  // and it does move the walk
+    // 1 s shorter than the 200-sample (2 s) window is the 100-sample window, bit for bit.
+    IezSettings shortened = kDefaultIez, hundred = kDefaultIez;
+    shortened.fault.alignment_shortfall = 1.0;  // s
+    hundred.alignment.samples = 100;
+    const auto sh = run(shortened, states), hu = run(hundred, states);
+    REQUIRE(sh.ok());
+    CHECK(sh.n_pos.back() == hu.n_pos.back());
+    shortened.fault.alignment_shortfall = 2.0;  // s: nothing left
+    const auto none = run(shortened, states);
+    CHECK_FALSE(none.ok());
+    CHECK_THAT(none.diag.failure, Catch::Contains("fault.alignment_shortfall leaves no alignment window"));
+  }
+}
