@@ -71,6 +71,13 @@ TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResu
   return {};
 }
 
+std::optional<std::string> gated_truth_figure(std::string_view truth_kind) {
+  if (truth_kind == "trajectory") return "ate_2d_m";
+  if (truth_kind == "footsteps") return "footstep_error_mean_m";
+  if (truth_kind == "closed_loop") return "final_displacement_3d_m";
+  return std::nullopt;
+}
+
 nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
                             const engine::FootstepSettings& footsteps) {
   nlohmann::json j;

@@ -11,7 +11,9 @@
 //   closed_loop: final_displacement_2d_m, final_displacement_3d_m
 //   length:      EP, abs_ED (eqs. 30-31 with the dataset's own length)
 // The estimate is compared in the truth's z-up frame; --trajectory output stays unaligned.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -38,6 +40,14 @@ struct TruthPaths {
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
                            const engine::FootstepSettings& footsteps = engine::kDefaultFootstep,
                            TruthPaths* paths = nullptr);
+
+/// The one figure the CI gate (`pdrbench check`) compares for a kind of truth, lower is better:
+/// trajectory ate_2d_m (every trajectory truth has it, per sample or interpolated; RMS after the
+/// rigid alignment of J. Sturm et al., "A Benchmark for the Evaluation of RGB-D SLAM Systems",
+/// IROS 2012), footsteps footstep_error_mean_m (the gdin owners' score), closed_loop
+/// final_displacement_3d_m (x-io's figure). nullopt for length and none: the gate compares EP
+/// and abs(ED) there.
+std::optional<std::string> gated_truth_figure(std::string_view truth_kind);
 
 /// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
 nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,

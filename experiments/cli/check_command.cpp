@@ -1,6 +1,8 @@
 // pdrbench check RESULTS --baseline BASELINE: the CI regression gate. A cell's mean (EP or
-// abs(ED), after the sweep's outlier removal) fails when it got worse by more than the relative
-// tolerance AND the change is significant after Holm's adjustment across every cell checked.
+// abs(ED), after the sweep's outlier removal; on a catalog dataset with a trajectory, footstep or
+// loop truth, that truth's figure: experiments::gated_truth_figure) fails when it got worse by
+// more than the relative tolerance AND the change is significant after Holm's adjustment across
+// every cell checked. A cell where walks that ran in the baseline fail now fails too.
 //
 // Which test judges a cell (issue 18):
 // - the run and the baseline hold the same walks in the cell (same dataset, ids and seeds): the
@@ -10,19 +12,23 @@
 // - they share no walk (other seeds, other recordings of the same kind): Welch's test on the
 //   kept values.
 // Besides each cell, each algorithm is judged over all its configurations (the values its cells
-// kept), in the same Holm family: the real walks give two walks per cell and 28 per algorithm.
+// kept), per quantity, in the same Holm family: the real walks give two walks per cell and 28
+// per algorithm; the catalog's trajectory datasets pool their ATE.
 // Results that cannot be compared exit 2 with a message: a cell of the baseline missing from the
 // run, walks of another dataset kind (simulated, real, emulated) in a cell, or a cell that
 // shares some walks with the baseline but not all.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/results.hpp"
+#include "experiments/truth_report.hpp"
 #include "reports/atomic_file.hpp"
 #include "reports/results_json.hpp"
 #include "reports/tables.hpp"
@@ -57,24 +63,66 @@ reports::SweepResults read_results(const std::string& where) {
   return r;
 }
 
-/// The walks of one cell: every walk id, the dataset kinds, and per metric the kept values by walk.
+/// What the gate compares in a cell: EP and abs(ED) (kept after the sweep's outlier removal)
+/// where walks are judged on a length, else the figure of the dataset's own ground truth
+/// (experiments::gated_truth_figure: ATE, footstep error, loop closure), which EP and ED of a
+/// walk without a true length are not.
+struct Quantity {
+  std::string key;                        ///< "EP", "abs_ED" or a truth figure ("ate_2d_m")
+  std::optional<reports::Metric> metric;  ///< EP or abs(ED); none: the truth figure `key`
+  std::string title() const { return metric ? reports::metric_title(*metric) : key; }
+};
+
+/// The walk as the same walk of another run names it.
+std::string walk_key(const reports::WalkRecord& x) { return x.dataset + "/" + x.walk; }
+
+/// The cell's quantities, from the baseline's walks: their truth figure when every walk that ran
+/// holds it (a catalog dataset), else EP and abs(ED).
+std::vector<Quantity> quantities(const reports::SweepResults& base, const reports::Cell& c) {
+  std::optional<std::string> figure;
+  bool all = true, any = false;
+  for (const auto& x : base.walks) {
+    if (x.algorithm != c.algorithm || x.config != c.config || !x.ok()) continue;
+    const auto f = experiments::gated_truth_figure(x.truth_kind);
+    any = true;
+    all = all && f && x.truth_value(*f) && (!figure || *figure == *f);
+    if (f) figure = f;
+  }
+  if (any && all) return {Quantity{*figure, std::nullopt}};
+  std::vector<Quantity> q;
+  for (auto m : reports::kMetrics) q.push_back(Quantity{reports::metric_key(m), m});
+  return q;
+}
+
+/// The walks of one cell: every walk id, the dataset kinds, the walks that failed, and per
+/// quantity the kept values by walk.
 struct CellWalks {
   std::set<std::string> ids;
   std::set<std::string> kinds;
-  std::array<std::map<std::string, double>, 2> kept;  ///< indexed by metric
+  std::map<std::string, std::string> failed;  ///< walk -> reason
+  std::vector<std::map<std::string, double>> kept;  ///< indexed like the cell's quantities
 };
 
-CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c) {
+CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c, const std::vector<Quantity>& qs) {
   CellWalks w;
+  w.kept.resize(qs.size());
   for (const auto& x : r.walks) {
     if (x.algorithm != c.algorithm || x.config != c.config) continue;
-    w.ids.insert(x.walk);
+    const auto id = walk_key(x);
+    w.ids.insert(id);
     w.kinds.insert(x.dataset);
-    if (!x.ok()) continue;
-    for (auto m : reports::kMetrics) {
-      const auto& removed = c.of(m).removed_walks;
-      if (std::find(removed.begin(), removed.end(), x.walk) != removed.end()) continue;
-      w.kept[reports::metric_index(m)][x.walk] = m == reports::Metric::kEP ? x.EP : std::abs(x.ED);
+    if (!x.ok()) {
+      w.failed[id] = x.failure;
+      continue;
+    }
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      if (const auto m = qs[i].metric) {
+        const auto& removed = c.of(*m).removed_walks;
+        if (std::find(removed.begin(), removed.end(), x.walk) != removed.end()) continue;
+        w.kept[i][id] = *m == reports::Metric::kEP ? x.EP : std::abs(x.ED);
+      } else if (const auto v = x.truth_value(qs[i].key); v && std::isfinite(*v)) {
+        w.kept[i][id] = *v;  // the owners score every walk: no outlier removal
+      }
     }
   }
   return w;
@@ -88,8 +136,7 @@ std::string joined(const std::set<std::string>& s) {
 
 /// One cell and metric: the means, the test that judged it and its p (1 when nothing moved).
 struct CellCheck {
-  std::string algorithm, config;
-  reports::Metric metric = reports::Metric::kEP;
+  std::string algorithm, config, quantity;
   double mean_base = 0.0, mean_now = 0.0, rel = 0.0;
   std::string test;   ///< "paired t", "Wilcoxon", "Welch"
   double p = 1.0;
@@ -152,12 +199,12 @@ double mean_of(const std::map<std::string, double>& kept) {
   return stats::mean(v);
 }
 
-CellCheck judge(const std::string& algorithm, const std::string& config, reports::Metric m,
+CellCheck judge(const std::string& algorithm, const std::string& config, const std::string& quantity,
                 const std::map<std::string, double>& now, const std::map<std::string, double>& base, bool paired) {
   CellCheck x;
   x.algorithm = algorithm;
   x.config = config;
-  x.metric = m;
+  x.quantity = quantity;
   x.mean_base = mean_of(base);
   x.mean_now = mean_of(now);
   x.rel = x.mean_base != 0.0 ? (x.mean_now - x.mean_base) / std::abs(x.mean_base) : (x.mean_now > 0.0 ? INFINITY : 0.0);
@@ -171,18 +218,20 @@ int check(const CheckCli& o) {
   const auto now = read_results(o.results);
   const auto base = read_results(o.baseline);
   std::vector<CellCheck> checks;
+  std::vector<std::string> failures;  ///< cells whose walks ran in the baseline and fail now
   std::size_t paired_cells = 0;
   struct Pool {
-    std::array<std::map<std::string, double>, 2> now, base;  ///< kept values by walk, per metric
+    std::map<std::string, double> now, base;  ///< kept values by walk
     bool paired = true;
   };
-  std::map<std::string, Pool> pools;  ///< by algorithm label
+  std::map<std::pair<std::string, std::string>, Pool> pools;  ///< by algorithm label and quantity
   for (const auto& b : base.cells) {
     const auto i = now.find_cell(b.algorithm, b.config);
     if (i == now.cells.size())
       throw std::invalid_argument(o.results + ": no cell " + b.algorithm + " " + b.config + ", which the baseline has");
     const auto& c = now.cells[i];
-    const auto wb = cell_walks(base, b), wn = cell_walks(now, c);
+    const auto qs = quantities(base, b);
+    const auto wb = cell_walks(base, b, qs), wn = cell_walks(now, c, qs);
     const std::string where = o.results + ": cell " + b.algorithm + " " + b.config;
     if (wb.kinds != wn.kinds)
       throw std::invalid_argument(where + " holds " + joined(wn.kinds) + " walks, the baseline " + joined(wb.kinds) +
@@ -195,24 +244,36 @@ int check(const CheckCli& o) {
                                   std::to_string(wn.ids.size()) + " walks with the baseline's " +
                                   std::to_string(wb.ids.size()) + ": neither paired nor independent");
     paired_cells += paired;
-    auto& pool = pools[b.algorithm];
-    pool.paired = pool.paired && paired;
-    for (auto m : reports::kMetrics) {
-      const auto k = reports::metric_index(m);
-      if (b.of(m).summary && c.of(m).summary) checks.push_back(judge(b.algorithm, b.config, m, wn.kept[k], wb.kept[k], paired));
-      pool.now[k].insert(wn.kept[k].begin(), wn.kept[k].end());
-      pool.base[k].insert(wb.kept[k].begin(), wb.kept[k].end());
+    // A walk that ran in the baseline and fails now is a regression whatever the means say.
+    std::size_t newly_failed = 0;
+    std::string reason;
+    for (const auto& [id, why] : wn.failed)
+      if (paired && wb.ids.count(id) && !wb.failed.count(id) && newly_failed++ == 0) reason = id + ": " + why;
+    if (!paired && wn.failed.size() > wb.failed.size()) {
+      newly_failed = wn.failed.size() - wb.failed.size();
+      reason = wn.failed.begin()->first + ": " + wn.failed.begin()->second;
+    }
+    if (newly_failed > 0)
+      failures.push_back(b.algorithm + " " + b.config + ": " + std::to_string(newly_failed) + " more of its " +
+                         std::to_string(wn.ids.size()) + " walks fail than in the baseline (" + reason + ")");
+    for (std::size_t k = 0; k < qs.size(); ++k) {
+      const auto& q = qs[k];
+      const bool summarized = !q.metric || (b.of(*q.metric).summary && c.of(*q.metric).summary);
+      if (summarized && !wn.kept[k].empty() && !wb.kept[k].empty())
+        checks.push_back(judge(b.algorithm, b.config, q.title(), wn.kept[k], wb.kept[k], paired));
+      auto& pool = pools[{b.algorithm, q.title()}];
+      pool.paired = pool.paired && paired;
+      pool.now.insert(wn.kept[k].begin(), wn.kept[k].end());
+      pool.base.insert(wb.kept[k].begin(), wb.kept[k].end());
     }
   }
-  // Each algorithm over all its configurations (the values each cell kept): the real walks give
-  // 2 walks per cell, too few for a test, and 28 per algorithm.
+  // Each algorithm over all its configurations (the values each cell kept), per quantity: the
+  // real walks give 2 walks per cell, too few for a test, and 28 per algorithm; a trajectory
+  // figure pools the catalog's trajectory datasets.
   const std::size_t cell_checks = checks.size();
-  for (const auto& [algorithm, pool] : pools)
-    for (auto m : reports::kMetrics) {
-      const auto k = reports::metric_index(m);
-      if (!pool.now[k].empty() && !pool.base[k].empty())
-        checks.push_back(judge(algorithm, "all", m, pool.now[k], pool.base[k], pool.paired));
-    }
+  for (const auto& [key, pool] : pools)
+    if (!pool.now.empty() && !pool.base.empty())
+      checks.push_back(judge(key.first, "all", key.second, pool.now, pool.base, pool.paired));
   // Holm across the cells that were tested: a cell whose values did not change cannot raise a
   // false alarm, so it does not dilute the others.
   std::vector<double> p;
@@ -233,10 +294,11 @@ int check(const CheckCli& o) {
     char line[256];
     std::snprintf(line, sizeof line, "%-10s %-18s %-4s %s: %.5f -> %.5f (%+.1f %%), %s p = %s, Holm p = %s",
                   worse ? "WORSE" : x.rel > 0 ? "moved" : "better", x.algorithm.c_str(), x.config.c_str(),
-                  reports::metric_title(x.metric), x.mean_base, x.mean_now, 100.0 * x.rel, x.test.c_str(),
+                  x.quantity.c_str(), x.mean_base, x.mean_now, 100.0 * x.rel, x.test.c_str(),
                   format_p(x.p).c_str(), format_p(p_holm[i]).c_str());
     std::cout << line << (significant ? "" : " (not significant)") << " [" << x.detail << "]\n";
   }
+  for (const auto& f : failures) std::cout << "FAILED     " << f << "\n";
   std::cout << "pdrbench check: " << cell_checks << " cell means compared and " << checks.size() - cell_checks
             << " per algorithm over all configurations ("
             << (paired_cells == 0 ? "no walks shared with the baseline: Welch"
@@ -245,8 +307,9 @@ int check(const CheckCli& o) {
                                         : "some cells paired, the others Welch")
             << "), " << moved << " moved by more than " << reports::fixed(100.0 * o.tolerance, 1) << " %, "
             << regressions << " significantly worse (alpha " << reports::fixed(o.alpha, 3) << ", Holm across the "
-            << p.size() << " tested)\n";
-  return regressions > 0 ? 1 : 0;
+            << p.size() << " tested)" << (failures.empty() ? "" : ", " + std::to_string(failures.size()) + " cells with walks failing")
+            << "\n";
+  return regressions + failures.size() > 0 ? 1 : 0;
 }
 }  // namespace
 

@@ -17,21 +17,29 @@ namespace {
 const std::string kBaseline = std::string(PDR_SOURCE_DIR) + "/reports/baselines/paper.json";
 const std::string kPaper = std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml";
 
-/// The baseline with f(walk, index within the cell) applied to every walk record of 9IEZ C33
-/// (30 walks; its EP has a coefficient of variation of 0.72), checked against the baseline.
-ExeRun check_changed(const TempDir& dir, const std::function<void(nlohmann::json&, int)>& f,
-                     std::vector<std::string> extra = {}) {
-  auto j = nlohmann::json::parse(pdr::test::slurp(kBaseline));
+/// A baseline with f(walk, index within the cell) applied to every walk record of one cell,
+/// checked against that baseline.
+ExeRun check_changed_cell(const TempDir& dir, const std::string& baseline, const std::string& algorithm,
+                          const std::string& config, int walks, const std::function<void(nlohmann::json&, int)>& f,
+                          std::vector<std::string> extra = {}) {
+  auto j = nlohmann::json::parse(pdr::test::slurp(baseline));
   int i = 0;
   for (auto& w : j["walks"])
-    if (w["algorithm"] == "9IEZ" && w["config"] == "C33") f(w, i++);
-  REQUIRE(i == 30);
+    if (w["algorithm"] == algorithm && w["config"] == config) f(w, i++);
+  REQUIRE(i == walks);
   const auto path = dir.write("changed.json", j.dump());
-  std::vector<std::string> args{"check", path, "--baseline", kBaseline};
+  std::vector<std::string> args{"check", path, "--baseline", baseline};
   args.insert(args.end(), extra.begin(), extra.end());
   auto r = run_pdrbench(dir, args);
   INFO(r.out << r.err);
   return r;
+}
+
+/// The paper baseline with f applied to 9IEZ C33 (30 walks; its EP has a coefficient of
+/// variation of 0.72).
+ExeRun check_changed(const TempDir& dir, const std::function<void(nlohmann::json&, int)>& f,
+                     std::vector<std::string> extra = {}) {
+  return check_changed_cell(dir, kBaseline, "9IEZ", "C33", 30, f, std::move(extra));
 }
 
 auto scale_ep(double factor) {
@@ -59,26 +67,35 @@ TEST_CASE("check: the paper sweep matches its committed baseline, paired on the 
                         Catch::Contains(", 0 significantly worse"));
 }
 
-TEST_CASE("check: a degraded stance detector or ZUPT fails the gate") {
-  // Halving stance.gyro_threshold (0.6 -> 0.3 rad/s) drops the slow stance roll the simulated
-  // foot shares with the real one (on real walks it triples |ED|); a ZUPT 30 times less trusted
-  // (ekf.sigma_zupt 0.01 -> 0.3 m/s) loses the zero-velocity fix. The gate must catch both.
-  const std::string parameters = GENERATE(as<std::string>{}, "{stance.gyro_threshold: 0.3}}  # rad/s",
-                                          "{ekf.sigma_zupt: 0.3}}  # m/s");
+TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulated walks") {
+  // Rows of the README's sensitivity table (experiments/scripts/sensitivity.sh), each set on one
+  // algorithm of configs/paper.yaml and checked paired on the same walks, Holm across the 32
+  // cells. Measured against the baseline (9IEZ unless named): threshold halved (0.6 -> 0.3
+  // rad/s) EP of C00 +215 %; doubled (1.2 rad/s) |ED| of C03 +30 %, C33 +19 %; the ZUPT 30 times
+  // less trusted, C00 flagged; every step 1 % long, EP of C33 +227 %; the gyro-bias prior x10,
+  // EP of 15IEZ+ZARU over all configurations 0.0166 -> 0.0451.
+  struct Row {
+    std::string algorithm, parameters, flagged;
+  };
+  const auto row = GENERATE(values<Row>({
+      {"9IEZ", "{stance.gyro_threshold: 0.3}}  # rad/s", "WORSE      9IEZ               C00"},
+      {"9IEZ", "{stance.gyro_threshold: 1.2}}  # rad/s", "WORSE      9IEZ               C33  |ED|"},
+      {"9IEZ", "{ekf.sigma_zupt: 0.3}}  # m/s", "WORSE      9IEZ               C00"},
+      {"9IEZ", "{fault.step_error: 0.01}}", "WORSE      9IEZ               C33  EP"},
+      {"15IEZ+ZARU", "{ekf.prior_gyro_bias: 0.001}}  # rad/s", "WORSE      15IEZ+ZARU         all  EP"},
+  }));
   TempDir dir;
   std::string text = pdr::test::slurp(kPaper);
-  const std::string from = "{label: 9IEZ, id: 9IEZ}";
+  const std::string from = "{label: " + row.algorithm + ", id: " + row.algorithm + "}";
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), "{label: 9IEZ, id: 9IEZ, parameters: " + parameters);
+  text.replace(at, from.size(), "{label: " + row.algorithm + ", id: " + row.algorithm + ", parameters: " + row.parameters);
   const auto cfg = dir.write("degraded.yaml", text);
   REQUIRE(run_pdrbench(dir, {"run", cfg, "--out", dir.file("run")}).exit_code == 0);
   const auto r = run_pdrbench(dir, {"check", dir.file("run"), "--baseline", kBaseline});
-  INFO(parameters << "\n" << r.out << r.err);
+  INFO(row.parameters << "\n" << r.out << r.err);
   CHECK(r.exit_code == 1);
-  // Paired on the same walks, Holm across the 32 cells: the 9IEZ cells of C00 and C30 are flagged.
-  CHECK_THAT(r.out, Catch::Contains("WORSE      9IEZ               C00") &&
-                        Catch::Contains("same walks as the baseline: paired"));
+  CHECK_THAT(r.out, Catch::Contains(row.flagged) && Catch::Contains("same walks as the baseline: paired"));
 }
 
 TEST_CASE("check: the real walks match their baseline; a halved detector threshold fails them", "[shared]") {
@@ -179,4 +196,61 @@ TEST_CASE("check: bad input exits 2") {
   CHECK(run_pdrbench(dir, {"check", junk, "--baseline", kBaseline}).exit_code == 2);
   CHECK(run_pdrbench(dir, {"check", dir.file("none.json"), "--baseline", kBaseline}).exit_code == 2);
   CHECK(run_pdrbench(dir, {"check", kBaseline, "--baseline", kBaseline, "--alpha", "2"}).exit_code == 2);
+}
+
+namespace {
+const std::string kFieldBaseline = std::string(PDR_SOURCE_DIR) + "/reports/baselines/field.json";
+}  // namespace
+
+TEST_CASE("check: the field gate matches its committed baseline, each dataset on its own truth figure", "[shared]") {
+  TempDir dir;
+  const std::string cfg = std::string(PDR_SOURCE_DIR) + "/configs/field-gate.yaml";
+  REQUIRE(run_pdrbench(dir, {"run", cfg, "--data-root", pdr::test::shared_dir() + "/datasets", "--out", dir.file("run")})
+              .exit_code == 0);
+  const auto r = run_pdrbench(dir, {"check", dir.file("run"), "--baseline", kFieldBaseline});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  // 4 algorithms x 5 datasets, one figure each; per algorithm: ATE 2D pooled over the three
+  // trajectory datasets, the footstep error and the loop's displacement.
+  CHECK_THAT(r.out, Catch::Contains("20 cell means compared and 12 per algorithm over all configurations (same walks") &&
+                        Catch::Contains(", 0 significantly worse"));
+}
+
+TEST_CASE("check: on catalog datasets the truth figure is gated, not EP or ED") {
+  // gdin (13 walks, footstep truth): its footstep error x1.3 fails (13 positive differences:
+  // Wilcoxon exact p = 2 / 2^13, paired t far smaller); EP and ED of walks without a true
+  // length are not errors and x10 on them passes.
+  TempDir dir;
+  const auto worse = check_changed_cell(dir, kFieldBaseline, "15IEZ+ZARU", "gdin", 13, [](nlohmann::json& w, int) {
+    auto& g = w["ground_truth"]["footstep_error_mean_m"];
+    g = g.get<double>() * 1.3;
+  });
+  CHECK(worse.exit_code == 1);
+  CHECK_THAT(worse.out, Catch::Contains("WORSE      15IEZ+ZARU         gdin footstep_error_mean_m: ") &&
+                            Catch::Contains("(+30.0 %)") && Catch::Contains("[13 pairs"));
+  // The pooled trajectory row: pyshoe-vicon's ATE x1.3 on its 56 trials.
+  const auto ate = check_changed_cell(dir, kFieldBaseline, "9IEZ", "pyshoe-vicon", 56, [](nlohmann::json& w, int) {
+    auto& g = w["ground_truth"]["ate_2d_m"];
+    g = g.get<double>() * 1.3;
+  });
+  CHECK(ate.exit_code == 1);
+  CHECK_THAT(ate.out, Catch::Contains("WORSE      9IEZ               pyshoe-vicon ate_2d_m") &&
+                          Catch::Contains("WORSE      9IEZ               all  ate_2d_m"));
+  const auto ep = check_changed_cell(dir, kFieldBaseline, "15IEZ+ZARU", "gdin", 13, [](nlohmann::json& w, int) {
+    w["EP"] = w["EP"].get<double>() * 10.0;
+    w["ED"] = w["ED"].get<double>() * 10.0;
+  });
+  CHECK(ep.exit_code == 0);
+  CHECK_THAT(ep.out, Catch::Contains("0 moved by more than 10.0 %"));
+}
+
+TEST_CASE("check: walks that ran in the baseline and fail now fail the gate") {
+  TempDir dir;
+  const auto r = check_changed(dir, [](nlohmann::json& w, int i) {
+    if (i < 2) w["failure"] = "diverged: non-finite state at sample 7";
+  });
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("FAILED     9IEZ C33: 2 more of its 30 walks fail than in the baseline (") &&
+                        Catch::Contains("diverged: non-finite state at sample 7)") &&
+                        Catch::Contains("0 significantly worse (alpha 0.050, Holm across the 0 tested), 1 cells with walks failing"));
 }
