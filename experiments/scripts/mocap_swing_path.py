@@ -1,0 +1,143 @@
+#!/usr/bin/python3
+"""The true foot's horizontal path in swing, from motion capture (issue 18, item 4).
+
+Per swing (one stance run to the next; stance = horizontal marker speed below 0.1 m/s for at
+least 50 ms, after a 4th-order 20 Hz zero-phase low-pass that removes marker jitter but keeps the
+foot's motion, which lies below about 10 Hz):
+
+  ratio      horizontal path length from mid-stance to mid-stance / footprint chord (the
+             distance between the two stance means)
+  lateral    range of the position across the chord (max - min) [m]
+  back_toe   largest excursion behind the first footprint along the chord (toe-off) [m]
+  over_heel  largest excursion beyond the second footprint along the chord (heel strike) [m]
+  backward   total backward travel along the chord within the stride (sum of negative steps) [m]
+
+Sources (their READMEs give the origins): the University of Toronto foot-mounted inertial
+navigation dataset, VICON trials (Wagstaff, Peretroukhin, Kelly), foot position at 200 Hz; and
+gaitmap's example walk (Kuederle et al.), heel, toe and fifth-metatarsal markers at 100 Hz.
+
+Usage: /usr/bin/python3 experiments/scripts/mocap_swing_path.py [DATASETS_DIR]
+(default ../shared/datasets). Needs numpy and scipy (Debian's python3), nothing the build needs.
+"""
+import csv
+import os
+import sys
+
+import numpy as np
+import scipy.io as sio
+from scipy.signal import butter, filtfilt
+
+STANCE_SPEED = 0.1   # m/s
+MIN_STANCE_S = 0.05  # s
+CUTOFF_HZ = 20.0
+
+
+def smooth(p, fs):
+    b, a = butter(4, CUTOFF_HZ / (fs / 2))
+    return filtfilt(b, a, p, axis=0)
+
+
+def stance_runs(p, fs):
+    v = np.linalg.norm(np.gradient(p[:, :2], axis=0), axis=1) * fs
+    still = v < STANCE_SPEED
+    runs, k, n = [], 0, len(still)
+    while k < n:
+        if still[k]:
+            j = k
+            while j < n and still[j]:
+                j += 1
+            if j - k >= MIN_STANCE_S * fs:
+                runs.append((k, j))
+            k = j
+        else:
+            k += 1
+    return runs
+
+
+def strides(p, fs, jump_ok):
+    """Per-stride figures of one horizontal track p (N x 2, m)."""
+    out = []
+    runs = stance_runs(p, fs)
+    for (b0, e0), (b1, e1) in zip(runs, runs[1:]):
+        m0, m1 = (b0 + e0) // 2, (b1 + e1) // 2
+        if not jump_ok(m0, m1):
+            continue
+        P0, P1 = p[b0:e0, :2].mean(axis=0), p[b1:e1, :2].mean(axis=0)
+        chord = np.linalg.norm(P1 - P0)
+        if not 0.5 <= chord <= 2.0 or (b1 - e0) / fs > 1.5:
+            continue  # shuffles, turns on the spot, pauses
+        u = (P1 - P0) / chord
+        n = np.array([-u[1], u[0]])
+        seg = p[m0:m1 + 1, :2]
+        s, c = (seg - P0) @ u, (seg - P0) @ n
+        ds = np.diff(s)
+        out.append(dict(
+            ratio=np.sum(np.linalg.norm(np.diff(seg, axis=0), axis=1)) / chord,
+            heading=np.arctan2(u[1], u[0]), chord=chord, lateral=c.max() - c.min(), back_toe=max(0.0, -s.min()),
+            over_heel=max(0.0, s.max() - chord), backward=-ds[ds < 0].sum(),
+            cross=np.abs(np.diff(c)).sum(), vertical=np.abs(np.diff(p[m0:m1 + 1, 2])).sum() if p.shape[1] > 2 else np.nan))
+    # Straight strides: the chord turns less than 15 deg from the strides before and after.
+    h = [s['heading'] for s in out]
+    turn = lambda a, b: abs((a - b + np.pi) % (2 * np.pi) - np.pi)
+    for k, s in enumerate(out):
+        s['straight'] = 0 < k < len(out) - 1 and max(turn(h[k], h[k - 1]), turn(h[k], h[k + 1])) < np.radians(15)
+    return out
+
+
+def pyshoe(root):
+    d = os.path.join(root, 'pyshoe-vicon')
+    files = sorted(f for f in os.listdir(d) if f.endswith('.mat'))
+    res = []
+    for i, f in enumerate(files, 1):
+        if 47 <= i <= 56:  # crawling and shuffling trials (README "Motions")
+            continue
+        m = sio.loadmat(os.path.join(d, f))
+        gt = m['gt']
+        speed = np.sum(np.linalg.norm(np.diff(gt[:, :2], axis=0), axis=1)) / (m['ts'][0, -1] - m['ts'][0, 0])
+        if speed > 1.15:  # running (README: the fastest trials, 1.2-1.55 m/s)
+            continue
+        jumps = np.linalg.norm(np.diff(gt, axis=0), axis=1) > 0.1
+        cum = np.concatenate([[0], np.cumsum(jumps)])
+        res += strides(smooth(gt, 200.0), 200.0, lambda a, b: cum[b] == cum[a])
+    return res
+
+
+def gaitmap(root):
+    path = os.path.join(root, 'gaitmap', 'mocap_sample.csv')
+    with open(path) as fh:
+        rows = list(csv.reader(fh))
+    names, axes = rows[0], rows[1]
+    data = np.array([[float(x) for x in r[1:]] for r in rows[2:]]) / 1000.0  # mm -> m
+    res = {}
+    for marker in ('TOE', 'FM5', 'FCC'):
+        res[marker] = []
+        for side in 'LR':
+            cols = [j - 1 for j in range(1, len(names)) if names[j] == f'{side}_{marker}']
+            cols = sorted(cols, key=lambda j: axes[j + 1])
+            res[marker] += strides(smooth(data[:, cols], 100.0), 100.0, lambda a, b: True)
+    return res
+
+
+def report(name, st):
+    straight = [s for s in st if s['straight']]
+    if straight and len(straight) < len(st):
+        report(name + ', straight strides', straight)
+    if not st:
+        print(f'{name}: no strides')
+        return
+    keys = ['ratio', 'chord', 'lateral', 'back_toe', 'over_heel', 'backward', 'cross', 'vertical']
+    print(f'{name}: {len(st)} strides; median [p10, p90]')
+    for k in keys:
+        v = np.array([s[k] for s in st])
+        print(f'  {k:10s} {np.median(v):8.4f} [{np.percentile(v, 10):.4f}, {np.percentile(v, 90):.4f}]')
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join('..', 'shared', 'datasets')
+    report('pyshoe-vicon (VICON foot position, 200 Hz, walking trials)', pyshoe(root))
+    for marker, st in gaitmap(root).items():
+        report(f'gaitmap {marker} marker (100 Hz, both feet)', st)
+
+
+if __name__ == '__main__':
+    main()
