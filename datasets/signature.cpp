@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/alignment.hpp"
+#include "engine/metrics.hpp"
 #include "engine/registry.hpp"
 #include "engine/strapdown.hpp"
 
@@ -96,6 +97,8 @@ const std::vector<SignatureQuantity> kQuantities{
     {"path_short_m", "m", "... across it"},
     {"swing_speed_mps", "m/s", "per-stride peak foot speed (ZUPT), median"},
     {"foot_rise_m", "m", "per-stride foot rise (ZUPT), median"},
+    {"hook_m", "m", "per-stride backward travel along the stride (ZUPT), median"},
+    {"signed_ed", "1", "signed ED of the ZUPT path, (true length - path length) / true length"},
 };
 }  // namespace
 
@@ -119,7 +122,7 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   auto t = [&](std::size_t k) { return x[std::min(k, x.size() - 1)].t_s; };
 
   // Per stride k (0 .. R-2): motion [runs[k].end, runs[k+1].begin).
-  struct S { double len, yaw, time, peak_w, peak_wx, peak_wz, yaw_rate, a, a_axis, pmin, pmax, speed, rise; double gy[7]; };
+  struct S { double len, yaw, time, peak_w, peak_wx, peak_wz, yaw_rate, a, a_axis, pmin, pmax, speed, rise, hook; double gy[7]; };
   std::vector<S> st;
   std::vector<Vec3> P;
   for (const auto& r : runs) {
@@ -143,6 +146,11 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
     S s{};
     s.yaw = wrap(yaw_at[k + 1] - yaw_at[k]);
     s.len = (P[k + 1] - P[k]).head<2>().norm();
+    // Backward travel along the stride, mid-stance to mid-stance: the footfall's hook, where the
+    // first ZUPT pulls back the velocity error of the swing (the true foot path has almost none).
+    const Vec3 along = s.len > 0.0 ? Vec3((P[k + 1] - P[k]) / s.len) : Vec3::Zero();
+    for (std::size_t i = (runs[k].begin + runs[k].end) / 2; i + 1 < (runs[k + 1].begin + runs[k + 1].end) / 2; ++i)
+      s.hook += std::max(0.0, -(p[i + 1] - p[i]).head<2>().dot(along.head<2>()));
     s.time = k + 2 < R ? t(runs[k + 1].end) - t(b) : kNaN;
     double cum = 0.0, gmax = -1e9, gmin = 1e9;
     std::size_t imax = b, imin = b;
@@ -277,6 +285,8 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   out.push_back(hi_c - lo_c);
   out.push_back(median(collect([](const S& s) { return s.speed; }, inner)));
   out.push_back(median(collect([](const S& s) { return s.rise; }, inner)));
+  out.push_back(median(collect([](const S& s) { return s.hook; }, inner)));
+  out.push_back(engine::compute_metrics(p, rec.true_length_m).ED);
   return out;
 }
 

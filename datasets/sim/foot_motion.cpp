@@ -78,7 +78,6 @@ class BetaShape {
 const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel, slowly: the switch costs no spike
 const BetaShape kLift(3, 4, 0.46, 0.80);     // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
 const BetaShape kPaceRamp(3, 3, 0.55, 0.70);  // the progression speeds up from mid-swing on
-constexpr double kHeelStrike = 0.85;          // impact centre (fraction)
 constexpr double kToeOff = 0.505;             // toe leaves the ground: the push-off snap
 
 using JVec = std::array<Jet, 3>;
@@ -121,7 +120,7 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
     const Jet dt{t - (s.t_start + fraction * s.duration), 1.0, 0.0};
     return exp(-(1.0 / (sh.impact_sigma * sh.impact_sigma)) * (dt * dt)) * sin(w * dt + Jet{phase});
   };
-  const Jet ring = ring_at(kHeelStrike, 0.0);
+  const Jet ring = ring_at(kHeelStrikePhase, 0.0);
   const Jet shake = (sh.impact / (w * w)) * ring;
   const Jet snap = (sh.toe_snap / (w * w)) * ring_at(kToeOff, 0.0);
 
@@ -129,7 +128,7 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
   const Jet phi = (sh.roll_scale * engine::kRadPerDeg) * bspline(g.roll_deg, tau) + sh.impact_roll * ring;
   // The shoe also wobbles in yaw, a quarter period behind the roll (a coning motion).
   const Jet psi = (sh.yaw_scale * engine::kRadPerDeg) * bspline(g.yaw_deg, tau) +
-                  sh.impact_roll * ring_at(kHeelStrike, 0.5 * engine::kPi);
+                  sh.impact_roll * ring_at(kHeelStrikePhase, 0.5 * engine::kPi);
   const BetaShape turn(2, 4, sh.turn_start, sh.turn_end);
   const Jet heading = Jet{s.yaw_from} + (s.yaw_to - s.yaw_from) * turn.step(tau);
 

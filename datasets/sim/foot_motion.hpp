@@ -20,6 +20,9 @@
 
 namespace pdr::datasets::sim {
 
+/// Heel strike: the centre of the impact transient, as a fraction of the stride.
+inline constexpr double kHeelStrikePhase = 0.85;
+
 /// Shape of one stride; times are fractions of the stride.
 struct StrideShape {
   double pitch_scale = 1.0;        ///< multiplies the template's pitch [1]

@@ -104,7 +104,48 @@ std::vector<std::int64_t> draw_timestamps(const SensorSettings& s, double durati
   return t;
 }
 
-MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s) {
+std::vector<StrikeShock> draw_shocks(const FootPath& path, const SensorSettings& s, Rng& rng) {
+  std::vector<StrikeShock> out;
+  if (!s.errors) return out;
+  for (const Stride& st : path.strides) {
+    StrikeShock k;
+    k.t_s = st.t_start + kHeelStrikePhase * st.duration;
+    k.hz = s.shock_hz_min + (s.shock_hz_max - s.shock_hz_min) * rng.uniform();
+    k.phase = 2.0 * engine::kPi * rng.uniform();
+    k.sigma_s = s.shock_width_ms * 1e-3;
+    for (int i = 0; i < 3; ++i) {
+      const auto j = static_cast<std::size_t>(i);
+      k.f_amp[i] = rng.normal(0.0, s.shock_accel_sd_g[j]) * engine::kReferenceGravity;
+      k.w_amp[i] = rng.normal(0.0, s.shock_gyro_sd_dps[j]) * engine::kRadPerDeg;
+    }
+    if (k.f_amp.norm() > 0.0 || k.w_amp.norm() > 0.0) out.push_back(k);
+  }
+  return out;
+}
+
+namespace {
+/// Sum over the shocks within 5 sigma of t of amp * (d/dt)^order [g(t) sin(w (t - t_s) + phase)] / w^order.
+template <int Order>
+Vec3 shock_sum(const std::vector<StrikeShock>& shocks, double t, Vec3 StrikeShock::*amp) {
+  Vec3 sum = Vec3::Zero();
+  for (const auto& k : shocks) {
+    const double u = t - k.t_s;
+    if (std::abs(u) > 5.0 * k.sigma_s) continue;
+    const double w = 2.0 * engine::kPi * k.hz, s2 = k.sigma_s * k.sigma_s;
+    const double g = std::exp(-u * u / s2), g1 = -2.0 * u / s2 * g, g2 = (4.0 * u * u / (s2 * s2) - 2.0 / s2) * g;
+    const double sn = std::sin(w * u + k.phase), cs = std::cos(w * u + k.phase);
+    const double d = Order == 1 ? (g1 * sn + w * g * cs) / w : (g2 * sn + 2.0 * w * g1 * cs - w * w * g * sn) / (w * w);
+    sum += d * (k.*amp);
+  }
+  return sum;
+}
+}  // namespace
+
+Vec3 shock_force(const std::vector<StrikeShock>& shocks, double t) { return shock_sum<2>(shocks, t, &StrikeShock::f_amp); }
+Vec3 shock_rate(const std::vector<StrikeShock>& shocks, double t) { return shock_sum<1>(shocks, t, &StrikeShock::w_amp); }
+
+MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s,
+                            const std::vector<StrikeShock>& shocks) {
   if (s.dlpf_cfg < 0 || s.dlpf_cfg > 6) throw std::invalid_argument("DLPF_CFG must be 0..6");
   const auto cfg = static_cast<std::size_t>(s.dlpf_cfg);
   MotionSamples m;
@@ -118,9 +159,10 @@ MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s
     const double gyro_delay = s.errors ? kGyroDelayMs[0] * 1e-3 : 0.0;
     for (std::size_t k = 0; k < t_s.size(); ++k) {
       const FootKinematics a = evaluate(path, t_s[k]);
-      m.f_force[k] = a.f_force;
+      m.f_force[k] = a.f_force + shock_force(shocks, t_s[k]);
       m.n_pos[k] = a.n_pos;
-      m.f_omega[k] = gyro_delay > 0.0 ? evaluate(path, t_s[k] - gyro_delay).f_omega : a.f_omega;
+      const double t_gyro = t_s[k] - gyro_delay;
+      m.f_omega[k] = (gyro_delay > 0.0 ? evaluate(path, t_gyro).f_omega : a.f_omega) + shock_rate(shocks, t_gyro);
     }
     return m;
   }
@@ -130,9 +172,10 @@ MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s
   for (std::size_t k = 0; k < t_s.size(); ++k) {
     const long target = std::lround(t_s[k] * 1e3);
     for (; ms < target; ++ms) {
-      const FootKinematics a = evaluate(path, static_cast<double>(ms + 1) * 1e-3);
-      fy = fa(a.f_force);
-      wy = fg(a.f_omega);
+      const double t = static_cast<double>(ms + 1) * 1e-3;
+      const FootKinematics a = evaluate(path, t);
+      fy = fa(a.f_force + shock_force(shocks, t));
+      wy = fg(a.f_omega + shock_rate(shocks, t));
       py = a.n_pos;
     }
     m.f_force[k] = fy;

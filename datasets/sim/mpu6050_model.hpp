@@ -53,6 +53,23 @@ struct SensorSettings {
   double late_step_long_fraction = 0.1;  ///< share of late steps above the typical range [1]
   std::int64_t first_timestamp_min_ms = 20000;  ///< board uptime at the first sample [ms]
   std::int64_t first_timestamp_max_ms = 60000;
+  // The box rings on its strap after each heel strike: a Gaussian-windowed oscillation of the
+  // box against the foot (StrikeShock), zero-mean in velocity and angle, at 40-100 Hz, the band
+  // where shoe IMUs sampled at 200 Hz show the heel-strike transient (gaitmap's example walk:
+  // 9 g vertical and 2-3.5 g horizontal peaks above 30 Hz, 240-290 deg/s of roll rate, about
+  // 10 ms wide; experiments/scripts/mocap_swing_path.py). The prototype's DLPF-0 point samples
+  // at 100 Hz alias it into a net velocity and attitude error at every footfall, which the first
+  // ZUPT pulls back: the real walks' hook (the true foot path has none: 0.5 mm of backward travel
+  // per stride in gaitmap's motion capture). Each strike rings with its own frequency, phase and
+  // amplitudes, normal with these sd on the foot's axes (x forward, y left, z up), set so that
+  // 9IEZ's signed ED, its hook, per-stride peak |a| and the stance height of floor.level + RTS
+  // on simulated unclipped walks land in the real walks' ranges (issue 18; a vertical ring of
+  // 1.2 g puts that height at 30 mm, against 4-20 mm on the real walks).
+  Triple shock_accel_sd_g{1.0, 0.2, 0.4};    ///< ring specific-force amplitude sd [g]
+  Triple shock_gyro_sd_dps{0.0, 300.0, 0.0};  ///< ring rate amplitude sd, the box rocking in pitch [deg/s]
+  double shock_hz_min = 40.0;               ///< ring frequency, uniform in [min, max] [Hz]
+  double shock_hz_max = 100.0;
+  double shock_width_ms = 8.0;              ///< sigma of the Gaussian window exp(-t^2/sigma^2) [ms]
   bool errors = true;      ///< false: ideal sensor (no mounting errors beyond the box, no noise)
 };
 inline constexpr SensorSettings kDefaultSensor{};
@@ -77,13 +94,33 @@ ImuErrors draw_errors(const SensorSettings& s, const engine::Mat3& C_f_box, int 
 /// Timestamps of the polled samples: 10 ms steps, a few late ones, no catch-up [ms].
 std::vector<std::int64_t> draw_timestamps(const SensorSettings& s, double duration_s, Rng& rng);
 
+/// One heel strike's ring of the box against the foot: displacement (and angle)
+/// g(t) sin(2 pi hz (t - t_s) + phase) with g = exp(-(t - t_s)^2 / sigma^2), scaled so that the
+/// acceleration (and rate) amplitude is f_amp (w_amp). Velocity and angle return to zero, so the
+/// box's path is the foot's; only a sampler too slow for the ring sees a net velocity change.
+struct StrikeShock {
+  double t_s = 0.0;                            ///< centre [s]
+  double hz = 100.0;                           ///< [Hz]
+  double phase = 0.0;                          ///< [rad]
+  double sigma_s = 0.008;                      ///< [s]
+  engine::Vec3 f_amp = engine::Vec3::Zero();   ///< foot frame [m/s^2]
+  engine::Vec3 w_amp = engine::Vec3::Zero();   ///< foot frame [rad/s]
+};
+/// One shock per stride at its heel strike (none for an ideal sensor or zero amplitudes).
+std::vector<StrikeShock> draw_shocks(const FootPath& path, const SensorSettings& s, Rng& rng);
+/// The shocks' specific force and rate at time t, foot frame.
+engine::Vec3 shock_force(const std::vector<StrikeShock>& shocks, double t);
+engine::Vec3 shock_rate(const std::vector<StrikeShock>& shocks, double t);
+
 /// The foot's specific force and rate as the sensor's DLPF delivers them at the sample times
 /// (foot frame), and the true position there; shared by the two IMUs of a box.
 struct MotionSamples {
   std::vector<engine::Vec3> f_force, f_omega, n_pos;
 };
 /// With s.errors false there is no gyro group delay at DLPF_CFG 0 (ideal sensor).
-MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s);
+/// `shocks` (the box's ring, draw_shocks) add to the foot's motion before the DLPF.
+MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s,
+                            const std::vector<StrikeShock>& shocks = {});
 
 /// Readings of one IMU at the given times (seconds from the start of the motion), in SI,
 /// before quantisation. `rng` drives the noise and the bias drift.

@@ -9,7 +9,7 @@ namespace pdr::datasets::sim {
 
 namespace {
 // Stream tags: independent random streams of one walk.
-enum Stream : std::uint64_t { kGait = 1, kBox = 2, kImu1 = 3, kImu2 = 4, kTimestamps = 5, kNoise1 = 6, kNoise2 = 7 };
+enum Stream : std::uint64_t { kGait = 1, kBox = 2, kImu1 = 3, kImu2 = 4, kTimestamps = 5, kNoise1 = 6, kNoise2 = 7, kShock = 8 };
 }  // namespace
 
 std::string walk_file_name(engine::RangeConfig c, std::uint64_t seed, int index) {
@@ -42,7 +42,9 @@ SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
   for (std::size_t k = 0; k < stamps.size(); ++k) t_s[k] = static_cast<double>(stamps[k] - stamps.front()) * 1e-3;
 
   Rng n1 = stream(kNoise1), n2 = stream(kNoise2);
-  const MotionSamples motion = sample_motion(w.path, t_s, set.sensor);  // one box, one motion
+  Rng shock_rng = stream(kShock);
+  const auto shocks = draw_shocks(w.path, set.sensor, shock_rng);  // one box rings for both IMUs
+  const MotionSamples motion = sample_motion(w.path, t_s, set.sensor, shocks);  // one box, one motion
   const auto imu1 = sense(motion, t_s, w.errors[0], set.sensor, n1);
   const auto imu2 = sense(motion, t_s, w.errors[1], set.sensor, n2);
   w.rows.resize(stamps.size());

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -103,6 +104,56 @@ nlohmann::json print_by_config(const datasets::SignatureSummary& a, const std::v
   return j;
 }
 
+// Neither range clips a walk: accel +-4 g or more and gyro +-500 deg/s or more (simulator.md:
+// no clipped samples at +-500 deg/s and +-4 g).
+bool unclipped(const std::string& config) {
+  const auto c = engine::parse_config_code(config);
+  return c && c->accel >= 1 && c->gyro >= 1;
+}
+
+// Signed ED of the ZUPT path per configuration, both sets, and whether each unclipped
+// configuration's --vs median lies inside the unclipped FILES range (issue 18: the simulator's
+// path length must not have the opposite sign of the real walks').
+nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::vector<Measured>& vs) {
+  const auto& q = datasets::signature_quantities();
+  const auto k = static_cast<std::size_t>(
+      std::find_if(q.begin(), q.end(), [](const auto& x) { return x.key == "signed_ed"; }) - q.begin());
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> by;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& m : files) {
+    by[m.config].first.push_back(m.values[k]);
+    if (unclipped(m.config) && !std::isnan(m.values[k])) lo = std::min(lo, m.values[k]), hi = std::max(hi, m.values[k]);
+  }
+  for (const auto& m : vs) by[m.config].second.push_back(m.values[k]);
+  // One quantity's median [min, max] over a set, through the same summary as the tables.
+  auto summary = [k](const std::vector<double>& v) {
+    std::vector<std::vector<double>> rows(v.size(), std::vector<double>(k + 1, NAN));
+    for (std::size_t i = 0; i < v.size(); ++i) rows[i][k] = v[i];
+    return datasets::summarize_signatures(rows);
+  };
+  std::printf("\nsigned ED of the ZUPT path by configuration (unclipped: accel >= +-4 g, gyro >= +-500 deg/s)\n");
+  std::printf("%-8s %-10s %-30s %-30s %s\n", "config", "clipping", "FILES median [min, max]", "--vs median [min, max]", "--vs median against the unclipped FILES");
+  nlohmann::json j = nlohmann::json::object();
+  std::size_t inside = 0, judged = 0;
+  for (const auto& [config, v] : by) {
+    const auto a = summary(v.first), b = summary(v.second);
+    std::string verdict = "-";
+    if (unclipped(config) && b.count[k] > 0 && lo <= hi) {
+      const bool in = b.median[k] >= lo && b.median[k] <= hi;
+      verdict = in ? "inside the real range" : "OUTSIDE the real range";
+      ++judged, inside += in;
+      j[config]["inside_real_range"] = in;
+    }
+    if (b.count[k] > 0) j[config]["vs_median"] = b.median[k];
+    std::printf("%-8s %-10s %-30s %-30s %s\n", config.c_str(), unclipped(config) ? "unclipped" : "clipped",
+                cell(a, k).c_str(), cell(b, k).c_str(), verdict.c_str());
+  }
+  std::printf("real range over the unclipped FILES: [%.4g, %.4g]; %zu of %zu unclipped --vs configurations inside\n", lo,
+              hi, inside, judged);
+  if (lo <= hi) j["real_range_unclipped"] = {lo, hi};
+  return j;
+}
+
 int run_signature(const SignatureOptions& o) {
   const auto set_a = measure_set(o.files, o);
   const auto a = datasets::summarize_signatures(values_of(set_a));
@@ -117,11 +168,13 @@ int run_signature(const SignatureOptions& o) {
                 two ? cell(b, k).c_str() : "", q[k].doc.c_str());
   nlohmann::json by_config;
   if (two && o.by_config) by_config = print_by_config(a, set_b);
+  const nlohmann::json signed_ed = two ? print_signed_ed(set_a, set_b) : nlohmann::json();
   if (!o.json.empty()) {
     nlohmann::json j;
     j["files"] = to_json(a, o.files);
     if (two) j["vs"] = to_json(b, o.vs);
     if (!by_config.is_null()) j["vs_medians_by_config"] = by_config;
+    if (!signed_ed.is_null()) j["signed_ed_by_config"] = signed_ed;
     std::ofstream out(o.json);
     out << j.dump(1) << "\n";
     if (!out) throw std::runtime_error("cannot write " + o.json);

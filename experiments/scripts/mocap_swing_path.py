@@ -16,8 +16,16 @@ Sources (their READMEs give the origins): the University of Toronto foot-mounted
 navigation dataset, VICON trials (Wagstaff, Peretroukhin, Kelly), foot position at 200 Hz; and
 gaitmap's example walk (Kuederle et al.), heel, toe and fifth-metatarsal markers at 100 Hz.
 
-Usage: /usr/bin/python3 experiments/scripts/mocap_swing_path.py [DATASETS_DIR]
+Then the heel-strike transient the shoe IMUs of gaitmap's walk (204.8 Hz) record around each
+initial contact of its motion-capture events: the content above 30 Hz (4th-order zero-phase
+high-pass), peak per axis in [-50, +100] ms, and its width (samples above half the peak norm).
+
+Usage: /usr/bin/python3 experiments/scripts/mocap_swing_path.py [DATASETS_DIR] [--estimates CSV...]
 (default ../shared/datasets). Needs numpy and scipy (Debian's python3), nothing the build needs.
+--estimates: the same figures on 9IEZ's ZUPT paths of prototype-format walks (real or simulated,
+both IMUs), with the pdrbench module (PYTHONPATH=build/python), for comparison with the truth.
+--truth JSON...: the same figures on the simulator's true sensor paths (`pdrbench simulate`'s
+.truth.json files, 100 Hz).
 """
 import csv
 import os
@@ -118,6 +126,35 @@ def gaitmap(root):
     return res
 
 
+def impact(root):
+    """Median per foot of the heel-strike transient above 30 Hz (gaitmap's foot frame)."""
+    d = os.path.join(root, 'gaitmap')
+    with open(os.path.join(d, 'imu_sample.csv')) as fh:
+        rows = list(csv.reader(fh))
+    sensors, axes = rows[0], rows[1]
+    data = np.array([[float(x) for x in r[1:]] for r in rows[2:]])
+    with open(os.path.join(d, 'stride_events_sample.csv')) as fh:
+        events = list(csv.DictReader(fh))
+    fs = 204.8
+    b, a = butter(4, 30.0 / (fs / 2), 'high')
+    for side in ('left', 'right'):
+        cols = lambda kind: [j - 1 for j in range(1, len(sensors)) if sensors[j] == side + '_sensor' and axes[j].startswith(kind)]
+        acc, gyr = filtfilt(b, a, data[:, cols('acc')], axis=0), filtfilt(b, a, data[:, cols('gyr')], axis=0)
+        pa, pg, width = [], [], []
+        for e in events:
+            if e['foot'] != side:
+                continue
+            ic = int(float(e['ic']))
+            w = slice(ic - 10, ic + 21)
+            pa.append(np.abs(acc[w]).max(axis=0) / 9.81)
+            pg.append(np.abs(gyr[w]).max(axis=0))
+            n = np.linalg.norm(acc[w], axis=1)
+            width.append((n > 0.5 * n.max()).sum() / fs * 1e3)
+        print(f'gaitmap {side} shoe IMU, heel strike above 30 Hz ({len(pa)} strikes, medians): '
+              f'accel x y z {np.round(np.median(pa, axis=0), 2)} g, gyro x y z {np.round(np.median(pg, axis=0), 0)} deg/s, '
+              f'width {np.median(width):.1f} ms')
+
+
 def report(name, st):
     straight = [s for s in st if s['straight']]
     if straight and len(straight) < len(st):
@@ -132,11 +169,40 @@ def report(name, st):
         print(f'  {k:10s} {np.median(v):8.4f} [{np.percentile(v, 10):.4f}, {np.percentile(v, 90):.4f}]')
 
 
+def estimates(files):
+    import pdrbench
+    res = []
+    for f in files:
+        for imu in (1, 2):
+            r = pdrbench.run('9IEZ', pdrbench.load(f, imu=imu))
+            res += strides(np.asarray(r.position), 100.0, lambda a, b: True)
+    report(f'9IEZ ZUPT paths of {len(files)} files (100 Hz, both IMUs)', res)
+
+
+def truths(files):
+    import json
+    res = []
+    for f in files:
+        with open(f) as fh:
+            rows = np.array(json.load(fh)['trajectory']['rows'])
+        res += strides(smooth(rows[:, 1:4], 100.0), 100.0, lambda a, b: True)
+    report(f'simulated true sensor paths of {len(files)} walks (100 Hz)', res)
+
+
 def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join('..', 'shared', 'datasets')
+    args = sys.argv[1:]
+    if '--truth' in args:
+        truths(args[args.index('--truth') + 1:])
+        return
+    if '--estimates' in args:
+        k = args.index('--estimates')
+        estimates(args[k + 1:])
+        return
+    root = args[0] if args else os.path.join('..', 'shared', 'datasets')
     report('pyshoe-vicon (VICON foot position, 200 Hz, walking trials)', pyshoe(root))
     for marker, st in gaitmap(root).items():
         report(f'gaitmap {marker} marker (100 Hz, both feet)', st)
+    impact(root)
 
 
 if __name__ == '__main__':

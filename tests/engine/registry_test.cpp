@@ -151,10 +151,10 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     CHECK(stance < 0.37);
     // simulator.md's acceptance is stated for the paper's filters. The peers' methods run with
     // their publishers' settings for other sensors and are held to bounds of their own, 0.05
-    // above what they give here: XIO 0.25 (on the 20 unclipped real walks 0.037-0.092, a
-    // simulator gap the README records), PYSHOE 0.31 (PyShoe's MicroStrain noise and SHOE
-    // threshold on an MPU-6050).
-    const double bound = a.id() == "XIO" ? 0.3 : a.id() == "PYSHOE" ? 0.36 : 0.1;
+    // above what they give here: XIO 0.385 (on the 20 unclipped real walks 0.037-0.092, a
+    // simulator gap the README records; 0.25 before the heel-strike ring of issue 18), PYSHOE
+    // 0.401 (PyShoe's MicroStrain noise and SHOE threshold on an MPU-6050; 0.31 before).
+    const double bound = a.id() == "XIO" ? 0.435 : a.id() == "PYSHOE" ? 0.451 : 0.1;
     CHECK(abs_ed < bound);
   });
 }

@@ -58,8 +58,11 @@ TEST_CASE("signature --by-config: simulated walks of the paper's configurations 
   // The simulator's acceptance (simulator.md, "What the simulator must do"; issue 5): every
   // quantity of the table, measured on the simulated walks of each configuration, lands inside
   // the range of the 14 real files. Issue 5 measured 0 of 768 medians outside (30 walks of each of
-  // 16 configurations, seed 1); here 10 walks of each paper configuration, 0 of 192 outside. A
-  // simulator walking 20 % faster (0.98-1.15 m/s) puts 73 of the 192 outside.
+  // 16 configurations, seed 1); here 10 walks of each paper configuration, 0 of 200 outside (the
+  // ZUPT path's hook and signed ED included, issue 18). A simulator walking 20 % faster
+  // (0.98-1.15 m/s) puts 73 of the 192 outside. Signed ED on the unclipped configuration (C33):
+  // median -0.041 against the unclipped real walks' -0.095 to -0.002; without the heel-strike
+  // ring +0.044, outside.
   TempDir dir;
   std::vector<std::string> args{"signature"};
   for (const auto& e : std::filesystem::directory_iterator(pdr::test::shared_file("datasets/iez")))
@@ -79,7 +82,8 @@ TEST_CASE("signature --by-config: simulated walks of the paper's configurations 
   const auto r = run_pdrbench(dir, args);
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("\n0 of 192 configuration medians outside the FILES range (4 configurations)"));
+  CHECK_THAT(r.out, Catch::Contains("\n0 of 200 configuration medians outside the FILES range (4 configurations)"));
+  CHECK_THAT(r.out, Catch::Contains("; 1 of 1 unclipped --vs configurations inside"));
 }
 
 TEST_CASE("signature: x-io walks measured with the format's 400 Hz settings", "[shared]") {

@@ -1,5 +1,6 @@
 #include "datasets/sim/mpu6050_model.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -147,4 +148,56 @@ TEST_CASE("timestamps: 10 ms steps, a few late, never early", "[sim]") {
   CHECK(static_cast<double>(late) / static_cast<double>(t.size()) == Approx(0.01).epsilon(0.3));
   // Most late steps are 11-16 ms, one in ten longer (real: 53 of 59).
   CHECK(static_cast<double>(long_late) / static_cast<double>(late) == Approx(0.1).epsilon(0.5));
+}
+
+TEST_CASE("heel-strike ring: no net velocity or angle, but a 100 Hz poll aliases it", "[sim]") {
+  StrikeShock k;  // 100 Hz, sigma 8 ms, at t = 0
+  k.phase = 0.5 * pdr::engine::kPi;
+  k.f_amp = Vec3(10.0, 0.0, 0.0);  // m/s^2
+  k.w_amp = Vec3(0.0, 5.0, 0.0);   // rad/s
+  const std::vector<StrikeShock> shocks{k};
+  // Continuous time (trapezoid at 10 us over +-5 sigma): the box returns to rest on the foot.
+  double dv = 0.0, dangle = 0.0, peak = 0.0;
+  const double h = 1e-5;
+  for (int i = -4000; i <= 4000; ++i) {
+    const double w = (i == -4000 || i == 4000) ? 0.5 : 1.0;
+    dv += w * h * shock_force(shocks, i * h).x();
+    dangle += w * h * shock_rate(shocks, i * h).y();
+    peak = std::max(peak, std::abs(shock_force(shocks, i * h).x()));
+  }
+  CHECK(std::abs(dv) < 1e-6);      // m/s, against 0.14 m/s below
+  CHECK(std::abs(dangle) < 1e-7);  // rad
+  CHECK(peak == Approx(10.0).epsilon(0.1));  // the amplitude is the acceleration's
+  // Point samples 10 ms apart on the ring's own period see -A g(t) sin(phase) at every sample:
+  // the rectangle sum is -A sigma sqrt(pi) (Poisson summation: the aliases are e^-(0.8 pi)^2
+  // = 0.2 % smaller), the net velocity a strapdown integration keeps until the next ZUPT.
+  double dv_polled = 0.0;
+  for (int i = -5; i <= 5; ++i) dv_polled += 0.01 * shock_force(shocks, 0.01 * i).x();
+  CHECK(dv_polled == Approx(-10.0 * 0.008 * std::sqrt(pdr::engine::kPi)).epsilon(0.1));
+  CHECK(shock_force(shocks, 0.05).norm() == 0.0);  // beyond 5 sigma
+}
+
+TEST_CASE("heel-strike ring: one per stride at heel strike, none for an ideal sensor", "[sim]") {
+  const Fixture f;
+  Rng rng{5};
+  const auto shocks = draw_shocks(f.path, kDefaultSensor, rng);
+  REQUIRE(shocks.size() == f.path.strides.size());
+  for (std::size_t i = 0; i < shocks.size(); ++i) {
+    const Stride& s = f.path.strides[i];
+    CHECK(shocks[i].t_s == Approx(s.t_start + kHeelStrikePhase * s.duration));
+    CHECK(shocks[i].hz >= kDefaultSensor.shock_hz_min);
+    CHECK(shocks[i].hz <= kDefaultSensor.shock_hz_max);
+  }
+  Rng rng2{5};
+  CHECK(draw_shocks(f.path, f.ideal, rng2).empty());
+  // The ring changes the readings only around heel strikes, and not the true path.
+  const auto plain = sample_motion(f.path, f.t, kDefaultSensor);
+  const auto rung = sample_motion(f.path, f.t, kDefaultSensor, shocks);
+  std::size_t changed = 0;
+  for (std::size_t k = 0; k < f.t.size(); ++k) {
+    CHECK(rung.n_pos[k] == plain.n_pos[k]);
+    changed += rung.f_force[k] != plain.f_force[k];
+  }
+  CHECK(changed > 0);
+  CHECK(changed <= 9 * shocks.size());  // +-5 sigma = 80 ms: at most 9 samples 10 ms apart
 }
