@@ -71,15 +71,15 @@ TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulate
   // Rows of the README's sensitivity table (experiments/scripts/sensitivity.sh), each set on one
   // algorithm of configs/paper.yaml and checked paired on the same walks, Holm across the 32
   // cells. Measured against the baseline (9IEZ unless named): threshold halved (0.6 -> 0.3
-  // rad/s) EP of C00 +215 %; doubled (1.2 rad/s) |ED| of C03 +30 %, C33 +19 %; the ZUPT 30 times
-  // less trusted, C00 flagged; every step 1 % long, EP of C33 +227 %; the gyro-bias prior x10,
-  // EP of 15IEZ+ZARU over all configurations 0.0166 -> 0.0451.
+  // rad/s) EP of C00 +247 %; the ZUPT 30 times less trusted, EP of C00 +311 %; every step 1 %
+  // long, EP of C33 +44 %; the gyro-bias prior x10, EP of 15IEZ+ZARU over all configurations.
+  // The doubled threshold is no row: with the heel-strike ring (issue 18 item 4) it lowers
+  // simulated abs(ED), as it does on the real walks.
   struct Row {
     std::string algorithm, parameters, flagged;
   };
   const auto row = GENERATE(values<Row>({
       {"9IEZ", "{stance.gyro_threshold: 0.3}}  # rad/s", "WORSE      9IEZ               C00"},
-      {"9IEZ", "{stance.gyro_threshold: 1.2}}  # rad/s", "WORSE      9IEZ               C33  |ED|"},
       {"9IEZ", "{ekf.sigma_zupt: 0.3}}  # m/s", "WORSE      9IEZ               C00"},
       {"9IEZ", "{fault.step_error: 0.01}}", "WORSE      9IEZ               C33  EP"},
       {"15IEZ+ZARU", "{ekf.prior_gyro_bias: 0.001}}  # rad/s", "WORSE      15IEZ+ZARU         all  EP"},
