@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
@@ -184,6 +185,14 @@ std::string format_problem(const CsvFormat& f) {
   };
   for (const auto c : f.checked_count_columns)
     if (auto p = column_problem(numbered(c), "checked counts"); !p.empty()) return p;
+  for (std::size_t i = 0; i < f.labels.size(); ++i) {
+    const auto& l = f.labels[i];
+    if (l.name.empty()) return "a stance label column needs a name";
+    for (std::size_t j = 0; j < i; ++j)
+      if (f.labels[j].name == l.name) return "stance labels '" + l.name + "' are given twice";
+    if (auto p = column_problem(l.column, "stance labels '" + l.name + "'"); !p.empty()) return p;
+    if (l.column.sign != 1.0) return "stance labels '" + l.name + "': a label column has no sign";
+  }
   if (auto p = column_problem(f.time, "time"); !p.empty()) return p;
   for (const auto* g : {&f.accel, &f.gyro}) {
     const bool accel = g == &f.accel;
@@ -243,8 +252,15 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
     }
     need = std::max(need, a.field + 1);
   };
+  std::vector<AxisReader> label_readers(f.labels.size());
+  std::vector<std::vector<std::uint8_t>*> label_values;
+  for (std::size_t i = 0; i < f.labels.size(); ++i) {
+    label_readers[i].what = "stance labels '" + f.labels[i].name + "' (" + label(f.labels[i].column) + ")";
+    label_values.push_back(&r.labels[f.labels[i].name]);
+  }
   const auto resolve_all = [&](const std::vector<std::string_view>* header, std::size_t line) {
     resolve(f.time, time, header, line);
+    for (std::size_t i = 0; i < f.labels.size(); ++i) resolve(f.labels[i].column, label_readers[i], header, line);
     for (std::size_t i = 0; i < 3; ++i) {
       resolve(f.accel.axes[i], groups[0].axes[i], header, line);
       resolve(f.gyro.axes[i], groups[1].axes[i], header, line);
@@ -298,6 +314,12 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
       const std::int64_t c = parse_int(fields[a.field], name, line, a.what);
       if (c < engine::kCountMin || c > engine::kCountMax)
         throw InputError(name, line, a.what + " = " + std::to_string(c) + " is outside the int16 range of a raw count");
+    }
+    for (std::size_t i = 0; i < label_readers.size(); ++i) {
+      const auto& a = label_readers[i];
+      const std::int64_t v = parse_int(fields[a.field], name, line, a.what);
+      if (v != 0 && v != 1) throw InputError(name, line, a.what + " must be 0 or 1 (1 = at rest), got " + std::to_string(v));
+      label_values[i]->push_back(static_cast<std::uint8_t>(v));
     }
     r.samples.push_back(m);
   });

@@ -30,6 +30,13 @@ struct Column {
 /// The column with this header name (a built-in or dataset format's description).
 inline Column column_named(std::string name, double sign = 1.0) { return Column{std::move(name), 0, sign}; }
 
+/// An integer column of 0/1 stance flags (1 = at rest), loaded as Recording::labels[name]
+/// for stance.detector=labels (engine/stance.hpp).
+struct LabelColumn {
+  std::string name;  ///< the label variable, e.g. "zv_foot"
+  Column column;
+};
+
 /// Three columns giving the body x, y, z axes (so the axis order is the order listed here).
 struct AxisColumns {
   std::array<Column, 3> axes;
@@ -55,6 +62,7 @@ struct CsvFormat {
   /// 1-based columns of raw counts that are not read (the other IMU's) but must still be int16:
   /// a malformed file is refused whichever IMU is asked for.
   std::vector<std::size_t> checked_count_columns;
+  std::vector<LabelColumn> labels;  ///< stance label columns, each read as 0 or 1
   double nominal_rate_hz = 0.0; ///< the sensor's nominal rate; 0 = unknown
   /// Algorithm defaults for recordings in this format (key, value in the field unit), applied
   /// before the user's settings, e.g. the integration step of the nominal rate.

@@ -83,7 +83,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   const YAML::Node root = r.load(text);
   if (!root.IsMap()) throw datasets::InputError(file, 1, "a format description is a map with time, accel, gyro, ...");
   r.keys(root, "the format description", {"name", "delimiter", "skip_lines", "header", "header_rows", "columns", "time", "accel",
-                                          "gyro", "imu", "nominal_rate", "algorithm"});
+                                          "gyro", "labels", "imu", "nominal_rate", "algorithm"});
   datasets::CsvFormat f;
   f.name = root["name"] ? r.as<std::string>(root["name"], "name") : std::filesystem::path(file).stem().string();
   if (const auto& d = root["delimiter"]) {
@@ -111,6 +111,16 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   if (!root["accel"] || !root["gyro"]) throw datasets::InputError(file, 1, "missing accel or gyro");
   read_axes(r, root["accel"], true, f);
   read_axes(r, root["gyro"], false, f);
+  if (const auto& l = root["labels"]) {
+    if (!l.IsMap()) r.fail(l, "labels must be a map of label name: column (a 0/1 stance column)");
+    for (const auto& kv : l) {
+      const auto label = r.as<std::string>(kv.first, "labels: a label name");
+      if (label.empty()) r.fail(kv.first, "labels: a label name must not be empty");
+      for (const auto& known : f.labels)
+        if (known.name == label) r.fail(kv.first, "labels: '" + label + "' is given twice");
+      f.labels.push_back({label, column(r, kv.second, "labels." + label)});
+    }
+  }
   if (root["imu"]) f.imu = static_cast<int>(r.count(root["imu"], "imu"));
   if (const auto& rate = root["nominal_rate"]) {
     f.nominal_rate_hz = r.as<double>(rate, "nominal_rate");

@@ -11,6 +11,8 @@
 //   time: {column: "Time (s)", unit: s}                       # s | ms | us | samples (/ nominal_rate)
 //   gyro: {columns: [2, 3, 4], unit: deg/s, signs: [1, -1, -1]}  # rad/s | deg/s | counts
 //   accel: {columns: [5, 6, 7], unit: g, g: 9.81}             # m/s^2 | g | counts; g in m/s^2
+//   labels: {zv_foot: stance}  # 0/1 columns (1 = at rest), by label name: --set stance.detector=labels
+//                              # --set stance.labels=zv_foot runs on them; any other value is an error
 //   imu: 0                     # which IMU of a multi-IMU file (names the recording #imuN)
 //   nominal_rate: 400          # Hz
 //   algorithm:                 # defaults for these recordings, field units; --set overrides

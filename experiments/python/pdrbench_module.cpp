@@ -210,7 +210,7 @@ std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::st
     out->rec = std::move(loaded.recording);
     out->format = std::move(loaded.format);
   }
-  return out;  // with the truth, labels and scalars the file's reader found (today's CSV readers: none)
+  return out;  // with the truth, labels and scalars the file's reader found (CSV: a format file's label columns)
 }
 
 Result run(const std::string& algorithm, const Recording& recording, const std::optional<std::filesystem::path>& params_file,

@@ -141,6 +141,34 @@ TEST_CASE("bad rows fail with file and line", "[datasets][csv_format]") {
   CHECK_THROWS_AS(read_csv("1,2,3,4,5,6,7,8,9,10,11,12,13\n", "f.csv", iez), InputError);  // counts need a configuration
 }
 
+TEST_CASE("stance label columns: 0/1 per row into Recording::labels; any other value or a missing field names file:line",
+          "[datasets][csv_format]") {
+  auto f = si_format();
+  f.labels = {{"zv_foot", column_named("zv")}, {"by_number", Column{"", 1, 1.0}}};
+  const std::string head = "zv,t,ax,ay,az,gx,gy,gz\n";
+  const auto r = read_csv(head + "1,0,0,0,9.8,0,0,0\n0,0.01,0,0,9.8,0,0,0\n\n1,0.02,0,0,9.8,0,0,0\n", "l.csv", f);
+  REQUIRE(r.samples.size() == 3);
+  CHECK(r.labels.at("zv_foot") == std::vector<std::uint8_t>{1, 0, 1});
+  CHECK(r.labels.at("by_number") == std::vector<std::uint8_t>{1, 0, 1});
+  std::string msg;
+  CHECK(error_line(head + "1,0,0,0,9.8,0,0,0\n2,0.01,0,0,9.8,0,0,0\n", f, &msg) == 3);
+  CHECK_THAT(msg, Catch::Contains("f.csv:3") &&
+                      Catch::Contains("stance labels 'zv_foot' (column 'zv') must be 0 or 1") && Catch::Contains("got 2"));
+  CHECK(error_line(head + "-1,0,0,0,9.8,0,0,0\n", f, &msg) == 2);
+  CHECK_THAT(msg, Catch::Contains("got -1"));
+  CHECK(error_line(head + "0.5,0,0,0,9.8,0,0,0\n", f, &msg) == 2);
+  CHECK_THAT(msg, Catch::Contains("not an integer for stance labels 'zv_foot'"));
+  CHECK(error_line(head + "1,0,0,0,9.8,0,0,0\n,0.01,0,0,9.8,0,0,0\n", f, &msg) == 3);  // a row without its label
+  CHECK_THAT(msg, Catch::Contains("empty field for stance labels 'zv_foot'"));
+  CHECK(error_line("t,ax,ay,az,gx,gy,gz\n0,0,0,9.8,0,0,0\n", f, &msg) == 1);
+  CHECK_THAT(msg, Catch::Contains("header lacks column 'zv'"));
+  auto n = iez_format(1);  // numbered columns: a row too short for the label column
+  n.columns = 0;
+  n.labels = {{"zv", Column{"", 14, 1.0}}};
+  CHECK(error_line("1,2,3,4,5,6,7,8,9,10,11,12,13,1\n1,2,3,4,5,6,7,8,9,10,11,12,13\n", n, &msg) == 2);
+  CHECK_THAT(msg, Catch::Contains("expected at least 14 columns, found 13"));
+}
+
 TEST_CASE("inconsistent descriptions are rejected", "[datasets][csv_format]") {
   auto f = xio_format();
   f.header = false;
@@ -154,6 +182,14 @@ TEST_CASE("inconsistent descriptions are rejected", "[datasets][csv_format]") {
   f = si_format();
   f.accel.range = 2;
   CHECK_THAT(format_problem(f), Catch::Contains("counts only"));
+  f = si_format();
+  f.labels = {{"zv", column_named("zv")}, {"zv", column_named("zv2")}};
+  CHECK_THAT(format_problem(f), Catch::Contains("'zv' are given twice"));
+  f.labels = {{"", column_named("zv")}};
+  CHECK_THAT(format_problem(f), Catch::Contains("needs a name"));
+  f = iez_format(1);
+  f.labels = {{"zv", column_named("zv")}};
+  CHECK_THAT(format_problem(f), Catch::Contains("stance labels 'zv' names column 'zv' but the format has no header"));
   CHECK(format_problem(iez_format(2)).empty());
   CHECK(format_problem(xio_format()).empty());
   CHECK(format_problem(si_format()).empty());

@@ -162,6 +162,59 @@ TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm; format 
   CHECK_THAT(typo.err, Catch::Contains("unknown parameter 'stance.windw_s'"));
 }
 
+TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detector=labels; bad labels exit 2 with file:line",
+          "[experiments][format_file]") {
+  pdr::test::TempDir d;
+  const auto yaml = d.write("l.yaml", "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"
+                                      "gyro: {columns: [gx, gy, gz], unit: rad/s}\nlabels: {zv_foot: zv, other: 9}\n");
+  const auto f = parse_format_yaml(pdr::test::slurp(yaml), yaml);
+  REQUIRE(f.labels.size() == 2);
+  CHECK(f.labels[0].name == "zv_foot");
+  CHECK(f.labels[0].column.name == "zv");
+  CHECK(f.labels[1].column.number == 9);
+  // 300 samples at rest, at 200 Hz; the foot flagged at rest in 2 of every 3 samples from sample 0.
+  std::string csv = "t,ax,ay,az,gx,gy,gz,zv,other\n";
+  std::size_t ones = 0;
+  for (int k = 0; k < 300; ++k) {
+    const int zv = k % 3 != 2;
+    ones += static_cast<std::size_t>(zv);
+    csv += std::to_string(k * 0.005) + ",0,0,-9.8029,0,0,0," + std::to_string(zv) + ",1\n";
+  }
+  const auto walk = d.write("w.csv", csv);
+  const auto run = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
+                                               "--set", "stance.labels=zv_foot"});
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exit_code == 0);
+  const auto j = nlohmann::json::parse(run.out);
+  CHECK(j["stance_samples"] == ones);
+  CHECK(j["updates"] == ones - 1);  // zv[0] is never used (pyshoe.md s4.5)
+  // The other label column (all ones) gives another count: the labels, not a detector, decide.
+  const auto all = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
+                                               "--set", "stance.labels=other"});
+  REQUIRE(all.exit_code == 0);
+  CHECK(nlohmann::json::parse(all.out)["stance_samples"] == 300);
+  const auto missing = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
+                                                   "--set", "stance.labels=zv_hand"});
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.err, Catch::Contains("no stance labels 'zv_hand' (it has: other, zv_foot)"));
+
+  const auto bad_walk = d.write("bad.csv", "t,ax,ay,az,gx,gy,gz,zv,other\n0,0,0,-9.8029,0,0,0,1,1\n0.005,0,0,-9.8029,0,0,0,7,1\n");
+  const auto b = pdr::test::run_pdrbench(d, {"walk", bad_walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
+                                             "--set", "stance.labels=zv_foot"});
+  CHECK(b.exit_code == 2);
+  CHECK_THAT(b.err, Catch::Contains(bad_walk + ":3: stance labels 'zv_foot' (column 'zv') must be 0 or 1 (1 = at rest), got 7"));
+  const auto short_walk = d.write("short.csv", csv + "1.5,0,0,-9.8029,0,0,0\n");  // the last row lacks its labels
+  const auto s = pdr::test::run_pdrbench(d, {"walk", short_walk, "--format", yaml, "-a", "PYSHOE"});
+  CHECK(s.exit_code == 2);
+  CHECK_THAT(s.err, Catch::Contains(short_walk + ":302: expected 9 columns, found 7"));
+  const auto dup = d.write("dup.yaml", "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"
+                                       "gyro: {columns: [gx, gy, gz], unit: rad/s}\nlabels: {zv: zv, zv: 9}\n");
+  CHECK_THAT(error_of(pdr::test::slurp(dup)), Catch::Contains("my.yaml:5"));
+  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"
+                      "labels: [8]\n"),
+             Catch::Contains("my.yaml:4") && Catch::Contains("labels must be a map"));
+}
+
 TEST_CASE("walk --format: unknown names and bad description files exit 2 naming file:line", "[experiments][format_file]") {
   pdr::test::TempDir d;
   const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n");
