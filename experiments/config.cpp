@@ -14,6 +14,7 @@
 #include "experiments/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/dataset_catalog.hpp"
+#include "reports/armse_tables.hpp"
 #include "reports/atomic_file.hpp"
 
 namespace pdr::experiments {
@@ -200,8 +201,23 @@ std::pair<std::string, std::vector<std::string>> read_grid(const Reader& r, cons
   return {key, values};
 }
 
+/// `best_by: armse_2d  # m`: a metric of reports::grid_metrics, its unit comment checked.
+std::string read_best_by(const Reader& r, const YAML::Node& n) {
+  const auto name = r.as<std::string>(n, "best_by");
+  const auto metrics = reports::grid_metrics();
+  const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const auto& m) { return m.name == name; });
+  if (it == metrics.end()) {
+    std::string known;
+    for (const auto& m : metrics) known += (known.empty() ? "" : ", ") + m.name;
+    r.fail(n, "unknown best_by metric '" + name + "' (" + known + ")");
+  }
+  if (const auto unit = r.unit_comment(n); !unit.empty() && unit != it->unit)
+    r.fail(n, "best_by " + name + " is in " + it->unit + ", but the comment says " + unit);
+  return name;
+}
+
 std::vector<AlgorithmSpec> read_algorithm(const Reader& r, const YAML::Node& n) {
-  r.keys(n, "an algorithm entry", {"label", "id", "parameters", "grid"});
+  r.keys(n, "an algorithm entry", {"label", "id", "parameters", "grid", "best_by"});
   AlgorithmSpec a;
   a.line = Reader::line_of(n);
   if (!n["id"]) r.fail(n, "an algorithm entry needs an id");
@@ -237,7 +253,11 @@ std::vector<AlgorithmSpec> read_algorithm(const Reader& r, const YAML::Node& n) 
       a.parameters.emplace_back(key, value);
     }
   }
-  if (!n["grid"]) return {a};
+  if (!n["grid"]) {
+    if (n["best_by"]) r.fail(n["best_by"], "best_by chooses the best value of a grid: this entry has no grid");
+    return {a};
+  }
+  const std::string best_by = n["best_by"] ? read_best_by(r, n["best_by"]) : reports::kDefaultGridMetric;
   const auto [key, values] = read_grid(r, n["grid"]);
   std::vector<AlgorithmSpec> out;
   for (const auto& value : values) {
@@ -251,6 +271,7 @@ std::vector<AlgorithmSpec> read_algorithm(const Reader& r, const YAML::Node& n) 
     g.label = a.label + "[" + key + "=" + value + "]";
     g.grid_base = a.label;
     g.grid_value = value;
+    g.best_by = best_by;
     out.push_back(std::move(g));
   }
   return out;

@@ -55,6 +55,7 @@ struct AlgorithmSpec {
   std::size_t line = 0;
   std::string grid_base;   ///< expanded from a `grid:`: the entry's own label
   std::string grid_value;  ///< and this run's grid value, as written
+  std::string best_by;     ///< grid entries: the metric the best-value table minimises (reports/armse_tables.hpp)
 };
 
 struct OutputSpec {

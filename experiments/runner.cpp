@@ -287,7 +287,10 @@ std::pair<std::size_t, std::size_t> shard_range(std::size_t total, const Shard& 
 
 reports::SweepResults results_skeleton(const SweepConfig& c) {
   reports::SweepResults r;
-  for (const auto& a : c.algorithms) r.algorithms.push_back({a.label, a.id, a.parameters});
+  for (const auto& a : c.algorithms) {
+    r.algorithms.push_back({a.label, a.id, a.parameters});
+    if (!a.grid_base.empty()) r.grid_best_by[a.grid_base] = a.best_by;
+  }
   for (const auto rc : c.configurations) r.configurations.push_back(engine::config_code(rc));
   r.statistics = c.statistics;
   auto& p = r.provenance;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "reports/tables.hpp"
 #include "stats/descriptive.hpp"
 
 namespace pdr::reports {
@@ -16,14 +17,17 @@ std::string mm(double x) {
   return buf;
 }
 
+/// Mean and median in mm of the finite values ("-" when none): describe() refuses NaN.
 std::string mean_median(const std::vector<double>& v) {
-  if (v.empty()) return "- | -";
-  const auto d = stats::describe(v);
+  std::vector<double> kept;
+  for (const double x : v)
+    if (std::isfinite(x)) kept.push_back(x);
+  if (kept.empty()) return "- | -";
+  const auto d = stats::describe(kept);
   return mm(d.mean) + " | " + mm(d.median);
 }
 
-/// numpy's round(x, 3), PyShoe's reported figure (as engine/pyshoe_metrics round_mm).
-double round_mm(double x) { return std::nearbyint(x * 1000.0) / 1000.0; }
+bool finite(const std::optional<double>& x) { return x && std::isfinite(*x); }
 
 }  // namespace
 
@@ -43,7 +47,8 @@ std::string armse_table_markdown(const SweepResults& r) {
       "ARMSE as PyShoe computes it (heading aligned where the estimate is first 0.8 m from its start; "
       "mean over samples of the per-sample RMS over 2 or 3 axes), in mm. *stored* is the figure the recording "
       "itself stores for the run's detector (PyShoe's `trial_error`: 2-D, rounded to mm, computed by its authors "
-      "with code or data that differ from what is published, so not reproducible; its AMVD slot repeats ARED's).\n\n"
+      "with code or data that differ from what is published, so not reproducible; its AMVD slot repeats ARED's). "
+      "*failed*: runs that failed or gave no finite ARMSE (PyShoe's alignment undefined).\n\n"
       "| algorithm | detector | runs | failed | ARMSE 2D mean | median | ARMSE 3D mean | median | stored 2D mean | median |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& label : order) {
@@ -51,7 +56,7 @@ std::string armse_table_markdown(const SweepResults& r) {
     std::size_t failed = 0;
     std::string detector;
     for (const auto* w : by_label[label]) {
-      if (!w->ok() || !w->armse_2d_m) {
+      if (!w->ok() || !finite(w->armse_2d_m) || !finite(w->armse_3d_m)) {  // no figure: counted, not averaged
         ++failed;
         continue;
       }
@@ -67,29 +72,63 @@ std::string armse_table_markdown(const SweepResults& r) {
   return s;
 }
 
+std::vector<GridMetric> grid_metrics() {
+  std::vector<GridMetric> out;
+  for (const char* kind : {"trajectory", "footsteps", "closed_loop", "length"})
+    for (const auto& key : field_metrics(kind)) {
+      const bool metres = key.size() > 2 && key.compare(key.size() - 2, 2, "_m") == 0;
+      out.push_back({metres ? key.substr(0, key.size() - 2) : key, metres ? "m" : "1"});
+    }
+  return out;
+}
+
+std::optional<double> grid_metric_value(const WalkRecord& w, const std::string& metric) {
+  if (!w.ok()) return std::nullopt;
+  std::optional<double> v;
+  if (metric == "armse_2d") v = w.armse_2d_m;  // also without a catalog truth (listed files)
+  else if (metric == "armse_3d") v = w.armse_3d_m;
+  else if (metric == "EP") v = w.EP;
+  else if (metric == "abs_ED") v = std::abs(w.ED);
+  else v = w.truth_value(metric + "_m");
+  return finite(v) ? v : std::nullopt;
+}
+
 std::string grid_best_markdown(const SweepResults& r) {
   struct Best {
     std::string value;
-    double rounded = 0.0;
-    bool set = false;
+    double figure = 0.0;
+  };
+  const auto metric_of = [&](const WalkRecord& w) {
+    const auto it = r.grid_best_by.find(w.grid_base);
+    return it != r.grid_best_by.end() ? it->second : std::string(kDefaultGridMetric);
   };
   std::vector<std::pair<std::string, std::string>> order;  // (grid base, walk)
   std::map<std::pair<std::string, std::string>, Best> best;
+  std::map<std::string, std::string> metric_of_base;
   for (const auto& w : r.walks) {  // job order: within a recording, grid values in the order listed
-    if (w.grid_base.empty() || !w.ok() || !w.armse_2d_m) continue;
+    if (w.grid_base.empty()) continue;
+    const auto metric = metric_of(w);
+    const auto v = grid_metric_value(w, metric);
+    if (!v) continue;
+    metric_of_base[w.grid_base] = metric;
     const auto key = std::make_pair(w.grid_base, w.walk);
-    auto [it, fresh] = best.try_emplace(key);
+    auto [it, fresh] = best.try_emplace(key, Best{w.grid_value, *v});
     if (fresh) order.push_back(key);
-    const double e = round_mm(*w.armse_2d_m);
-    if (!it->second.set || e <= it->second.rounded) it->second = {w.grid_value, e, true};  // ties: the later value
+    else if (*v <= it->second.figure) it->second = {w.grid_value, *v};  // ties: the later value
   }
   if (order.empty()) return {};
   std::string s = "## Threshold search: the best grid value per recording\n\n"
-                  "Smallest 2-D ARMSE rounded to mm; ties go to the later grid value (PyShoe's rule).\n\n"
-                  "| entry | recording | best value | ARMSE 2D [mm] |\n|---|---|---:|---:|\n";
+                  "Per entry and recording, the grid value with the smallest unrounded figure named by the entry's "
+                  "`best_by` (metres shown in mm); exact ties go to the later grid value. PyShoe's own search compares "
+                  "2-D ARMSE rounded to mm, ties to the later value.\n\n"
+                  "| entry | recording | best value | best_by | figure |\n|---|---|---:|---|---:|\n";
   for (const auto& key : order) {
     const auto& b = best[key];
-    s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + mm(b.rounded) + " |\n";
+    const auto& metric = metric_of_base[key.first];
+    const bool metres = metric != "EP" && metric != "abs_ED";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, metres ? "%.3f mm" : "%.6f", metres ? 1000.0 * b.figure : b.figure);
+    s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + metric + " | " + buf + " |\n";
   }
   return s;
 }

@@ -135,6 +135,7 @@ std::string results_to_json(const SweepResults& r) {
     algs.push_back({{"label", a.label}, {"id", a.id}, {"parameters", params}});
   }
   j["algorithms"] = algs;
+  if (!r.grid_best_by.empty()) j["grid_best_by"] = r.grid_best_by;
   j["configurations"] = r.configurations;
   const auto& s = r.statistics;
   json pairs = json::array();
@@ -205,6 +206,8 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
     r.algorithms.push_back(std::move(e));
   }
   r.configurations = get<std::vector<std::string>>(j, "configurations", name);
+  if (j.contains("grid_best_by"))  // older results: absent
+    for (const auto& [base, metric] : j.at("grid_best_by").items()) r.grid_best_by[base] = metric.get<std::string>();
   const json& so = field(j, "statistics_options", name);
   const json& out = field(so, "outliers", name);
   r.statistics.outlier_rule = get<std::string>(out, "rule", name);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -148,6 +149,9 @@ struct SweepResults {
   std::vector<PairTest> all_pairs;   ///< every pair of cells, per metric
   std::vector<PairTest> comparisons; ///< the named comparisons, per metric
   std::vector<FieldDataset> field_datasets;  ///< catalog datasets run (one column each)
+  /// Per grid entry (its label before the grid value): the metric its best-value table minimises
+  /// (`best_by`, reports/armse_tables.hpp); an entry not listed uses kDefaultGridMetric.
+  std::map<std::string, std::string> grid_best_by;
   std::size_t failed() const {
     std::size_t n = 0;
     for (const auto& w : walks)

@@ -132,3 +132,24 @@ TEST_CASE("config: configs/field.yaml runs every registered algorithm on every c
   for (auto make : pdr::engine::algorithm_factories())
     CHECK(std::find(ids.begin(), ids.end(), make()->id()) != ids.end());
 }
+
+TEST_CASE("config: a grid's best_by names the metric of the best-value table, checked with its unit") {
+  const std::string head = "datasets:\n  - kind: simulated\n    walks: 3\nconfigurations: [C33]\nalgorithms:\n";
+  const std::string grid = "  - label: A\n    id: PYSHOE\n    grid: {stance.threshold: [1e6, 1e7]}\n";
+  const auto plain = parse_sweep_config(head + grid, "t.yaml");
+  REQUIRE(plain.algorithms.size() == 2);
+  CHECK(plain.algorithms[0].best_by == "armse_2d");  // the default
+  const auto three = parse_sweep_config(head + grid + "    best_by: armse_3d  # m\n", "t.yaml");
+  CHECK(three.algorithms[1].best_by == "armse_3d");
+  CHECK(parse_sweep_config(head + grid + "    best_by: EP  # 1\n", "t.yaml").algorithms[0].best_by == "EP");
+  CHECK(parse_sweep_config(head + grid + "    best_by: footstep_error_rms\n", "t.yaml").algorithms[0].best_by ==
+        "footstep_error_rms");
+  std::string msg;
+  CHECK(error_line(head + grid + "    best_by: armse_4d  # m\n", &msg) == 9);
+  CHECK_THAT(msg, Catch::Contains("t.yaml:9") && Catch::Contains("unknown best_by metric 'armse_4d'") &&
+                      Catch::Contains("armse_2d, armse_3d, ate_2d"));
+  CHECK(error_line(head + grid + "    best_by: armse_2d  # mm\n", &msg) == 9);
+  CHECK_THAT(msg, Catch::Contains("best_by armse_2d is in m, but the comment says mm"));
+  CHECK(error_line(head + "  - label: A\n    id: PYSHOE\n    best_by: armse_2d\n", &msg) == 8);
+  CHECK_THAT(msg, Catch::Contains("this entry has no grid"));
+}

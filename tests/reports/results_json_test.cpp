@@ -16,6 +16,7 @@ SweepResults sample() {
   r.provenance.config_hash = "00ff";
   r.provenance.total_jobs = 2;
   r.provenance.seeds = {7};
+  r.grid_best_by = {{"P", "armse_3d"}};
   for (std::size_t j = 0; j < 2; ++j) {
     WalkRecord w;
     w.job = j;
@@ -46,6 +47,7 @@ TEST_CASE("results.json: walks, options and provenance read back exactly") {
   CHECK(back.algorithms[0].parameters == r.algorithms[0].parameters);
   CHECK(back.statistics.comparison_pairs == r.statistics.comparison_pairs);
   CHECK(back.provenance.seeds == r.provenance.seeds);
+  CHECK(back.grid_best_by == r.grid_best_by);  // merge and check rebuild the best-value table by it
   CHECK(back.walks[0].trajectory.empty());  // paths are not in results.json
   // the same records serialise to the same bytes (what merge relies on)
   CHECK(nlohmann::json::parse(results_to_json(back))["walks"].dump() == nlohmann::json::parse(text)["walks"].dump());
