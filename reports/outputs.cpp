@@ -22,7 +22,9 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
       "figure{display:inline-block;margin:1em 1em 1em 0;vertical-align:top}figcaption{font-size:13px;max-width:700px}"
       "img{max-width:100%;border:1px solid #ddd}</style></head><body>\n<h1>" +
       r.provenance.config_name + (paper_columns(r).empty() ? ": results" : ": Tables III and IV") + "</h1>\n<p>";
-  s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, "
+  const bool armse = !(armse_table_markdown(r) + grid_best_markdown(r)).empty();
+  s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, " +
+       (armse ? "<a href=\"armse.md\">armse.md</a> (ARMSE against the trajectory truth), " : "") +
        "<a href=\"walks.csv\">walks.csv</a>.</p>\n";
   if (!paper_columns(r).empty()) s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
   for (const auto& d : r.field_datasets)

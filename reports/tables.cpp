@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "reports/armse_tables.hpp"
 #include "reports/paper_tables.hpp"
 
 namespace pdr::reports {
@@ -360,6 +361,7 @@ std::string tables_markdown(const SweepResults& r) {
                   summary_paragraph(r) + "\n\n";
   s += main_tables_markdown(r);
   s += field_tables_markdown(r);
+  s += armse_table_markdown(r) + grid_best_markdown(r);  // also alone in armse.md
   s += pairs_paragraph(r);
   for (Metric m : kMetrics) s += to_markdown(comparisons_table(r, m));
   for (Metric m : kMetrics) s += to_markdown(cell_statistics_table(r, m));

@@ -113,3 +113,11 @@ TEST_CASE("tables: a catalog dataset gets its own table, the owners' per-file fi
   CHECK_THAT(t[1].rows[0][6], Catch::Contains("A 1.0000 (at or below the owners')"));
   CHECK_THAT(tables_markdown(r), Catch::Contains("# ") && !Catch::Contains("Tables III and IV"));
 }
+
+TEST_CASE("tables: tables.md holds the ARMSE table of a trajectory-truth sweep, and no ARMSE section otherwise") {
+  auto r = cell(0.03);
+  CHECK_THAT(tables_markdown(r), !Catch::Contains("ARMSE"));
+  for (auto& w : r.walks) w.armse_2d_m = w.armse_3d_m = 0.05;
+  CHECK_THAT(tables_markdown(r), Catch::Contains("## ARMSE against the trajectory truth") &&
+                                     Catch::Contains("| 9IEZ | - | 10 | 0 | 50.0 | 50.0 | 50.0 | 50.0 |"));
+}
