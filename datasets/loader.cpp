@@ -90,9 +90,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   const bool mat = !o.csv_format && (o.format == FileFormat::kPyshoeVicon ||
                                       (o.format == FileFormat::kAuto && std::filesystem::path(path).extension() == ".mat"));
   if (mat) {  // a MAT file, not text
-    LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};
-    if (const auto* t = std::get_if<TrajectoryTruth>(&out.recording.truth))  // D_T: the truth's own path
-      out.recording.true_length_m = horizontal_path_length(t->pos_m);
+    LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};  // D_T: the truth's own path
     if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
     return out;
   }

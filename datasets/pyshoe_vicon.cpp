@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "datasets/field_datasets.hpp"
 #include "datasets/input_error.hpp"
 #include "datasets/mat_file.hpp"
 
@@ -33,8 +34,7 @@ Recording read_pyshoe_vicon(const std::string& path) {
   truth.pos_m.resize(n);
   for (std::size_t k = 0; k < n; ++k) truth.pos_m[k] = {gt(k, 0), gt(k, 1), gt(k, 2)};
   // D_T of EP/ED (eqs. 30-31): the track's horizontal path, drop-out jumps included (README "path m").
-  r.true_length_m = 0.0;
-  for (std::size_t k = 1; k < n; ++k) r.true_length_m += (truth.pos_m[k] - truth.pos_m[k - 1]).head<2>().norm();
+  r.true_length_m = horizontal_path_length(truth.pos_m);
   truth.per_imu_sample = true;
   truth.z_up = true;
   truth.left_handed = true;

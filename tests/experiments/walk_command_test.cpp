@@ -1,10 +1,12 @@
 // End-to-end: `pdrbench walk FILE --format <catalog dataset>` prints the ground_truth object and
 // keeps --trajectory one unaligned row per input sample.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/mat_writer.hpp"
 #include "tests/support/pdrbench_exe.hpp"
 #include "tests/support/shared_data.hpp"
 
@@ -55,4 +57,33 @@ TEST_CASE("walk --format gdin prints the footstep figures, a missing footstep fi
   const auto bad = run_pdrbench(d, {"walk", copy, "--format", "gdin"});
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("SensorConnectData_31.gcp.csv does not exist"));
+}
+
+TEST_CASE("walk: D_T is --true-length, else the recording's own track, else the circuit's 22.1 m", "[pyshoe]") {
+  TempDir d;
+  // A PyShoe trial whose VICON track runs 3 m along x, then 4 m along y: a 7 m horizontal path.
+  const std::size_t n = 401;
+  auto vars = pdr::test::pyshoe_trial(n);
+  auto& gt = std::get<std::vector<double>>(std::find_if(vars.begin(), vars.end(), [](const auto& v) { return v.name == "gt"; })->values);
+  for (std::size_t k = 0; k < n; ++k) {
+    gt[k] = 3.0 * static_cast<double>(std::min<std::size_t>(k, 200)) / 200.0;  // x, column-major
+    gt[n + k] = k > 200 ? 4.0 * static_cast<double>(k - 200) / 200.0 : 0.0;      // y
+  }
+  const auto mat = d.file("track.mat");
+  pdr::test::write_mat(mat, vars);
+  const auto length = [&](std::vector<std::string> args) {
+    const auto r = run_pdrbench(d, args);
+    INFO("stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    return nlohmann::json::parse(r.out).at("true_length_m").get<double>();
+  };
+  const std::vector<std::string> walk{"walk", mat, "--format", "pyshoe-vicon", "--algorithm", "PYSHOE"};
+  CHECK(length(walk) == Approx(7.0).epsilon(1e-12));
+  auto given = walk;
+  given.insert(given.end(), {"--true-length", "10"});
+  CHECK(length(given) == 10.0);
+  // Nothing known: a plain SI file has no truth.
+  std::string csv = "t,ax,ay,az,gx,gy,gz\n";
+  for (int k = 0; k < 100; ++k) csv += std::to_string(0.005 * k) + ",0,0,-9.8029,0,0,0\n";
+  CHECK(length({"walk", d.write("rest.csv", csv), "--format", "si", "--algorithm", "PYSHOE"}) == 22.1);
 }
