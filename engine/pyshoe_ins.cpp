@@ -35,34 +35,53 @@ void symmetrize(Mat9& P) {
 }
 
 /// s4.4 on a symmetric P: P = F P F^T + G Q G^T, then (P + P^T) / 2, with F = I + dt E_pv -
-/// dtS E_va. Worked on the upper 3x3 blocks only and mirrored (the lower ones equal their
-/// transposes up to summation order, which the symmetrisation averages away). G Q G^T is
-/// dt^2 blockdiag(sa^2 R R^T, sg^2 R R^T) with R R^T = I to rounding (R from a quaternion by s3).
-void propagate(Mat9& P, const Mat3& dtS, double dt, double q_accel, double q_gyro) {
-  const Mat3 A = P.block<3, 3>(kPyPos, kPyPos), B = P.block<3, 3>(kPyPos, kPyVel), C = P.block<3, 3>(kPyPos, kPyAtt);
-  const Mat3 D = P.block<3, 3>(kPyVel, kPyVel), E = P.block<3, 3>(kPyVel, kPyAtt), Fa = P.block<3, 3>(kPyAtt, kPyAtt);
-  const Mat3 dtSt = dtS.transpose();
-  // rows of F P (position rows gain dt x velocity rows; velocity rows lose dtS x attitude rows)
-  const Mat3 X00 = A + dt * B.transpose(), X01 = B + dt * D, X02 = C + dt * E;
-  const Mat3 X11 = D - dtS.lazyProduct(E.transpose()), X12 = E - dtS.lazyProduct(Fa);
-  // columns of (F P) F^T
-  Mat3 pp = X00 + dt * X01;
-  const Mat3 pv = X01 - X02.lazyProduct(dtSt);
-  Mat3 vv = X11 - X12.lazyProduct(dtSt);
-  vv.diagonal().array() += q_accel;
-  Mat3 aa = Fa;
-  aa.diagonal().array() += q_gyro;
-  pp = (0.5 * (pp + pp.transpose())).eval();
-  vv = (0.5 * (vv + vv.transpose())).eval();
-  P.block<3, 3>(kPyPos, kPyPos) = pp;
-  P.block<3, 3>(kPyPos, kPyVel) = pv;
-  P.block<3, 3>(kPyVel, kPyPos) = pv.transpose();
-  P.block<3, 3>(kPyPos, kPyAtt) = X02;
-  P.block<3, 3>(kPyAtt, kPyPos) = X02.transpose();
-  P.block<3, 3>(kPyVel, kPyVel) = vv;
-  P.block<3, 3>(kPyVel, kPyAtt) = X12;
-  P.block<3, 3>(kPyAtt, kPyVel) = X12.transpose();
-  P.block<3, 3>(kPyAtt, kPyAtt) = aa;
+/// S E_va, S = skew(a), a = dt R_p f. Worked on the upper 3x3 blocks only and mirrored (the
+/// lower ones equal their transposes up to summation order, which the symmetrisation averages
+/// away). G Q G^T is dt^2 blockdiag(sa^2 R R^T, sg^2 R R^T) with R R^T = I to rounding (R from
+/// a quaternion by s3). Products with S skip its zero diagonal: each entry is the sum of the
+/// same two nonzero products a full 3x3 product adds to an exact zero, so the bits are the same.
+void propagate(Mat9& P, const Vec3& a, double dt, double q_accel, double q_gyro) {
+  double* const p = P.data();  // column-major 9 x 9
+  const auto at = [p](int r, int c) -> double& { return p[r + kPyStates * c]; };
+  double X00[3][3], X01[3][3], X02[3][3], X11[3][3], X12[3][3];
+  // rows of F P (position rows gain dt x velocity rows; velocity rows lose S x attitude rows)
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      X00[r][c] = at(r, c) + dt * at(c, 3 + r);          // A + dt B^T
+      X01[r][c] = at(r, 3 + c) + dt * at(3 + r, 3 + c);  // B + dt D
+      X02[r][c] = at(r, 6 + c) + dt * at(3 + r, 6 + c);  // C + dt E
+    }
+  for (int c = 0; c < 3; ++c) {
+    const double e0 = at(3 + c, 6), e1 = at(3 + c, 7), e2 = at(3 + c, 8);  // row c of E: column c of E^T
+    X11[0][c] = at(3, 3 + c) - (-a(2) * e1 + a(1) * e2);                 // D - S E^T
+    X11[1][c] = at(4, 3 + c) - (a(2) * e0 - a(0) * e2);
+    X11[2][c] = at(5, 3 + c) - (-a(1) * e0 + a(0) * e1);
+    const double f0 = at(6, 6 + c), f1 = at(7, 6 + c), f2 = at(8, 6 + c);  // column c of Fa
+    X12[0][c] = at(3, 6 + c) - (-a(2) * f1 + a(1) * f2);                 // E - S Fa
+    X12[1][c] = at(4, 6 + c) - (a(2) * f0 - a(0) * f2);
+    X12[2][c] = at(5, 6 + c) - (-a(1) * f0 + a(0) * f1);
+  }
+  // columns of (F P) F^T: M S^T has row r of M times row c of S
+  double pp[3][3], pv[3][3], vv[3][3];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) pp[r][c] = X00[r][c] + dt * X01[r][c];
+    pv[r][0] = X01[r][0] - (X02[r][1] * -a(2) + X02[r][2] * a(1));
+    pv[r][1] = X01[r][1] - (X02[r][0] * a(2) + X02[r][2] * -a(0));
+    pv[r][2] = X01[r][2] - (X02[r][0] * -a(1) + X02[r][1] * a(0));
+    vv[r][0] = X11[r][0] - (X12[r][1] * -a(2) + X12[r][2] * a(1));
+    vv[r][1] = X11[r][1] - (X12[r][0] * a(2) + X12[r][2] * -a(0));
+    vv[r][2] = X11[r][2] - (X12[r][0] * -a(1) + X12[r][1] * a(0));
+    vv[r][r] += q_accel;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      at(r, c) = 0.5 * (pp[r][c] + pp[c][r]);
+      at(3 + r, 3 + c) = 0.5 * (vv[r][c] + vv[c][r]);
+      at(r, 3 + c) = at(3 + c, r) = pv[r][c];
+      at(r, 6 + c) = at(6 + c, r) = X02[r][c];
+      at(3 + r, 6 + c) = at(6 + c, 3 + r) = X12[r][c];
+    }
+  for (int r = 0; r < 3; ++r) at(6 + r, 6 + r) += q_gyro;  // the attitude block keeps its own symmetry
 }
 
 /// v = (x, y, z, w) eigenvector -> q = (w, x, y, z) with w >= 0.
@@ -165,7 +184,8 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
     pos += dt * vel + 0.5 * dt * dt * a_n;  // keep: the updated velocity
 
     // s4.4 with R_p = R(q[k-1]): F = I + dt E_pv - dt skew(R_p f) E_va, blockwise.
-    propagate(P, dt * skew(R_prev * f), dt, q_accel, q_gyro);
+    const Vec3 Rf = R_prev * f;  // evaluated first: Eigen folds dt * (R f) into (dt R) f, other bits
+    propagate(P, dt * Rf, dt, q_accel, q_gyro);
 
     if (zv[k]) {  // s4.5 ZUPT
       const Mat3 S_inn = P.block<3, 3>(kPyVel, kPyVel) + R_zupt;
