@@ -12,20 +12,21 @@ using Vec9 = Eigen::Matrix<double, kPyStates, 1>;
 using Mat4 = Eigen::Matrix4d;
 using Mat93 = Eigen::Matrix<double, kPyStates, 3>;
 
-/// s3: the symmetric K / 3 of Bar-Itzhack's method (both triangles filled).
+/// s3: the symmetric K / 3 of Bar-Itzhack's method (both triangles filled, each of the ten
+/// distinct entries divided once).
 Mat4 bar_itzhack(const Mat3& M) {
   Mat4 K;
-  K(0, 0) = M(0, 0) - M(1, 1) - M(2, 2);
-  K(1, 1) = M(1, 1) - M(0, 0) - M(2, 2);
-  K(2, 2) = M(2, 2) - M(0, 0) - M(1, 1);
-  K(3, 3) = M(0, 0) + M(1, 1) + M(2, 2);
-  K(1, 0) = K(0, 1) = M(0, 1) + M(1, 0);
-  K(2, 0) = K(0, 2) = M(0, 2) + M(2, 0);
-  K(2, 1) = K(1, 2) = M(1, 2) + M(2, 1);
-  K(3, 0) = K(0, 3) = M(2, 1) - M(1, 2);
-  K(3, 1) = K(1, 3) = M(0, 2) - M(2, 0);
-  K(3, 2) = K(2, 3) = M(1, 0) - M(0, 1);
-  return K / 3.0;
+  K(0, 0) = (M(0, 0) - M(1, 1) - M(2, 2)) / 3.0;
+  K(1, 1) = (M(1, 1) - M(0, 0) - M(2, 2)) / 3.0;
+  K(2, 2) = (M(2, 2) - M(0, 0) - M(1, 1)) / 3.0;
+  K(3, 3) = (M(0, 0) + M(1, 1) + M(2, 2)) / 3.0;
+  K(1, 0) = K(0, 1) = (M(0, 1) + M(1, 0)) / 3.0;
+  K(2, 0) = K(0, 2) = (M(0, 2) + M(2, 0)) / 3.0;
+  K(2, 1) = K(1, 2) = (M(1, 2) + M(2, 1)) / 3.0;
+  K(3, 0) = K(0, 3) = (M(2, 1) - M(1, 2)) / 3.0;
+  K(3, 1) = K(1, 3) = (M(0, 2) - M(2, 0)) / 3.0;
+  K(3, 2) = K(2, 3) = (M(1, 0) - M(0, 1)) / 3.0;
+  return K;
 }
 
 /// P = (P + P^T) / 2 in place, entry by entry (the same arithmetic, no temporary).
