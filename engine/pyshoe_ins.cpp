@@ -29,10 +29,15 @@ Mat4 bar_itzhack(const Mat3& M) {
   return K;
 }
 
-/// P = (P + P^T) / 2 in place, entry by entry (the same arithmetic, no temporary).
+/// P = (P + P^T) / 2 in place, entry by entry (the same arithmetic, no temporary). Scalar on
+/// purpose: vectorised, its 16-byte loads of entries the update has just stored one by one miss
+/// store forwarding (perf: 8 % of the run stalled there).
 void symmetrize(Mat9& P) {
   for (int j = 1; j < kPyStates; ++j)
-    for (int i = 0; i < j; ++i) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
+    for (int i = 0; i < j; ++i) {
+      P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
+      asm volatile("" ::: "memory");  // a compiler barrier: keeps the loop scalar (GCC and clang)
+    }
 }
 
 /// s4.4 on a symmetric P: P = F P F^T + G Q G^T, then (P + P^T) / 2, with F = I + dt E_pv -
