@@ -19,7 +19,8 @@ cd "$(dirname "$0")/../.."
 readme=false
 if [[ "${1:-}" == "--readme" ]]; then readme=true; shift; fi
 pdrbench=${PDRBENCH:-build/pdrbench}
-root=${DATA_ROOT:-../shared/datasets}
+# shellcheck source=gate.sh
+source experiments/scripts/gate.sh  # the gate's data arguments and tolerances
 work=${1:-$(mktemp -d)}
 mkdir -p "$work"
 
@@ -42,18 +43,14 @@ inject() {  # SRC PARAMS OUT
 }
 
 run() {  # KIND CONFIG OUT
-  local extra=()
-  case $1 in
-    real) extra=(--data "$root/iez") ;;
-    field-gate) extra=(--data-root "$root") ;;
-  esac
-  "$pdrbench" run "$2" "${extra[@]}" --out "$3" --threads 2 >/dev/null 2>&1
+  # shellcheck disable=SC2046
+  "$pdrbench" run "$2" $(gate_data_args "$1") --out "$3" --threads 2 >/dev/null 2>&1
 }
 
 # "caught: N (by algorithm; by quantity)" or "missed (largest worsening)", one run against a baseline.
-verdict() {  # RESULTS BASELINE
+verdict() {  # RESULTS BASELINE KIND
   local out worse
-  out=$("$pdrbench" check "$1" --baseline "$2" || true)
+  out=$("$pdrbench" check "$1" --baseline "$2" --tolerance "$(gate_tolerance "$3")" || true)
   worse=$(grep -E '^(WORSE|FAILED)' <<<"$out" || true)
   if [[ -z "$worse" ]]; then
     # How far the means moved at all, and the largest significant worsening: the tolerance at
@@ -79,7 +76,7 @@ verdict() {  # RESULTS BASELINE
 for k in "${kinds[@]}"; do
   run "$k" "configs/$k.yaml" "$work/base-$k"
   committed=reports/baselines/${k%-gate}.json
-  if ! "$pdrbench" check "$work/base-$k" --baseline "$committed" >"$work/base-$k.check"; then
+  if ! "$pdrbench" check "$work/base-$k" --baseline "$committed" --tolerance "$(gate_tolerance "$k")" >"$work/base-$k.check"; then
     echo "warning: the unchanged code fails $committed (see $work/base-$k.check): refresh it" >&2
   fi
 done
@@ -95,7 +92,7 @@ table=$(
     for k in "${kinds[@]}"; do
       inject "configs/$k.yaml" "$params" "$work/$slug-$k.yaml"
       run "$k" "$work/$slug-$k.yaml" "$work/$slug-$k"
-      row+=" | $(verdict "$work/$slug-$k" "$work/base-$k")"
+      row+=" | $(verdict "$work/$slug-$k" "$work/base-$k" "$k")"
     done
     echo "$row |"
   done
