@@ -19,6 +19,7 @@ algorithms:
   - {label: 15IEZ+ZARU+MAD, id: 15IEZ+ZARU+MAD}
   - {label: ZVR, id: ZVR}
   - {label: PYSHOE, id: PYSHOE}
+  - {label: PYSHOE+RTS, id: PYSHOE+RTS}
   - {label: XIO, id: XIO}
   - {label: 9IEZ+RTS, id: 9IEZ+RTS}
   - {label: 15IEZ+ZARU+RTS, id: 15IEZ+ZARU+RTS}

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "engine/rts_smoother.hpp"
+
 namespace pdr::engine {
 
 namespace {
@@ -63,6 +65,60 @@ void propagate(Mat9& P, const Mat3& dtS, double dt, double q_accel, double q_gyr
   P.block<3, 3>(kPyVel, kPyAtt) = X12;
   P.block<3, 3>(kPyAtt, kPyVel) = X12.transpose();
   P.block<3, 3>(kPyAtt, kPyAtt) = aa;
+}
+
+/// s4.5 on P: K = P H^T (P_vv + R)^-1 with H selecting the velocity, then P = (I - K H) P and
+/// (P + P^T) / 2. Returns K (dx = K z is the caller's).
+Mat93 zupt_covariance_update(Mat9& P, const Mat3& R_zupt) {
+  const Mat3 S_inn = P.block<3, 3>(kPyVel, kPyVel) + R_zupt;
+  const Mat93 K = P.middleCols<3>(kPyVel) * S_inn.inverse();
+  const Eigen::Matrix<double, 3, kPyStates> HP = P.middleRows<3>(kPyVel);
+  P.noalias() -= K.lazyProduct(HP);  // coefficient-wise: Eigen would take its GEMM path at this size
+  symmetrize(P);
+  return K;
+}
+
+/// What the RTS replay needs of forward step k (48 bytes): R(q[k-1]) f_k, which fixes F_k, and
+/// the ZUPT residual -v at a stance sample (the step's dt, Q and R are the settings').
+struct PyshoeStepLog {
+  Vec3 Rf = Vec3::Zero();
+  Vec3 z = Vec3::Zero();
+};
+
+/// Checkpoint spacing: 64 replayed steps of 2.6 kB stay in cache; checkpoints cost 648 B / 64 =
+/// 10 bytes per sample (as iez_filter.cpp's kRtsSegment).
+constexpr std::size_t kPyshoeRtsSegment = 64;
+
+/// Backward pass (rts_smoother.hpp). PyShoe's error is truth minus estimate for every state (it
+/// corrects by pos += dx, vel += dx, R = (I + [dtheta]x) R), so the smoothed truth is the filtered
+/// estimate plus the smoothed error s_k; n_pos and n_vel are in the engine's frame (to_n).
+void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, const std::vector<std::uint8_t>& zv,
+                       const RtsSmoother<kPyStates>& rts, const PyshoeInsSettings& s, double q_accel, double q_gyro,
+                       const Mat3& R_zupt) {
+  const Eigen::DiagonalMatrix<double, 3> to_n(1.0, -1.0, -1.0);
+  const double dt = s.dt;
+  rts.smooth(
+      [&](std::size_t k, const Mat9& P_prev, RtsStep<kPyStates>& st) {
+        Mat9 P = P_prev;
+        const Mat3 dtS = dt * skew(log[k].Rf);
+        propagate(P, dtS, dt, q_accel, q_gyro);  // the forward pass's arithmetic: the same P
+        st.F.setIdentity();
+        st.F.block<3, 3>(kPyPos, kPyVel).diagonal().setConstant(dt);
+        st.F.block<3, 3>(kPyVel, kPyAtt) = -dtS;
+        if (zv[k]) {
+          SelectionMeasurement<kPyStates, 3> m;
+          m.index = {kPyVel, kPyVel + 1, kPyVel + 2};
+          m.r_diag = R_zupt.diagonal();
+          m.z = log[k].z;
+          st.add(rts_update(P, m));
+          zupt_covariance_update(P, R_zupt);
+        }
+        st.P_post = P;
+      },
+      [&](std::size_t k, const Vec9& e) {
+        out.n_pos[k] += to_n * e.segment<3>(kPyPos);
+        out.diag.n_vel[k] += to_n * e.segment<3>(kPyVel);
+      });
 }
 
 /// v = (x, y, z, w) eigenvector -> q = (w, x, y, z) with w >= 0.
@@ -144,8 +200,13 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
   Mat3 R_prev = pyshoe_quat_to_matrix(q);  // R(q[k-1]) for the covariance (keep)
   out.n_pos.resize(n);
   out.n_pos[0] = Vec3(0.0, -0.0, -0.0);
+  out.diag.n_vel.resize(n);
+  out.diag.n_vel[0] = Vec3(0.0, -0.0, -0.0);
   out.diag.P_trace.resize(n);
   out.diag.P_trace[0] = P.trace();
+  std::vector<PyshoeStepLog> log(s.smoother_rts ? n : 0);
+  RtsSmoother<kPyStates> rts(s.smoother_rts ? n : 0, kPyshoeRtsSegment);
+  if (s.smoother_rts) rts.store(0, P);
   const Eigen::DiagonalMatrix<double, 3> to_n(1.0, -1.0, -1.0);  // z-down -> right-handed z-up
   Mat3 R_k = R_prev;
   for (std::size_t k = 1; k < n; ++k) {
@@ -167,17 +228,15 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
     // s4.4 with R_p = R(q[k-1]): F = I + dt E_pv - dt skew(R_p f) E_va, blockwise.
     propagate(P, dt * skew(R_prev * f), dt, q_accel, q_gyro);
 
+    if (s.smoother_rts) log[k].Rf = R_prev * f;
     if (zv[k]) {  // s4.5 ZUPT
-      const Mat3 S_inn = P.block<3, 3>(kPyVel, kPyVel) + R_zupt;
-      const Mat93 K = P.middleCols<3>(kPyVel) * S_inn.inverse();
+      if (s.smoother_rts) log[k].z = -vel;
+      const Mat93 K = zupt_covariance_update(P, R_zupt);
       const Vec9 dx = K * (-vel);
       pos += dx.segment<3>(kPyPos);
       vel += dx.segment<3>(kPyVel);
       const Mat3 R_new = (Mat3::Identity() + skew(dx.segment<3>(kPyAtt))) * R_k;  // keep: +, left, no re-orthogonalisation
       q = pyshoe_matrix_to_quat(R_new, q);
-      const Eigen::Matrix<double, 3, kPyStates> HP = P.middleRows<3>(kPyVel);
-      P.noalias() -= K.lazyProduct(HP);  // coefficient-wise: Eigen would take its GEMM path at this size
-      symmetrize(P);
       R_prev = pyshoe_quat_to_matrix(q);
       ++out.diag.updates;
     } else {
@@ -189,10 +248,13 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
       return out;
     }
     out.n_pos[k] = to_n * pos;
+    out.diag.n_vel[k] = to_n * vel;
     out.diag.P_trace[k] = P.trace();
+    if (s.smoother_rts) rts.store(k, P);
   }
   if (out.diag.updates == 0) out.diag.failure = "no zero-velocity update: the detector never found the foot at rest";
-  out.C_nb_final = to_n * pyshoe_quat_to_matrix(q);
+  out.C_nb_final = to_n * pyshoe_quat_to_matrix(q);  // the last smoothed state is the filtered one
+  if (s.smoother_rts && out.ok()) pyshoe_rts_smooth(out, log, zv, rts, s, q_accel, q_gyro, R_zupt);
   return out;
 }
 

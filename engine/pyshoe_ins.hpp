@@ -19,6 +19,7 @@ struct PyshoeInsSettings {
   double sigma_gyro = 0.5 * kPi / 180.0;   ///< Q gyro noise [rad/s]
   double sigma_zupt = 0.01;                ///< R = sigma^2 I [m/s]
   int init_samples = 20;                   ///< roll and pitch from their mean accelerometer (s4.2)
+  bool smoother_rts = false;  ///< offline: fixed-interval RTS smoothing after the forward pass (rts_smoother.hpp)
 };
 inline constexpr PyshoeInsSettings kDefaultPyshoeIns{};
 
@@ -35,8 +36,10 @@ Vec4 pyshoe_matrix_to_quat(const Mat3& M, const Vec4& hint);
 /// The same with Eigen's SelfAdjointEigenSolver only (the spec's route, for tests).
 Vec4 pyshoe_matrix_to_quat_eigen(const Mat3& M);
 
-/// The filter on `imu` with `zv` (one label per sample; zv[0] unused). n_pos in the engine's
-/// right-handed z-up frame: (x, -y, -z) of PyShoe's z-down state.
+/// The filter on `imu` with `zv` (one label per sample; zv[0] unused). n_pos and diag.n_vel in
+/// the engine's right-handed z-up frame: (x, -y, -z) of PyShoe's z-down state. With
+/// smoother_rts, both are the RTS-smoothed ones (the forward pass is the filter unchanged; the
+/// replay logs 48 bytes per sample plus a 648-byte checkpoint every 64 samples).
 RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& zv, const PyshoeInsSettings& s);
 
 }  // namespace pdr::engine

@@ -15,7 +15,8 @@ namespace pdr::engine {
   X(make_xio)             \
   X(make_9iez_rts)        \
   X(make_15iez_zaru_rts)  \
-  X(make_pyshoe)
+  X(make_pyshoe)          \
+  X(make_pyshoe_rts)
 
 #define PDR_DECLARE(name) std::unique_ptr<Algorithm> name();
 PDR_ALGORITHMS(PDR_DECLARE)

@@ -4,6 +4,8 @@
 // engine's right-handed z-up n frame: PyShoe's z-down (x, y, z) becomes (x, -y, -z).
 #include <Eigen/Dense>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "engine/algorithm.hpp"
 #include "engine/pyshoe_ins.hpp"
@@ -36,13 +38,15 @@ void visit_parameters(PyshoeSettings& s, F&& f) {
   f(ParameterInfo{"ekf.sigma_gyro", "rad/s", 1.0, "gyro noise of Q (PyShoe: 0.5 deg/s)"}, s.ins.sigma_gyro);
   f(ParameterInfo{"ekf.sigma_zupt", "m/s", 1.0, "ZUPT velocity noise"}, s.ins.sigma_zupt);
   f(ParameterInfo{"init.samples", "samples", 1.0, "leading samples whose mean accelerometer gives roll and pitch"}, s.ins.init_samples);
+  f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"}, s.ins.smoother_rts);
 }
 
 class PyshoeAlgorithm : public AlgorithmWith<PyshoeAlgorithm, PyshoeSettings> {
  public:
-  PyshoeAlgorithm() : AlgorithmWith(kDefaultPyshoe) {}
-  std::string id() const override { return "PYSHOE"; }
-  std::string description() const override { return "PyShoe's ZUPT error-state EKF (9 states, quaternion), exactly as its code runs"; }
+  PyshoeAlgorithm(std::string id, std::string description, const PyshoeSettings& s = kDefaultPyshoe)
+      : AlgorithmWith(s), id_(std::move(id)), description_(std::move(description)) {}
+  std::string id() const override { return id_; }
+  std::string description() const override { return description_; }
   RunResult run(const RunInput& in) const override {
     RunResult out;
     auto detected = detect(settings_.stance, in, settings_.ins.dt);
@@ -55,8 +59,21 @@ class PyshoeAlgorithm : public AlgorithmWith<PyshoeAlgorithm, PyshoeSettings> {
     for (auto st : out.diag.stance) out.diag.stance_samples += st;
     return out;
   }
+
+ private:
+  std::string id_, description_;
 };
 
-std::unique_ptr<Algorithm> make_pyshoe() { return std::make_unique<PyshoeAlgorithm>(); }
+std::unique_ptr<Algorithm> make_pyshoe() {
+  return std::make_unique<PyshoeAlgorithm>("PYSHOE", "PyShoe's ZUPT error-state EKF (9 states, quaternion), exactly as its code runs");
+}
+
+// PYSHOE+RTS: the same filter, then RTS-smoothed over the whole walk (offline). Beside PYSHOE
+// because it is PYSHOE's registry class with one setting changed.
+std::unique_ptr<Algorithm> make_pyshoe_rts() {
+  PyshoeSettings s = kDefaultPyshoe;
+  s.ins.smoother_rts = true;
+  return std::make_unique<PyshoeAlgorithm>("PYSHOE+RTS", "PYSHOE, then RTS-smoothed over the whole walk (offline)", s);
+}
 
 }  // namespace pdr::engine

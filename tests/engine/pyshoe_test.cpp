@@ -2,6 +2,7 @@
 // pyshoe.md s2): stance counts, alignment index, aligned trajectory every 100th sample to 1e-9 m
 // and ARMSE to 1e-12 m on three trials; and the stored labels of all 56 trials x 5 detectors
 // recomputed from imu (and gt, ts for VICON) with W = 5 and the stored G.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -117,4 +118,52 @@ TEST_CASE("PyShoe's detectors reproduce the stored labels of all 56 trials x 5 d
   }
   CHECK(cases == 280);
   CHECK(equal == 280);
+}
+
+TEST_CASE("PYSHOE+RTS on the 56 VICON trials: closer to the truth than PYSHOE, velocity ~0 at stance, same end",
+          "[engine][pyshoe][rts][shared]") {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(pdr::test::shared_file("datasets/pyshoe-vicon")))
+    if (e.path().extension() == ".mat") files.push_back(e.path().string());
+  REQUIRE(files.size() == 56);
+  double filtered_armse = 0.0, smoothed_armse = 0.0;
+  std::vector<double> stance_vel, filtered_vel;  // |v| at every stance sample [m/s]
+  std::size_t trials_better = 0;
+  for (const auto& f : files) {
+    INFO(f);
+    const auto rec = pdr::datasets::read_pyshoe_vicon(f);
+    const double G = rec.scalars.at("G_shoe_opt");  // each trial's stored SHOE threshold
+    auto smoother = pyshoe_with("shoe", G);
+    REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
+    const auto a = pyshoe_with("shoe", G)->run(input_of(rec));
+    const auto b = smoother->run(input_of(rec));
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    CHECK(b.n_pos.back() == a.n_pos.back());  // the last smoothed state is the filtered one
+    CHECK(b.diag.stance == a.diag.stance);
+    const auto sa = pyshoe_score(pyshoe_frame(a.n_pos), truth_of(rec));
+    const auto sb = pyshoe_score(pyshoe_frame(b.n_pos), truth_of(rec));
+    filtered_armse += sa.armse_2d_m / 56.0;
+    smoothed_armse += sb.armse_2d_m / 56.0;
+    trials_better += sb.armse_2d_m < sa.armse_2d_m;
+    for (std::size_t k = 1; k < b.n_pos.size(); ++k)
+      if (b.diag.stance[k]) {
+        stance_vel.push_back(b.diag.n_vel[k].norm());
+        filtered_vel.push_back(a.diag.n_vel[k].norm());
+      }
+  }
+  // Real stances are labelled by a detector, so a few labelled samples are not at rest (the
+  // largest |v| at stance is 0.55 m/s filtered): judged by the 99th percentile, not the maximum.
+  const auto p99 = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() * 99 / 100];
+  };
+  const double v99 = p99(stance_vel), f99 = p99(filtered_vel);
+  INFO("mean ARMSE 2D filtered " << filtered_armse << " m, smoothed " << smoothed_armse << "; better on "
+                                 << trials_better << " of 56; stance |v| 99th percentile smoothed " << v99
+                                 << ", filtered " << f99 << " m/s");
+  CHECK(smoothed_armse < filtered_armse);
+  CHECK(trials_better > 28);
+  CHECK(v99 < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s (as the IEZ test)
+  CHECK(v99 < f99);
 }

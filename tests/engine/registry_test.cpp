@@ -154,7 +154,7 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     // above what they give here: XIO 0.25 (on the 20 unclipped real walks 0.037-0.092, a
     // simulator gap the README records), PYSHOE 0.31 (PyShoe's MicroStrain noise and SHOE
     // threshold on an MPU-6050).
-    const double bound = a.id() == "XIO" ? 0.3 : a.id() == "PYSHOE" ? 0.36 : 0.1;
+    const double bound = a.id() == "XIO" ? 0.3 : a.id().rfind("PYSHOE", 0) == 0 ? 0.36 : 0.1;  // PYSHOE and PYSHOE+RTS
     CHECK(abs_ed < bound);
   });
 }
