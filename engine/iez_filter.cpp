@@ -38,51 +38,113 @@ auto stance_measurement(const StanceResidual<L>& z, const IezSettings& s) {
     return zupt_selection<L>(z, s.sigma_zupt);
 }
 
-/// What the RTS replay needs of forward step k: F's inputs (C_nb as a quaternion, f^n, dt) and
-/// the stance residuals. 15 states: 15 doubles = 120 bytes per sample; 9 states: 12 = 96 bytes.
+/// What forward step k reads of the steps before it beside the covariance: the nominal state, the
+/// biases, the orientation filter's quaternions, the step and its noise, the floor (49 doubles
+/// for 15 states). The smoother keeps a copy every kRtsSegment samples (its P beside it) and
+/// replays a segment from it with the same code, so it needs no per-sample log.
 template <class L>
-struct StepLog {
-  Vec4 q_nb = Vec4(1.0, 0.0, 0.0, 0.0);
-  Vec3 n_f = Vec3::Zero();
-  double dt = 0.0;  ///< 0: a dropped sample, F = I and no noise
-  StanceResidual<L> z = StanceResidual<L>::Zero();
-  double z_floor = std::numeric_limits<double>::quiet_NaN();  ///< level-floor residual; NaN: no floor update
+struct IezState {
+  NavState nav;
+  Vec3 b_gyro = Vec3::Zero(), b_accel = Vec3::Zero();
+  Vec4 q = Vec4(1.0, 0.0, 0.0, 0.0);       ///< Madgwick's quaternion
+  Vec4 q_next = Vec4(1.0, 0.0, 0.0, 0.0);  ///< the next one, computed ahead (q_ahead)
+  double dt = 0.0;                          ///< the step of the last integrated sample [s]
+  VecN<L::kSize> q_diag = VecN<L::kSize>::Zero();
+  double floor_height = std::numeric_limits<double>::quiet_NaN();  ///< n_pos.z of the first stance [m]
 };
 
+/// The inputs of every step, fixed for the run.
+struct IezContext {
+  const ImuSeries& imu;
+  const IezSettings& s;
+  Orientation orientation;
+  const TimeSteps& steps;
+  const std::vector<std::uint8_t>& stance;
+  bool q_ahead;
+};
+
+/// Forward step k-1 -> k on x and ekf (the filter). With `rec`, also records F and the updates
+/// of the step as the smoother needs them. Returns the number of stance updates applied (0 or 1).
+template <class L>
+std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size_t k, const IezContext& c,
+                         RtsStep<L::kSize>* rec) {
+  const IezSettings& s = c.s;
+  const ImuSeries& imu = c.imu;
+  if (s.time.use_timestamps && c.steps.dt[k] != x.dt) {
+    x.dt = c.steps.dt[k];
+    x.q_diag = process_noise<L>(s, x.dt);
+  }
+  const double dt = x.dt;
+  if (rec) rec->F.setIdentity();  // a dropped sample: F = I, no noise, no update
+  if (dt == 0.0) return 0;       // a dropped sample (time_step.hpp): the state carries over unchanged
+  NavState& nav = x.nav;
+  const Vec3 w = imu[k].b_omega - x.b_gyro;
+  const Vec3 f = imu[k].b_f - x.b_accel;
+  Mat3 C_new;
+  if (c.orientation == Orientation::kMadgwick) {
+    x.q = c.q_ahead ? x.q_next : madgwick_update(x.q, w, f, s.madgwick.beta, dt);  // eq. (26)
+    if (c.q_ahead && k + 1 < imu.size())
+      x.q_next = madgwick_update(x.q, imu[k + 1].b_omega - x.b_gyro, imu[k + 1].b_f - x.b_accel, s.madgwick.beta, dt);
+    C_new = quat_to_C_nb(x.q);  // eq. (25)
+  } else {
+    C_new = rotation_update(nav.C_nb, w, dt);  // eq. (5)
+  }
+  const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);  // eqs. (6)-(8), trapezoid
+  const auto F = transition_blocks<L>(n_f, nav.C_nb, dt);
+  ekf.predict(F, x.q_diag);  // blockwise F P F^T
+  if (rec) rec->F = F.dense();
+  if (!c.stance[k]) return 0;
+  StanceResidual<L> z;  // H selects states: the update works on sub-blocks of P
+  if constexpr (L::kHasBiases)
+    z << nav.n_vel, w;
+  else
+    z = nav.n_vel;
+  const auto correct = [&](const VecN<L::kSize>& dx) {  // eq. (17); the error state is 0 again
+    nav.C_nb = attitude_correction(nav.C_nb, dx.template segment<3>(L::kAtt));
+    nav.n_vel -= dx.template segment<3>(L::kVel);
+    nav.n_pos -= dx.template segment<3>(L::kPos);
+    if constexpr (L::kHasBiases) {
+      x.b_gyro += dx.template segment<3>(L::kGyroBias);
+      x.b_accel += dx.template segment<3>(L::kAccelBias);
+    }
+  };
+  const auto m = stance_measurement<L>(z, s);
+  if (rec) rec->add(rts_update(ekf.P, m));
+  correct(ekf.update(m));
+  if (s.floor_level) {  // then the level floor, a second update on the corrected state
+    if (std::isnan(x.floor_height)) {
+      x.floor_height = nav.n_pos.z();  // the first stance defines the floor
+    } else {
+      const auto floor = level_floor_selection<L>(nav.n_pos.z() - x.floor_height, s.sigma_floor);
+      if (rec) rec->add(rts_update(ekf.P, floor));
+      correct(ekf.update(floor));
+    }
+  }
+  if (c.orientation == Orientation::kMadgwick && s.madgwick.feedback) x.q = C_nb_to_quat(nav.C_nb);
+  return 1;
+}
+
 /// Checkpoint spacing of the smoother: a replayed segment stays in cache (64 steps of 7.6 kB);
-/// checkpoints cost 1.8 kB / 64 = 28 bytes per sample (15 states). sqrt(n) would save memory,
-/// but on the x-io long walk (168-step segments) the 9-state smoother ran 2 x slower.
+/// checkpoints cost (1.8 + 0.4) kB / 64 = 35 bytes per sample (15 states: P and IezState). sqrt(n) would save
+/// memory, but on the x-io long walk (168-step segments) the 9-state smoother ran 2 x slower.
 constexpr std::size_t kRtsSegment = 64;
 
-/// Backward pass: corrects n_pos, n_vel and the biases of every sample by the smoothed error
-/// (attitude, position and velocity errors are estimate minus truth, biases truth minus
-/// estimate: the signs of the forward correction, error_state.hpp).
+/// Backward pass: replays each segment from its checkpoint with forward_step, then corrects
+/// n_pos, n_vel and the biases of every sample by the smoothed error (attitude, position and
+/// velocity errors are estimate minus truth, biases truth minus estimate: the signs of the
+/// forward correction, error_state.hpp).
 template <class L>
-void rts_smooth(RunResult& out, const std::vector<StepLog<L>>& log, const RtsSmoother<L::kSize>& rts,
-                const IezSettings& s) {
+void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, const RtsSmoother<L::kSize>& rts,
+                const IezContext& c) {
   constexpr int N = L::kSize;
   auto& diag = out.diag;
+  IezState<L> x;
+  ErrorStateEkf<N> ekf;
   rts.smooth(
       [&](std::size_t k, const MatN<N>& P_prev, RtsStep<N>& st) {
-        const auto& g = log[k];
-        ErrorStateEkf<N> ekf;
-        ekf.P = P_prev;
-        st.F.setIdentity();  // a dropped sample: F = I, no noise, no update
-        if (g.dt > 0.0) {
-          const auto F = transition_blocks<L>(g.n_f, quat_to_C_nb(g.q_nb), g.dt);
-          ekf.predict(F, process_noise<L>(s, g.dt));
-          st.F = F.dense();
-          if (diag.stance[k]) {  // the forward pass's updates, in its order
-            const auto m = stance_measurement<L>(g.z, s);
-            st.add(rts_update(ekf.P, m));
-            ekf.update(m);
-            if (!std::isnan(g.z_floor)) {
-              const auto floor = level_floor_selection<L>(g.z_floor, s.sigma_floor);
-              st.add(rts_update(ekf.P, floor));
-              ekf.update(floor);
-            }
-          }
-        }
+        if ((k - 1) % kRtsSegment == 0) x = checkpoints[(k - 1) / kRtsSegment];  // a segment starts
+        ekf.P = P_prev;  // the forward pass's P (checkpoint or the replay's previous step)
+        forward_step<L>(x, ekf, k, c, &st);
         st.P_post = ekf.P;
       },
       [&](std::size_t k, const VecN<N>& e) {
@@ -115,19 +177,19 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   for (auto st : diag.stance) diag.stance_samples += st;
 
   const Alignment align = align_static(imu, s.alignment);
-  Vec3 b_gyro = align.b_gyro, b_accel = align.b_accel;
-  NavState nav;
-  nav.C_nb = align.C_nb;
-  nav.n_f = align.C_nb * (imu[0].b_f - b_accel);  // f^n_0 = C_0 f_0
-  Vec4 q = C_nb_to_quat(align.C_nb);              // Madgwick's q_0 (section 7)
-
+  IezState<L> x;
   ErrorStateEkf<L::kSize> ekf;
+  x.b_gyro = align.b_gyro;
+  x.b_accel = align.b_accel;
+  x.nav.C_nb = align.C_nb;
+  x.nav.n_f = align.C_nb * (imu[0].b_f - x.b_accel);  // f^n_0 = C_0 f_0
+  x.q = C_nb_to_quat(align.C_nb);                     // Madgwick's q_0 (section 7)
   if constexpr (L::kHasBiases) {
     ekf.P.diagonal().template segment<3>(L::kGyroBias).setConstant(s.prior_gyro_bias * s.prior_gyro_bias);
     ekf.P.diagonal().template segment<3>(L::kAccelBias).setConstant(s.prior_accel_bias * s.prior_accel_bias);
   }
-  double dt = s.dt;  // per step from the timestamps when s.time.use_timestamps (time_step.hpp)
-  VecN<L::kSize> q_diag = process_noise<L>(s, dt);
+  x.dt = s.dt;  // per step from the timestamps when s.time.use_timestamps (time_step.hpp)
+  x.q_diag = process_noise<L>(s, x.dt);
   const TimeSteps steps = s.time.use_timestamps ? compute_time_steps(imu, s.dt, s.time) : TimeSteps{};
   if (!steps.report.failure.empty()) {
     diag.failure = steps.report.failure;
@@ -135,20 +197,16 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   }
 
   out.n_pos.resize(n);
-  out.n_pos[0] = nav.n_pos;
+  out.n_pos[0] = x.nav.n_pos;
   diag.n_vel.resize(n);
-  diag.n_vel[0] = nav.n_vel;
-  std::vector<StepLog<L>> log(s.smoother_rts ? n : 0);
-  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0, kRtsSegment);
-  if (s.smoother_rts) rts.store(0, ekf.P);
-  double floor_height = std::numeric_limits<double>::quiet_NaN();  // n_pos.z of the first stance [m]
+  diag.n_vel[0] = x.nav.n_vel;
   diag.P_trace.resize(n);
   diag.P_trace[0] = ekf.P.trace();
   if constexpr (L::kHasBiases) {
     diag.b_gyro.resize(n);
     diag.b_accel.resize(n);
-    diag.b_gyro[0] = b_gyro;
-    diag.b_accel[0] = b_accel;
+    diag.b_gyro[0] = x.b_gyro;
+    diag.b_accel[0] = x.b_accel;
   }
 
   // Without feedback and bias states (and with the fixed step), Madgwick's q does not depend on
@@ -157,86 +215,36 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   // Same function, same inputs: the same numbers.
   const bool q_ahead = orientation == Orientation::kMadgwick && !s.madgwick.feedback && !L::kHasBiases &&
                        !s.time.use_timestamps;
-  Vec4 q_next = q;
-  if (q_ahead) q_next = madgwick_update(q, imu[1].b_omega - b_gyro, imu[1].b_f - b_accel, s.madgwick.beta, dt);
+  x.q_next = x.q;
+  if (q_ahead) x.q_next = madgwick_update(x.q, imu[1].b_omega - x.b_gyro, imu[1].b_f - x.b_accel, s.madgwick.beta, x.dt);
+  const IezContext c{imu, s, orientation, steps, diag.stance, q_ahead};
 
+  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0, kRtsSegment);
+  std::vector<IezState<L>> checkpoints;  // the state at every kRtsSegment-th sample
+  if (s.smoother_rts) {
+    checkpoints.reserve((n - 1) / kRtsSegment + 1);
+    rts.store(0, ekf.P);
+  }
   for (std::size_t k = 1; k < n; ++k) {
-    if (s.time.use_timestamps && steps.dt[k] != dt) {
-      dt = steps.dt[k];
-      q_diag = process_noise<L>(s, dt);
-    }
-    if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
-      out.n_pos[k] = nav.n_pos;
-      diag.n_vel[k] = nav.n_vel;
-      if (s.smoother_rts) rts.store(k, ekf.P);  // log[k].dt = 0: the replay keeps P
-      diag.P_trace[k] = diag.P_trace[k - 1];
-      if constexpr (L::kHasBiases) {
-        diag.b_gyro[k] = b_gyro;
-        diag.b_accel[k] = b_accel;
-      }
-      continue;
-    }
-    const Vec3 w = imu[k].b_omega - b_gyro;
-    const Vec3 f = imu[k].b_f - b_accel;
-    Mat3 C_new;
-    if (orientation == Orientation::kMadgwick) {
-      q = q_ahead ? q_next : madgwick_update(q, w, f, s.madgwick.beta, dt);  // eq. (26)
-      if (q_ahead && k + 1 < n)
-        q_next = madgwick_update(q, imu[k + 1].b_omega - b_gyro, imu[k + 1].b_f - b_accel, s.madgwick.beta, dt);
-      C_new = quat_to_C_nb(q);  // eq. (25)
-    } else {
-      C_new = rotation_update(nav.C_nb, w, dt);  // eq. (5)
-    }
-    const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);  // eqs. (6)-(8), trapezoid
-    ekf.predict(transition_blocks<L>(n_f, nav.C_nb, dt), q_diag);  // blockwise F P F^T
-    if (s.smoother_rts) log[k] = StepLog<L>{C_nb_to_quat(nav.C_nb), n_f, dt, StanceResidual<L>::Zero()};
-
-    if (diag.stance[k]) {
-      StanceResidual<L> z;  // H selects states: the update works on sub-blocks of P
-      if constexpr (L::kHasBiases)
-        z << nav.n_vel, w;
-      else
-        z = nav.n_vel;
-      if (s.smoother_rts) log[k].z = z;
-      const auto correct = [&](const VecN<L::kSize>& dx) {  // eq. (17); the error state is 0 again
-        nav.C_nb = attitude_correction(nav.C_nb, dx.template segment<3>(L::kAtt));
-        nav.n_vel -= dx.template segment<3>(L::kVel);
-        nav.n_pos -= dx.template segment<3>(L::kPos);
-        if constexpr (L::kHasBiases) {
-          b_gyro += dx.template segment<3>(L::kGyroBias);
-          b_accel += dx.template segment<3>(L::kAccelBias);
-        }
-      };
-      correct(ekf.update(stance_measurement<L>(z, s)));
-      ++diag.updates;
-      if (s.floor_level) {  // then the level floor, a second update on the corrected state
-        if (std::isnan(floor_height)) {
-          floor_height = nav.n_pos.z();  // the first stance defines the floor
-        } else {
-          const double z_floor = nav.n_pos.z() - floor_height;
-          if (s.smoother_rts) log[k].z_floor = z_floor;
-          correct(ekf.update(level_floor_selection<L>(z_floor, s.sigma_floor)));
-        }
-      }
-      if (orientation == Orientation::kMadgwick && s.madgwick.feedback) q = C_nb_to_quat(nav.C_nb);
-    }
-    if (!nav.n_pos.allFinite() || !nav.n_vel.allFinite()) {
+    if (s.smoother_rts && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
+    diag.updates += forward_step<L>(x, ekf, k, c, nullptr);
+    if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) {
       diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
       out.n_pos.resize(k);
       return out;
     }
-    out.n_pos[k] = nav.n_pos;
-    diag.n_vel[k] = nav.n_vel;
+    out.n_pos[k] = x.nav.n_pos;
+    diag.n_vel[k] = x.nav.n_vel;
     diag.P_trace[k] = ekf.P.trace();
     if (s.smoother_rts) rts.store(k, ekf.P);
     if constexpr (L::kHasBiases) {
-      diag.b_gyro[k] = b_gyro;
-      diag.b_accel[k] = b_accel;
+      diag.b_gyro[k] = x.b_gyro;
+      diag.b_accel[k] = x.b_accel;
     }
   }
   if (diag.updates == 0) diag.failure = "no zero-velocity update: the detector never found the foot at rest";
-  out.C_nb_final = nav.C_nb;  // the last smoothed state is the filtered one
-  if (s.smoother_rts && diag.failure.empty()) rts_smooth<L>(out, log, rts, s);
+  out.C_nb_final = x.nav.C_nb;  // the last smoothed state is the filtered one
+  if (s.smoother_rts && diag.failure.empty()) rts_smooth<L>(out, checkpoints, rts, c);
   return out;
 }
 
