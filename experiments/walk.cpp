@@ -17,41 +17,52 @@ namespace pdr::experiments {
 namespace {
 
 /// The algorithm's time settings, read back through its parameters (time_step.hpp).
-std::pair<double, engine::TimeStepSettings> time_settings(const engine::Algorithm& a) {
+struct AlgorithmTime {
   double dt = 0.01;
   engine::TimeStepSettings t;
+  /// The algorithm has its own time.* policies; without them (XIO) a timestamped run keeps every
+  /// row and integrates each recorded step as it is, zero, negative or long.
+  bool has_policies = false;
+};
+AlgorithmTime time_settings(const engine::Algorithm& a) {
+  AlgorithmTime r;
   for (const auto& p : a.parameters()) {
-    if (p.key == "dt") dt = p.value_si;
-    else if (p.key == "time.use_timestamps") t.use_timestamps = p.value_si != 0.0;
-    else if (p.key == "time.bad_step_policy") t.bad_step_policy = static_cast<int>(p.value_si);
-    else if (p.key == "time.gap_steps") t.gap_steps = p.value_si;
-    else if (p.key == "time.gap_policy") t.gap_policy = static_cast<int>(p.value_si);
+    if (p.key == "dt") r.dt = p.value_si;
+    else if (p.key == "time.use_timestamps") r.t.use_timestamps = p.value_si != 0.0;
+    else if (p.key == "time.bad_step_policy") {
+      r.t.bad_step_policy = static_cast<int>(p.value_si);
+      r.has_policies = true;
+    }
+    else if (p.key == "time.gap_steps") r.t.gap_steps = p.value_si;
+    else if (p.key == "time.gap_policy") r.t.gap_policy = static_cast<int>(p.value_si);
   }
-  return {dt, t};
+  return r;
 }
 
 nlohmann::json time_report(const std::string& file, const datasets::Recording& rec, const engine::Algorithm& a,
                            std::vector<std::string>& warnings) {
-  const auto [dt, t] = time_settings(a);
+  const auto [dt, t, has_policies] = time_settings(a);
   const auto rep = engine::compute_time_steps(rec.samples, dt, t).report;
   static constexpr const char* kBad[] = {"drop", "nominal", "fail"};
   static constexpr const char* kGap[] = {"integrate", "nominal", "fail"};
   const auto name = [](const char* const* names, int code) { return code >= 0 && code <= 2 ? names[code] : "?"; };
+  // "keep": every row is integrated over its recorded step (XIO, xio_gait_tracking.md s3)
+  const std::string bad_step = has_policies ? name(kBad, t.bad_step_policy) : "keep";
+  const std::string gap = has_policies ? name(kGap, t.gap_policy) : "integrate";
   nlohmann::json gaps = nlohmann::json::array();
   for (const auto& g : rep.longest_gaps) gaps.push_back({{"sample", g.sample}, {"t_s", g.t_s}, {"step_s", g.step_s}});
   if (t.use_timestamps && rep.gaps > 0) {  // fixed-step runs: the loader's timestamp check warns
     std::ostringstream w;
     w << file << ": " << rep.gaps << " time steps longer than " << rep.gap_threshold_s * 1e3 << " ms (longest "
-      << rep.max_step_s * 1e3 << " ms); gap policy " << name(kGap, t.gap_policy);
+      << rep.max_step_s * 1e3 << " ms); gap policy " << gap;
     warnings.push_back(w.str());
   }
   if (t.use_timestamps && rep.negative_steps > 0)  // zero steps are x-io's duplicated rows: counted in the JSON only
-    warnings.push_back(file + ": " + std::to_string(rep.negative_steps) + " time steps backwards; policy " +
-                       name(kBad, t.bad_step_policy));
+    warnings.push_back(file + ": " + std::to_string(rep.negative_steps) + " time steps backwards; policy " + bad_step);
   return {{"use_timestamps", t.use_timestamps}, {"nominal_dt_s", dt}, {"steps", rep.steps},
           {"zero_steps", rep.zero_steps}, {"negative_steps", rep.negative_steps},
-          {"bad_step_policy", name(kBad, t.bad_step_policy)}, {"gaps", rep.gaps},
-          {"gap_threshold_s", rep.gap_threshold_s}, {"gap_policy", name(kGap, t.gap_policy)},
+          {"bad_step_policy", bad_step}, {"gaps", rep.gaps},
+          {"gap_threshold_s", rep.gap_threshold_s}, {"gap_policy", gap},
           {"min_step_s", rep.min_step_s}, {"max_step_s", rep.max_step_s}, {"mean_rate_hz", rep.mean_rate_hz},
           {"longest_gaps", gaps}};
 }
@@ -73,8 +84,8 @@ datasets::LoadedRecording load_walk(const WalkInput& in) {
 
 void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
                               const std::vector<std::string>& assignments, const datasets::Recording* rec) {
-  if (format) apply_format_settings(a, *format);  // the format's defaults first
   if (!params_file.empty()) apply_algorithm_params(a, load_algorithm_params(params_file));
+  if (format) apply_format_settings(a, *format);  // over the file: the recording's own step (walk.hpp)
   for (const auto& s : assignments) {
     try {
       apply_assignment(a, s, rec ? &rec->scalars : nullptr);

@@ -25,9 +25,13 @@ struct WalkInput {
 /// Reads the recording; throws datasets::InputError / std::invalid_argument on bad input.
 datasets::LoadedRecording load_walk(const WalkInput& in);
 
-/// Sets `a` (from make_algorithm_or_throw) in walk's order: the format's defaults (when `format`
-/// is given), the parameter file's values (configs/algorithms.yaml layout; empty = none), then the
-/// "key=value" assignments in field units as --set takes them. An assignment may name a value of
+/// Sets `a` (from make_algorithm_or_throw) in walk's order: the parameter file's values
+/// (configs/algorithms.yaml layout; empty = none), then the format's settings (when `format` is
+/// given), then the "key=value" assignments in field units as --set takes them. The format comes
+/// after the file because what it sets is a fact of its recordings (their step, their timestamps,
+/// durations in seconds), while a parameter file's dt is the paper's 100 Hz (or PyShoe's 200 Hz):
+/// `--params configs/algorithms.yaml` on an x-io walk must not integrate 400 Hz data at 10 ms.
+/// Only --set, which names this walk, overrides the format. An assignment may name a value of
 /// `rec` (stance.threshold=G_shoe_opt); one it lacks is an InputError naming the recording. Throws
 /// std::invalid_argument or datasets::InputError naming the key, value or file:line.
 void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,

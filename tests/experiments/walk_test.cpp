@@ -28,7 +28,7 @@ double parameter(const engine::Algorithm& a, const std::string& key) {
 }
 }  // namespace
 
-TEST_CASE("walk configuration: format defaults, then the parameter file, then --set", "[experiments][walk]") {
+TEST_CASE("walk configuration: the parameter file, then the format's settings, then --set", "[experiments][walk]") {
   datasets::CsvFormat f;
   f.name = "fast";
   f.algorithm_settings = {{"dt", "0.0025"}, {"time.use_timestamps", "true"}};
@@ -39,7 +39,16 @@ TEST_CASE("walk configuration: format defaults, then the parameter file, then --
   const std::string params = std::string(PDR_SOURCE_DIR) + "/configs/algorithms.yaml";
   auto b = experiments::make_algorithm_or_throw("9IEZ");
   experiments::configure_walk_algorithm(*b, &f, params, {});
-  CHECK(parameter(*b, "dt") == 0.01);  // the file's value over the format's default
+  CHECK(parameter(*b, "dt") == 0.0025);  // the format's step over the file's 0.01 s
+  CHECK(parameter(*b, "ekf.sigma_zupt") == 0.01);  // the file's other values stay
+  for (const char* id : {"XIO", "PYSHOE"}) {  // common dt 0.01, PYSHOE's own section dt 0.005
+    INFO(id);
+    auto c = experiments::make_algorithm_or_throw(id);
+    experiments::configure_walk_algorithm(*c, &f, params, {});
+    CHECK(parameter(*c, "dt") == 0.0025);
+    experiments::configure_walk_algorithm(*c, &f, params, {"dt=0.005"});
+    CHECK(parameter(*c, "dt") == 0.005);  // --set names this walk: over the format
+  }
   CHECK_THROWS_WITH(experiments::configure_walk_algorithm(*b, nullptr, "", {"dt"}), Catch::Contains("key=value"));
 }
 
@@ -71,4 +80,25 @@ TEST_CASE("walk: a failed run names the file and the algorithm, time gaps warn",
   REQUIRE(gap.warnings.size() == 1);
   CHECK_THAT(gap.warnings[0], Catch::StartsWith("gap.csv: 1 time steps longer than 40 ms (longest 210 ms)"));
   CHECK(experiments::run_walk(*a, at_rest(600, 300, 0.2), "gap.csv", "si").warnings.empty());  // fixed step
+}
+
+TEST_CASE("walk: time_steps reports the policy the algorithm applies (XIO keeps every row)", "[experiments][walk]") {
+  auto rec = at_rest(600);
+  rec.samples[200].t_s = rec.samples[199].t_s;  // a duplicated row (x-io's)
+  rec.samples[400].t_s = rec.samples[398].t_s;  // a step backwards
+  auto timed = experiments::make_algorithm_or_throw("9IEZ");
+  experiments::set_field_parameter(*timed, "time.use_timestamps", "true");
+  const auto iez = experiments::run_walk(*timed, rec, "rest.csv", "si");
+  REQUIRE(iez.failure.empty());
+  CHECK(iez.record["time_steps"]["bad_step_policy"] == "drop");  // time_step.hpp's default
+  CHECK(iez.record["time_steps"]["zero_steps"] == 1);
+  CHECK(iez.record["time_steps"]["negative_steps"] == 1);
+  // XIO has no time.* policy: it integrates every recorded step, zero and negative ones included
+  // (xio_gait_tracking.md s3), and says so.
+  const auto xio = experiments::run_walk(*experiments::make_algorithm_or_throw("XIO"), rec, "rest.csv", "si");
+  REQUIRE(xio.failure.empty());
+  CHECK(xio.record["time_steps"]["bad_step_policy"] == "keep");
+  CHECK(xio.record["time_steps"]["gap_policy"] == "integrate");
+  REQUIRE(xio.warnings.size() == 1);
+  CHECK_THAT(xio.warnings[0], Catch::EndsWith("1 time steps backwards; policy keep"));
 }
