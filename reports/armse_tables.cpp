@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <map>
 
 #include "stats/descriptive.hpp"
@@ -73,13 +74,36 @@ std::string grid_best_markdown(const SweepResults& r) {
     double rounded = 0.0;
     bool set = false;
   };
+  struct Value {  // one grid value of one entry, over the recordings
+    std::string value;
+    double sum = 0.0;
+    std::size_t ok = 0;
+  };
   std::vector<std::pair<std::string, std::string>> order;  // (grid base, walk)
   std::map<std::pair<std::string, std::string>, Best> best;
+  std::vector<std::string> entries, ids;                     // in the order met
+  std::map<std::string, std::string> id_of;                  // grid base -> algorithm id
+  std::map<std::string, std::vector<Value>> values;          // grid base -> its values, as listed
+  std::map<std::string, std::size_t> recordings;             // grid base -> recordings it ran on
   for (const auto& w : r.walks) {  // job order: within a recording, grid values in the order listed
-    if (w.grid_base.empty() || !w.ok() || !w.armse_2d_m) continue;
+    if (w.grid_base.empty()) continue;
+    if (!id_of.count(w.grid_base)) {
+      entries.push_back(w.grid_base);
+      id_of[w.grid_base] = w.algorithm_id;
+      if (std::find(ids.begin(), ids.end(), w.algorithm_id) == ids.end()) ids.push_back(w.algorithm_id);
+    }
+    auto& vs = values[w.grid_base];
+    auto v = std::find_if(vs.begin(), vs.end(), [&](const Value& x) { return x.value == w.grid_value; });
+    if (v == vs.end()) v = vs.insert(vs.end(), Value{w.grid_value});
+    if (!w.ok() || !w.armse_2d_m) continue;
+    v->sum += *w.armse_2d_m;
+    ++v->ok;
     const auto key = std::make_pair(w.grid_base, w.walk);
     auto [it, fresh] = best.try_emplace(key);
-    if (fresh) order.push_back(key);
+    if (fresh) {
+      order.push_back(key);
+      ++recordings[w.grid_base];
+    }
     const double e = round_mm(*w.armse_2d_m);
     if (!it->second.set || e <= it->second.rounded) it->second = {w.grid_value, e, true};  // ties: the later value
   }
@@ -90,6 +114,34 @@ std::string grid_best_markdown(const SweepResults& r) {
   for (const auto& key : order) {
     const auto& b = best[key];
     s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + mm(b.rounded) + " |\n";
+  }
+  // Two ways to tune: one value for every recording (the value with the smallest mean 2-D ARMSE
+  // among those that ran on all of them; ties to the later value), or a value per recording (the
+  // mean of the rounded per-recording bests, as PyShoe's stored best_error); per algorithm id,
+  // also the best entry per recording (over detectors, as best_error is).
+  s += "\n## Threshold search: one value for all recordings, or tuned per recording\n\n"
+       "| entry | recordings | best single value | its ARMSE 2D mean [mm] | tuned per recording: mean | median |\n"
+       "|---|---:|---:|---:|---:|---:|\n";
+  std::map<std::string, std::map<std::string, double>> best_of_id;  // id -> walk -> min over entries
+  for (const auto& e : entries) {
+    const std::size_t n = recordings[e];
+    const Value* single = nullptr;
+    for (const auto& v : values[e])
+      if (n > 0 && v.ok == n && (!single || v.sum <= single->sum)) single = &v;
+    std::vector<double> per;
+    for (const auto& key : order)
+      if (key.first == e) {
+        per.push_back(best[key].rounded);
+        auto [it, fresh] = best_of_id[id_of[e]].try_emplace(key.second, best[key].rounded);
+        if (!fresh) it->second = std::min(it->second, best[key].rounded);
+      }
+    s += "| " + e + " | " + std::to_string(n) + " | " + (single ? single->value : "-") + " | " +
+         (single ? mm(single->sum / static_cast<double>(n)) : "-") + " | " + mean_median(per) + " |\n";
+  }
+  for (const auto& id : ids) {
+    std::vector<double> per;
+    for (const auto& [walk, e] : best_of_id[id]) per.push_back(e);
+    s += "| " + id + ", best entry per recording | " + std::to_string(per.size()) + " | | | " + mean_median(per) + " |\n";
   }
   return s;
 }
