@@ -53,7 +53,7 @@ common:
   madgwick.beta: 0.033            # rad/s
   madgwick.feedback: false        # bool
 
-PYSHOE:
+PYSHOE: &pyshoe
   # PyShoe's own settings (utiasSTARS/pyshoe ins_tools/INS.py), over the common ones: its fixed 1/200 s
   # step, g = 9.8029 m/s^2, Q from 0.5 m/s^2 and 0.5 deg/s.
   dt: 0.005                       # s
@@ -61,3 +61,5 @@ PYSHOE:
   ekf.sigma_accel: 0.5            # m/s^2
   ekf.sigma_gyro: 0.008726646259971648  # rad/s (0.5 deg/s)
   ekf.sigma_zupt: 0.01            # m/s
+
+PYSHOE+RTS: *pyshoe               # the same filter, smoothed
