@@ -36,6 +36,7 @@ struct BlockTransition {
 /// z = H dx + noise with H = rows `index` of the identity: z_i measures dx[index[i]].
 template <int N, int M>
 struct SelectionMeasurement {
+  static constexpr int kRows = M;
   std::array<int, static_cast<std::size_t>(M)> index{};
   VecN<M> r_diag = VecN<M>::Zero();  ///< measurement noise variances
   VecN<M> z = VecN<M>::Zero();       ///< residual
@@ -46,6 +47,48 @@ struct SelectionMeasurement {
     return h;
   }
 };
+
+/// What a selection update computes from P and z: S = H P H^T + R = L D L^T (L unit lower
+/// triangular), W = L^-1 H P (kept transposed), V^T = W^T D^-1 and y = L^-1 z; the gain is
+/// K = V^T L^-1, so dx = V^T y.
+template <int N, int M>
+struct SelectionFactors {
+  Eigen::Matrix<double, N, M> Wt;
+  Eigen::Matrix<double, N, M> Vt;
+  MatN<M> L;
+  VecN<M> D;
+  VecN<M> y;
+};
+
+/// The factors of the update of a symmetric P by m into f (ErrorStateEkf::update's first half).
+template <int N, int M>
+void selection_factors(const MatN<N>& P, const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>& f) {
+  auto& Wt = f.Wt;  // (H P)^T, then W^T
+  for (int j = 0; j < M; ++j) Wt.col(j) = P.col(m.index[static_cast<std::size_t>(j)]);
+  MatN<M> S;
+  for (int i = 0; i < M; ++i) S.row(i) = Wt.row(m.index[static_cast<std::size_t>(i)]);
+  S.diagonal() += m.r_diag;
+  auto& L = f.L;  // S = L D L^T
+  auto& D = f.D;
+  L.setIdentity();
+  for (int j = 0; j < M; ++j) {
+    double d = S(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D(k);
+    D(j) = d;
+    for (int i = j + 1; i < M; ++i) {
+      double v = S(i, j);
+      for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k) * D(k);
+      L(i, j) = v / d;
+    }
+  }
+  f.y = m.z;  // y = L^-1 z and W = L^-1 H P by forward substitution
+  for (int i = 0; i < M; ++i)
+    for (int k = 0; k < i; ++k) {
+      Wt.col(i) -= L(i, k) * Wt.col(k);
+      f.y(i) -= L(i, k) * f.y(k);
+    }
+  for (int i = 0; i < M; ++i) f.Vt.col(i) = Wt.col(i) * (1.0 / D(i));  // W^T D^-1
+}
 
 template <int N>
 struct ErrorStateEkf {
@@ -96,40 +139,18 @@ struct ErrorStateEkf {
   /// The same for a selection H and a symmetric P: H P H^T = P(sel, sel), (H P)^T = P(:, sel).
   /// With S = L D L^T (L unit lower triangular, no square roots) and W = L^-1 H P:
   /// K H P = W^T D^-1 W and dx = K z = W^T D^-1 L^-1 z: no K, no inverse; P stays symmetric
-  /// by construction.
+  /// by construction. `factors` (optional) receives the factorisation (the RTS smoother's record).
   template <int M>
-  VecN<N> update(const SelectionMeasurement<N, M>& m) {
-    Eigen::Matrix<double, N, M> Wt;  // (H P)^T, then W^T
-    for (int j = 0; j < M; ++j) Wt.col(j) = P.col(m.index[static_cast<std::size_t>(j)]);
-    MatN<M> S;
-    for (int i = 0; i < M; ++i) S.row(i) = Wt.row(m.index[static_cast<std::size_t>(i)]);
-    S.diagonal() += m.r_diag;
-    MatN<M> L = MatN<M>::Identity();  // S = L D L^T
-    VecN<M> D;
-    for (int j = 0; j < M; ++j) {
-      double d = S(j, j);
-      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D(k);
-      D(j) = d;
-      for (int i = j + 1; i < M; ++i) {
-        double v = S(i, j);
-        for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k) * D(k);
-        L(i, j) = v / d;
-      }
-    }
-    VecN<M> y = m.z;  // y = L^-1 z and W = L^-1 H P by forward substitution
-    for (int i = 0; i < M; ++i)
-      for (int k = 0; k < i; ++k) {
-        Wt.col(i) -= L(i, k) * Wt.col(k);
-        y(i) -= L(i, k) * y(k);
-      }
-    Eigen::Matrix<double, N, M> Vt;  // W^T D^-1
-    for (int i = 0; i < M; ++i) Vt.col(i) = Wt.col(i) * (1.0 / D(i));
+  VecN<N> update(const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>* factors = nullptr) {
+    SelectionFactors<N, M> local;
+    SelectionFactors<N, M>& f = factors ? *factors : local;
+    selection_factors(P, m, f);
     // P -= W^T D^-1 W on the lower triangle (from an even row, which vectorises), then mirrored.
     for (int col = 0; col < N; ++col)
-      for (int row = col & ~1; row < N; ++row) P(row, col) -= Wt.row(row).dot(Vt.row(col));
+      for (int row = col & ~1; row < N; ++row) P(row, col) -= f.Wt.row(row).dot(f.Vt.row(col));
     for (int col = 0; col < N; ++col)
       for (int row = col + 1; row < N; ++row) P(col, row) = P(row, col);
-    return Vt.lazyProduct(y);
+    return f.Vt.lazyProduct(f.y);
   }
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "engine/error_state.hpp"
 #include "engine/measurements.hpp"
@@ -108,16 +109,17 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
       x.b_accel += dx.template segment<3>(L::kAccelBias);
     }
   };
-  const auto m = stance_measurement<L>(z, s);
-  if (rec) rec->add(rts_update(ekf.P, m));
-  correct(ekf.update(m));
+  const auto update = [&](const auto& m) {  // with the smoother's record of the update's factors
+    SelectionFactors<L::kSize, std::decay_t<decltype(m)>::kRows> factors;
+    correct(ekf.update(m, rec ? &factors : nullptr));
+    if (rec) rec->add(m, factors);
+  };
+  update(stance_measurement<L>(z, s));
   if (s.floor_level) {  // then the level floor, a second update on the corrected state
     if (std::isnan(x.floor_height)) {
       x.floor_height = nav.n_pos.z();  // the first stance defines the floor
     } else {
-      const auto floor = level_floor_selection<L>(nav.n_pos.z() - x.floor_height, s.sigma_floor);
-      if (rec) rec->add(rts_update(ekf.P, floor));
-      correct(ekf.update(floor));
+      update(level_floor_selection<L>(nav.n_pos.z() - x.floor_height, s.sigma_floor));
     }
   }
   if (c.orientation == Orientation::kMadgwick && s.madgwick.feedback) x.q = C_nb_to_quat(nav.C_nb);
@@ -134,7 +136,7 @@ constexpr std::size_t kRtsSegment = 64;
 /// velocity errors are estimate minus truth, biases truth minus estimate: the signs of the
 /// forward correction, error_state.hpp).
 template <class L>
-void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, const RtsSmoother<L::kSize>& rts,
+void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, RtsSmoother<L::kSize>& rts,
                 const IezContext& c) {
   constexpr int N = L::kSize;
   auto& diag = out.diag;
@@ -196,6 +198,10 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
     return out;
   }
 
+  // The smoother's memory before the outputs (rts_smoother.hpp, steps_).
+  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0, kRtsSegment);
+  std::vector<IezState<L>> checkpoints;  // the state at every kRtsSegment-th sample
+  if (s.smoother_rts) checkpoints.reserve((n - 1) / kRtsSegment + 1);
   out.n_pos.resize(n);
   out.n_pos[0] = x.nav.n_pos;
   diag.n_vel.resize(n);
@@ -219,12 +225,7 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   if (q_ahead) x.q_next = madgwick_update(x.q, imu[1].b_omega - x.b_gyro, imu[1].b_f - x.b_accel, s.madgwick.beta, x.dt);
   const IezContext c{imu, s, orientation, steps, diag.stance, q_ahead};
 
-  RtsSmoother<L::kSize> rts(s.smoother_rts ? n : 0, kRtsSegment);
-  std::vector<IezState<L>> checkpoints;  // the state at every kRtsSegment-th sample
-  if (s.smoother_rts) {
-    checkpoints.reserve((n - 1) / kRtsSegment + 1);
-    rts.store(0, ekf.P);
-  }
+  if (s.smoother_rts) rts.store(0, ekf.P);
   for (std::size_t k = 1; k < n; ++k) {
     if (s.smoother_rts && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
     diag.updates += forward_step<L>(x, ekf, k, c, nullptr);

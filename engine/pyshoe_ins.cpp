@@ -93,7 +93,7 @@ constexpr std::size_t kPyshoeRtsSegment = 64;
 /// corrects by pos += dx, vel += dx, R = (I + [dtheta]x) R), so the smoothed truth is the filtered
 /// estimate plus the smoothed error s_k; n_pos and n_vel are in the engine's frame (to_n).
 void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, const std::vector<std::uint8_t>& zv,
-                       const RtsSmoother<kPyStates>& rts, const PyshoeInsSettings& s, double q_accel, double q_gyro,
+                       RtsSmoother<kPyStates>& rts, const PyshoeInsSettings& s, double q_accel, double q_gyro,
                        const Mat3& R_zupt) {
   const Eigen::DiagonalMatrix<double, 3> to_n(1.0, -1.0, -1.0);
   const double dt = s.dt;
@@ -110,7 +110,9 @@ void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, co
           m.index = {kPyVel, kPyVel + 1, kPyVel + 2};
           m.r_diag = R_zupt.diagonal();
           m.z = log[k].z;
-          st.add(rts_update(P, m));
+          SelectionFactors<kPyStates, 3> factors;  // the smoother's record (its own factorisation of S)
+          selection_factors(P, m, factors);
+          st.add(m, factors);
           zupt_covariance_update(P, R_zupt);
         }
         st.P_post = P;
@@ -198,14 +200,15 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
 
   Vec3 pos = Vec3::Zero(), vel = Vec3::Zero();
   Mat3 R_prev = pyshoe_quat_to_matrix(q);  // R(q[k-1]) for the covariance (keep)
+  // The smoother's memory before the outputs (rts_smoother.hpp, steps_).
+  std::vector<PyshoeStepLog> log(s.smoother_rts ? n : 0);
+  RtsSmoother<kPyStates> rts(s.smoother_rts ? n : 0, kPyshoeRtsSegment);
   out.n_pos.resize(n);
   out.n_pos[0] = Vec3(0.0, -0.0, -0.0);
   out.diag.n_vel.resize(n);
   out.diag.n_vel[0] = Vec3(0.0, -0.0, -0.0);
   out.diag.P_trace.resize(n);
   out.diag.P_trace[0] = P.trace();
-  std::vector<PyshoeStepLog> log(s.smoother_rts ? n : 0);
-  RtsSmoother<kPyStates> rts(s.smoother_rts ? n : 0, kPyshoeRtsSegment);
   if (s.smoother_rts) rts.store(0, P);
   const Eigen::DiagonalMatrix<double, 3> to_n(1.0, -1.0, -1.0);  // z-down -> right-handed z-up
   Mat3 R_k = R_prev;

@@ -24,6 +24,7 @@
 #include "experiments/algorithm_config.hpp"
 #include "engine/zv_detectors.hpp"
 #include "experiments/config.hpp"
+#include "experiments/heap.hpp"
 #include "experiments/results.hpp"
 #include "experiments/runner.hpp"
 #include "reports/outputs.hpp"
@@ -221,4 +222,13 @@ const bool registered = [] {
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN with the executables' heap setting (experiments/heap.hpp), so repeated runs
+// measure the algorithm, not the VM's page faults.
+int main(int argc, char** argv) {
+  pdr::experiments::keep_freed_heap();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "experiments/cli/commands.hpp"
+#include "experiments/heap.hpp"
 
 int main(int argc, char** argv) {
+  pdr::experiments::keep_freed_heap();  // walk after walk reuses the same memory (heap.hpp)
   CLI::App app{"pdrbench: foot-mounted inertial PDR experiment runner and statistics harness"};
   app.require_subcommand(1);
   int exit_code = 0;

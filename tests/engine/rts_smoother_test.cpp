@@ -41,9 +41,14 @@ std::vector<ToyVec> smooth_toy(const Toy& m, const std::vector<double>& y, std::
     ekf.P = P_prev;
     ekf.predict(m.A, m.q);
     ToyVec dx = ToyVec::Zero();
-    if (m.measured(k)) {
-      st.add(rts_update<kToyN, 1>(ekf.P, m.H, r, z[k]));
-      dx = ekf.update<1>(m.H, r, z[k]);
+    if (m.measured(k)) {  // H = [1 0] selects the position
+      SelectionMeasurement<kToyN, 1> sel;
+      sel.index = {0};
+      sel.r_diag = r;
+      sel.z = z[k];
+      SelectionFactors<kToyN, 1> f;
+      dx = ekf.update(sel, &f);
+      st.add(sel, f);
     }
     st.P_post = ekf.P;
     return dx;
