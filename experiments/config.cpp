@@ -267,7 +267,8 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
   auto& s = c.statistics;
   s.comparison_sets = {"same_algorithm", "same_configuration"};
   if (!n) return;
-  r.keys(n, "statistics", {"outliers", "alpha", "comparisons"});
+  r.keys(n, "statistics", {"outliers", "alpha", "comparisons", "all_pairs"});
+  if (n["all_pairs"]) s.all_pairs = r.as<bool>(n["all_pairs"], "all_pairs (true or false)");
   if (const auto& o = n["outliers"]) {
     r.keys(o, "statistics.outliers", {"rule", "k"});
     if (o["rule"]) {

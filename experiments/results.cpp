@@ -137,7 +137,7 @@ void compute_statistics(SweepResults& r) {
       r.cells.push_back(std::move(c));
     }
   for (Metric m : reports::kMetrics)
-    for (std::size_t i = 0; i < r.cells.size(); ++i)
+    for (std::size_t i = 0; r.statistics.all_pairs && i < r.cells.size(); ++i)
       for (std::size_t j = i + 1; j < r.cells.size(); ++j) r.all_pairs.push_back(pair_test(r, i, j, m));
   const auto named = named_pairs(r);
   for (Metric m : reports::kMetrics) {

@@ -142,7 +142,8 @@ std::string results_to_json(const SweepResults& r) {
   j["statistics_options"] = {{"outliers", {{"rule", s.outlier_rule}, {"k", s.outlier_k}}},
                              {"alpha", s.alpha},
                              {"comparison_sets", s.comparison_sets},
-                             {"comparison_pairs", pairs}};
+                             {"comparison_pairs", pairs},
+                             {"all_pairs", s.all_pairs}};
   j["failed_walks"] = r.failed();
   json walks = json::array();
   for (const auto& w : r.walks) walks.push_back(walk_json(w));
@@ -211,6 +212,7 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   r.statistics.outlier_k = get<double>(out, "k", name);
   r.statistics.alpha = get<double>(so, "alpha", name);
   r.statistics.comparison_sets = get<std::vector<std::string>>(so, "comparison_sets", name);
+  r.statistics.all_pairs = !so.contains("all_pairs") || so["all_pairs"].get<bool>();  // older results: on
   for (const auto& c : field(so, "comparison_pairs", name))
     r.statistics.comparison_pairs.emplace_back(get<std::string>(c, "a", name), get<std::string>(c, "b", name));
   for (const auto& w : field(j, "walks", name)) {

@@ -122,6 +122,7 @@ struct StatisticsOptions {
   double alpha = 0.05;
   std::vector<std::string> comparison_sets;  ///< e.g. same_algorithm, same_configuration
   std::vector<std::pair<std::string, std::string>> comparison_pairs;  ///< "LABEL@CODE"
+  bool all_pairs = true;  ///< Welch tests of every pair of cells (off for big grids: cells^2 tests)
 };
 
 /// An owners' published figure for a catalog dataset (configs/datasets/*.yaml).

@@ -60,6 +60,11 @@ TEST_CASE("results: per-cell statistics, outliers and failures") {
   // same_algorithm + same_configuration: 2 + 2 pairs per metric
   CHECK(r.comparisons.size() == 8);
   for (const auto& t : r.comparisons) REQUIRE(t.p_holm);
+  r.statistics.all_pairs = false;  // a big grid's sweep: cells and named comparisons only
+  pdr::experiments::compute_statistics(r);
+  CHECK(r.all_pairs.empty());
+  CHECK(r.comparisons.size() == 8);
+  CHECK(r.cells.size() == 4);
 }
 
 TEST_CASE("results: the 3-sigma rule removes a far walk and names it") {
