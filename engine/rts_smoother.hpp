@@ -44,7 +44,7 @@ template <int N>
 struct RtsUpdate {
   Eigen::Matrix<double, N, kRtsMaxRows> Vt;   ///< V^T = (L^-1 H P)^T D^-1
   MatN<kRtsMaxRows> L;                        ///< unit lower triangular
-  VecN<kRtsMaxRows> Dinv_y;                   ///< D^-1 L^-1 z
+  VecN<kRtsMaxRows> Dinv_y = VecN<kRtsMaxRows>::Zero();  ///< D^-1 L^-1 z (rows past `rows` stay 0: copied, never used)
   std::array<int, kRtsMaxRows> index{};       ///< H = rows `index` of the identity
   int rows = 0;
 
