@@ -12,6 +12,7 @@
 #include "engine/registry.hpp"
 #include "support/shared_data.hpp"
 #include "support/synthetic_walk.hpp"
+#include "support/truth_errors.hpp"
 
 using namespace pdr::engine;
 
@@ -148,38 +149,6 @@ TEST_CASE("too few samples and a foot never at rest are reported as failures", "
   CHECK_THAT(r2.diag.failure, Catch::Contains("no zero-velocity update"));
 }
 
-namespace {
-/// Errors against the truth (shifted to start at 0), both trajectories turned about z by the
-/// heading that best fits the *filtered* one (2D Procrustes), so both are judged in the filter's
-/// frame: horizontal RMS position error, and RMS 3D error of the displacement since the last
-/// stance sample (the swing's shape, what a footstep metric sees).
-struct TruthErrors {
-  double horizontal = 0.0, swing = 0.0;
-};
-std::array<TruthErrors, 2> errors_to_truth(const std::vector<Vec3>& filtered, const std::vector<Vec3>& smoothed,
-                                           const std::vector<Vec3>& truth, const std::vector<std::uint8_t>& stance) {
-  double sxx = 0.0, sxy = 0.0;  // angle maximising sum truth . R p
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    const Vec3 t = truth[k] - truth[0];
-    sxx += filtered[k].x() * t.x() + filtered[k].y() * t.y();
-    sxy += filtered[k].x() * t.y() - filtered[k].y() * t.x();
-  }
-  const double a = std::atan2(sxy, sxx), c = std::cos(a), s = std::sin(a);
-  const auto errors = [&](const std::vector<Vec3>& p) {
-    const auto turned = [&](const Vec3& v) { return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()); };
-    double h = 0.0, sw = 0.0;
-    std::size_t anchor = 0;
-    for (std::size_t k = 0; k < truth.size(); ++k) {
-      if (stance[k]) anchor = k;
-      h += (turned(p[k]) - (truth[k] - truth[0])).head<2>().squaredNorm();
-      sw += (turned(p[k] - p[anchor]) - (truth[k] - truth[anchor])).squaredNorm();
-    }
-    const auto n = static_cast<double>(truth.size());
-    return TruthErrors{std::sqrt(h / n), std::sqrt(sw / n)};
-  };
-  return {errors(filtered), errors(smoothed)};
-}
-}  // namespace
 
 TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter, velocity ~0 at stance, same end",
           "[engine][iez][rts]") {
@@ -189,7 +158,7 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
     auto filter = make_algorithm(id);
     auto smoother = make_algorithm(id);
     REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
-    std::array<TruthErrors, 2> sum{};
+    std::array<pdr::test::TruthErrors, 2> sum{};
     double worst_stance_vel = 0.0, worst_filtered_vel = 0.0;
     for (int i = 1; i <= 4; ++i) {
       const auto walk = pdr::datasets::sim::simulate_walk(req, i);
@@ -199,7 +168,7 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
       REQUIRE(f.ok());
       REQUIRE(s.ok());
       CHECK(s.n_pos.back() == f.n_pos.back());  // the last smoothed state is the filtered one
-      const auto e = errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
+      const auto e = pdr::test::errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
       for (std::size_t j = 0; j < 2; ++j) {
         sum[j].horizontal += e[j].horizontal / 4.0;
         sum[j].swing += e[j].swing / 4.0;

@@ -10,11 +10,13 @@
 #include <random>
 
 #include "datasets/pyshoe_vicon.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
 #include "engine/pyshoe_ins.hpp"
 #include "engine/pyshoe_metrics.hpp"
 #include "engine/registry.hpp"
 #include "engine/stance.hpp"
 #include "tests/support/shared_data.hpp"
+#include "tests/support/truth_errors.hpp"
 
 using namespace pdr::engine;
 using pdr::datasets::Recording;
@@ -162,8 +164,46 @@ TEST_CASE("PYSHOE+RTS on the 56 VICON trials: closer to the truth than PYSHOE, v
   INFO("mean ARMSE 2D filtered " << filtered_armse << " m, smoothed " << smoothed_armse << "; better on "
                                  << trials_better << " of 56; stance |v| 99th percentile smoothed " << v99
                                  << ", filtered " << f99 << " m/s");
-  CHECK(smoothed_armse < filtered_armse);
-  CHECK(trials_better > 28);
+  CHECK(smoothed_armse < filtered_armse);  // measured 54.7 vs 58.9 mm
+  CHECK(trials_better > 28);              // measured 43 of 56
   CHECK(v99 < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s (as the IEZ test)
   CHECK(v99 < f99);
+}
+
+TEST_CASE("PYSHOE+RTS on simulated walks: closer to the truth than PYSHOE, velocity ~0 at stance, same end",
+          "[engine][pyshoe][rts]") {
+  pdr::datasets::sim::SimulationRequest req;  // C33, seed 1, as the IEZ smoother test
+  auto filter = make_algorithm("PYSHOE");
+  REQUIRE(filter->set_parameter("dt", 0.01));  // the simulator's 100 Hz and 9.81 m/s^2
+  REQUIRE(filter->set_parameter("gravity", 9.81));
+  auto smoother = filter->clone();
+  REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
+  std::array<pdr::test::TruthErrors, 2> sum{};
+  double worst_stance_vel = 0.0, worst_filtered_vel = 0.0;
+  for (int i = 1; i <= 4; ++i) {
+    const auto walk = pdr::datasets::sim::simulate_walk(req, i);
+    const auto rec = pdr::datasets::sim::to_recording(walk, 2, req.config);
+    const auto f = filter->run(rec.samples);
+    const auto s = smoother->run(rec.samples);
+    REQUIRE(f.ok());
+    REQUIRE(s.ok());
+    CHECK(s.n_pos.back() == f.n_pos.back());
+    const auto e = pdr::test::errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
+    for (std::size_t j = 0; j < 2; ++j) {
+      sum[j].horizontal += e[j].horizontal / 4.0;
+      sum[j].swing += e[j].swing / 4.0;
+    }
+    for (std::size_t k = 1; k < s.n_pos.size(); ++k)
+      if (s.diag.stance[k]) {
+        worst_stance_vel = std::max(worst_stance_vel, s.diag.n_vel[k].norm());
+        worst_filtered_vel = std::max(worst_filtered_vel, f.diag.n_vel[k].norm());
+      }
+  }
+  INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal << "; swing RMS "
+                                       << sum[0].swing << ", " << sum[1].swing << "; stance |v| smoothed "
+                                       << worst_stance_vel << ", filtered " << worst_filtered_vel << " m/s");
+  CHECK(sum[1].horizontal < sum[0].horizontal);  // measured 165.5 vs 170.8 mm
+  CHECK(sum[1].swing < sum[0].swing);            // measured 33.4 vs 100.4 mm
+  CHECK(worst_stance_vel < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s; measured 0.018 (filtered 0.042)
+  CHECK(worst_stance_vel < worst_filtered_vel);
 }
