@@ -85,7 +85,7 @@ struct PyshoeStepLog {
   Vec3 z = Vec3::Zero();
 };
 
-/// Checkpoint spacing: 64 replayed steps of 2.6 kB stay in cache; checkpoints cost 648 B / 64 =
+/// Checkpoint spacing: 64 replayed steps of 2.9 kB stay in cache; checkpoints cost 648 B / 64 =
 /// 10 bytes per sample (as iez_filter.cpp's kRtsSegment).
 constexpr std::size_t kPyshoeRtsSegment = 64;
 
