@@ -127,8 +127,9 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
 }
 
 /// Checkpoint spacing of the smoother: a replayed segment stays in cache (64 steps of 5.8 kB);
-/// checkpoints cost (1.8 + 0.4) kB / 64 = 35 bytes per sample (15 states: P and IezState). sqrt(n) would save
-/// memory, but on the x-io long walk (168-step segments) the 9-state smoother ran 2 x slower.
+/// checkpoints cost (1.8 + 0.4) kB / 64 = 34 bytes per sample (15 states: P and IezState).
+/// sqrt(n) would save memory, but on the x-io long walk (168-step segments) the 9-state smoother
+/// ran 2 x slower.
 constexpr std::size_t kRtsSegment = 64;
 
 /// Backward pass: replays each segment from its checkpoint with forward_step, then corrects
