@@ -1,5 +1,6 @@
 #include "reports/armse_tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -94,27 +95,58 @@ std::optional<double> grid_metric_value(const WalkRecord& w, const std::string& 
 }
 
 std::string grid_best_markdown(const SweepResults& r) {
+  const auto metric_of = [&](const std::string& base) {
+    const auto it = r.grid_best_by.find(base);
+    return it != r.grid_best_by.end() ? it->second : std::string(kDefaultGridMetric);
+  };
+  const auto is_metres = [](const std::string& metric) { return metric != "EP" && metric != "abs_ED"; };
+  const auto text = [&](const std::string& metric, double x) {  // metres shown in mm
+    char buf[32];
+    std::snprintf(buf, sizeof buf, is_metres(metric) ? "%.3f mm" : "%.6f", is_metres(metric) ? 1000.0 * x : x);
+    return std::string(buf);
+  };
+  const auto mean_median_of = [&](const std::string& metric, const std::vector<double>& v) {
+    if (v.empty()) return std::string("- | -");
+    const auto d = stats::describe(v);
+    return text(metric, d.mean) + " | " + text(metric, d.median);
+  };
   struct Best {
     std::string value;
     double figure = 0.0;
   };
-  const auto metric_of = [&](const WalkRecord& w) {
-    const auto it = r.grid_best_by.find(w.grid_base);
-    return it != r.grid_best_by.end() ? it->second : std::string(kDefaultGridMetric);
+  struct Value {  // one grid value of one entry, over the recordings
+    std::string value;
+    double sum = 0.0;
+    std::size_t ok = 0;
   };
   std::vector<std::pair<std::string, std::string>> order;  // (grid base, walk)
   std::map<std::pair<std::string, std::string>, Best> best;
-  std::map<std::string, std::string> metric_of_base;
+  std::vector<std::string> entries, ids;             // in the order met
+  std::map<std::string, std::string> id_of;          // grid base -> algorithm id
+  std::map<std::string, std::vector<Value>> values;  // grid base -> its values, as listed
+  std::map<std::string, std::size_t> recordings;     // grid base -> recordings with a figure
   for (const auto& w : r.walks) {  // job order: within a recording, grid values in the order listed
     if (w.grid_base.empty()) continue;
-    const auto metric = metric_of(w);
-    const auto v = grid_metric_value(w, metric);
-    if (!v) continue;
-    metric_of_base[w.grid_base] = metric;
+    if (!id_of.count(w.grid_base)) {
+      entries.push_back(w.grid_base);
+      id_of[w.grid_base] = w.algorithm_id;
+      if (std::find(ids.begin(), ids.end(), w.algorithm_id) == ids.end()) ids.push_back(w.algorithm_id);
+    }
+    auto& vs = values[w.grid_base];
+    auto v = std::find_if(vs.begin(), vs.end(), [&](const Value& x) { return x.value == w.grid_value; });
+    if (v == vs.end()) v = vs.insert(vs.end(), Value{w.grid_value});
+    const auto figure = grid_metric_value(w, metric_of(w.grid_base));
+    if (!figure) continue;
+    v->sum += *figure;
+    ++v->ok;
     const auto key = std::make_pair(w.grid_base, w.walk);
-    auto [it, fresh] = best.try_emplace(key, Best{w.grid_value, *v});
-    if (fresh) order.push_back(key);
-    else if (*v <= it->second.figure) it->second = {w.grid_value, *v};  // ties: the later value
+    auto [it, fresh] = best.try_emplace(key, Best{w.grid_value, *figure});
+    if (fresh) {
+      order.push_back(key);
+      ++recordings[w.grid_base];
+    } else if (*figure <= it->second.figure) {
+      it->second = {w.grid_value, *figure};  // ties: the later value
+    }
   }
   if (order.empty()) return {};
   std::string s = "## Threshold search: the best grid value per recording\n\n"
@@ -124,11 +156,42 @@ std::string grid_best_markdown(const SweepResults& r) {
                   "| entry | recording | best value | best_by | figure |\n|---|---|---:|---|---:|\n";
   for (const auto& key : order) {
     const auto& b = best[key];
-    const auto& metric = metric_of_base[key.first];
-    const bool metres = metric != "EP" && metric != "abs_ED";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, metres ? "%.3f mm" : "%.6f", metres ? 1000.0 * b.figure : b.figure);
-    s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + metric + " | " + buf + " |\n";
+    const auto metric = metric_of(key.first);
+    s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + metric + " | " + text(metric, b.figure) + " |\n";
+  }
+  // Two ways to tune: one value for every recording (the value with the smallest mean figure among
+  // those that gave one on all of them; ties to the later value), or a value per recording (the
+  // mean of the per-recording bests, as PyShoe's stored best_error); per algorithm id and
+  // best_by, also the best entry per recording (over detectors, as best_error is).
+  s += "\n## Threshold search: one value for all recordings, or tuned per recording\n\n"
+       "| entry | best_by | recordings | best single value | its mean | tuned per recording: mean | median |\n"
+       "|---|---|---:|---:|---:|---:|---:|\n";
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> best_of_id;  // (id, metric) -> walk -> min
+  std::vector<std::pair<std::string, std::string>> id_metrics;
+  for (const auto& e : entries) {
+    const auto metric = metric_of(e);
+    const std::size_t n = recordings[e];
+    const Value* single = nullptr;
+    for (const auto& v : values[e])
+      if (n > 0 && v.ok == n && (!single || v.sum <= single->sum)) single = &v;
+    const auto id_metric = std::make_pair(id_of[e], metric);
+    if (std::find(id_metrics.begin(), id_metrics.end(), id_metric) == id_metrics.end()) id_metrics.push_back(id_metric);
+    std::vector<double> per;
+    for (const auto& key : order)
+      if (key.first == e) {
+        const double f = best[key].figure;
+        per.push_back(f);
+        auto [it, fresh] = best_of_id[id_metric].try_emplace(key.second, f);
+        if (!fresh) it->second = std::min(it->second, f);
+      }
+    s += "| " + e + " | " + metric + " | " + std::to_string(n) + " | " + (single ? single->value : "-") + " | " +
+         (single ? text(metric, single->sum / static_cast<double>(n)) : "-") + " | " + mean_median_of(metric, per) + " |\n";
+  }
+  for (const auto& [id, metric] : id_metrics) {
+    std::vector<double> per;
+    for (const auto& [walk, f] : best_of_id[{id, metric}]) per.push_back(f);
+    s += "| " + id + ", best entry per recording | " + metric + " | " + std::to_string(per.size()) + " | | | " +
+         mean_median_of(metric, per) + " |\n";
   }
   return s;
 }

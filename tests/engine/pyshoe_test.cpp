@@ -2,6 +2,7 @@
 // pyshoe.md s2): stance counts, alignment index, aligned trajectory every 100th sample to 1e-9 m
 // and ARMSE to 1e-12 m on three trials; and the stored labels of all 56 trials x 5 detectors
 // recomputed from imu (and gt, ts for VICON) with W = 5 and the stored G.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -9,11 +10,13 @@
 #include <random>
 
 #include "datasets/pyshoe_vicon.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
 #include "engine/pyshoe_ins.hpp"
 #include "engine/pyshoe_metrics.hpp"
 #include "engine/registry.hpp"
 #include "engine/stance.hpp"
 #include "tests/support/shared_data.hpp"
+#include "tests/support/truth_errors.hpp"
 
 using namespace pdr::engine;
 using pdr::datasets::Recording;
@@ -117,4 +120,90 @@ TEST_CASE("PyShoe's detectors reproduce the stored labels of all 56 trials x 5 d
   }
   CHECK(cases == 280);
   CHECK(equal == 280);
+}
+
+TEST_CASE("PYSHOE+RTS on the 56 VICON trials: closer to the truth than PYSHOE, velocity ~0 at stance, same end",
+          "[engine][pyshoe][rts][shared]") {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(pdr::test::shared_file("datasets/pyshoe-vicon")))
+    if (e.path().extension() == ".mat") files.push_back(e.path().string());
+  REQUIRE(files.size() == 56);
+  double filtered_armse = 0.0, smoothed_armse = 0.0;
+  std::vector<double> stance_vel, filtered_vel;  // |v| at every stance sample [m/s]
+  std::size_t trials_better = 0;
+  for (const auto& f : files) {
+    INFO(f);
+    const auto rec = pdr::datasets::read_pyshoe_vicon(f);
+    const double G = rec.scalars.at("G_shoe_opt");  // each trial's stored SHOE threshold
+    auto smoother = pyshoe_with("shoe", G);
+    REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
+    const auto a = pyshoe_with("shoe", G)->run(input_of(rec));
+    const auto b = smoother->run(input_of(rec));
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    CHECK(b.n_pos.back() == a.n_pos.back());  // the last smoothed state is the filtered one
+    CHECK(b.diag.stance == a.diag.stance);
+    const auto sa = pyshoe_score(pyshoe_frame(a.n_pos), truth_of(rec));
+    const auto sb = pyshoe_score(pyshoe_frame(b.n_pos), truth_of(rec));
+    filtered_armse += sa.armse_2d_m / 56.0;
+    smoothed_armse += sb.armse_2d_m / 56.0;
+    trials_better += sb.armse_2d_m < sa.armse_2d_m;
+    for (std::size_t k = 1; k < b.n_pos.size(); ++k)
+      if (b.diag.stance[k]) {
+        stance_vel.push_back(b.diag.n_vel[k].norm());
+        filtered_vel.push_back(a.diag.n_vel[k].norm());
+      }
+  }
+  // Real stances are labelled by a detector, so a few labelled samples are not at rest (the
+  // largest |v| at stance is 0.55 m/s filtered): judged by the 99th percentile, not the maximum.
+  const auto p99 = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() * 99 / 100];
+  };
+  const double v99 = p99(stance_vel), f99 = p99(filtered_vel);
+  INFO("mean ARMSE 2D filtered " << filtered_armse << " m, smoothed " << smoothed_armse << "; better on "
+                                 << trials_better << " of 56; stance |v| 99th percentile smoothed " << v99
+                                 << ", filtered " << f99 << " m/s");
+  CHECK(smoothed_armse < filtered_armse);  // measured 54.7 vs 58.9 mm
+  CHECK(trials_better > 28);              // measured 43 of 56
+  CHECK(v99 < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s (as the IEZ test)
+  CHECK(v99 < f99);
+}
+
+TEST_CASE("PYSHOE+RTS on simulated walks: closer to the truth than PYSHOE, velocity ~0 at stance, same end",
+          "[engine][pyshoe][rts]") {
+  pdr::datasets::sim::SimulationRequest req;  // C33, seed 1, as the IEZ smoother test
+  auto filter = make_algorithm("PYSHOE");
+  REQUIRE(filter->set_parameter("dt", 0.01));  // the simulator's 100 Hz and 9.81 m/s^2
+  REQUIRE(filter->set_parameter("gravity", 9.81));
+  auto smoother = filter->clone();
+  REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
+  std::array<pdr::test::TruthErrors, 2> sum{};
+  double worst_stance_vel = 0.0, worst_filtered_vel = 0.0;
+  for (int i = 1; i <= 4; ++i) {
+    const auto walk = pdr::datasets::sim::simulate_walk(req, i);
+    const auto rec = pdr::datasets::sim::to_recording(walk, 2, req.config);
+    const auto f = filter->run(rec.samples);
+    const auto s = smoother->run(rec.samples);
+    REQUIRE(f.ok());
+    REQUIRE(s.ok());
+    CHECK(s.n_pos.back() == f.n_pos.back());
+    const auto e = pdr::test::errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
+    for (std::size_t j = 0; j < 2; ++j) {
+      sum[j].horizontal += e[j].horizontal / 4.0;
+      sum[j].swing += e[j].swing / 4.0;
+    }
+    for (std::size_t k = 1; k < s.n_pos.size(); ++k)
+      if (s.diag.stance[k]) {
+        worst_stance_vel = std::max(worst_stance_vel, s.diag.n_vel[k].norm());
+        worst_filtered_vel = std::max(worst_filtered_vel, f.diag.n_vel[k].norm());
+      }
+  }
+  INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal << "; swing RMS "
+                                       << sum[0].swing << ", " << sum[1].swing << "; stance |v| smoothed "
+                                       << worst_stance_vel << ", filtered " << worst_filtered_vel << " m/s");
+  CHECK(sum[1].horizontal < sum[0].horizontal);  // measured 165.5 vs 170.8 mm
+  CHECK(sum[1].swing < sum[0].swing);            // measured 33.4 vs 100.4 mm
+  CHECK(worst_stance_vel < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s; measured 0.018 (filtered 0.042)
+  CHECK(worst_stance_vel < worst_filtered_vel);
 }

@@ -154,7 +154,7 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     // above what they give here: XIO 0.385 (on the 20 unclipped real walks 0.037-0.092, a
     // simulator gap the README records; 0.25 before the heel-strike ring of issue 18), PYSHOE
     // 0.401 (PyShoe's MicroStrain noise and SHOE threshold on an MPU-6050; 0.31 before).
-    const double bound = a.id() == "XIO" ? 0.435 : a.id() == "PYSHOE" ? 0.451 : 0.1;
+    const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : 0.1;  // and PYSHOE+RTS
     CHECK(abs_ed < bound);
   });
 }

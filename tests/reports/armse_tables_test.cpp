@@ -1,3 +1,5 @@
+// The ARMSE and threshold-search tables (reports/armse_tables.hpp) on small made-up runs whose
+// answers are worked out by hand below.
 #include "reports/armse_tables.hpp"
 
 #include <catch2/catch.hpp>
@@ -35,6 +37,19 @@ SweepResults grid_sweep(const std::string& best_by) {
   r.walks[2].truth = {{"ate_2d_m", 0.3}};
   r.walks[0].EP = 0.01, r.walks[1].EP = 0.03, r.walks[2].EP = 0.02;
   return r;
+}
+
+/// One grid run of entry `base` on recording `walk`.
+WalkRecord run(const std::string& base, const std::string& value, const std::string& walk, double armse_2d) {
+  WalkRecord w;
+  w.algorithm = base + "/" + value;
+  w.algorithm_id = "PYSHOE";
+  w.walk = walk;
+  w.grid_base = base;
+  w.grid_value = value;
+  w.armse_2d_m = armse_2d;
+  w.armse_3d_m = armse_2d;
+  return w;
 }
 }  // namespace
 
@@ -93,4 +108,26 @@ TEST_CASE("grid metrics: every truth figure without its unit suffix, and EP, abs
   CHECK_FALSE(grid_metric_value(w, "armse_2d"));
   w.failure = "diverged";
   CHECK_FALSE(grid_metric_value(w, "abs_ED"));
+}
+
+TEST_CASE("threshold search: one value for all recordings, tuned per recording, best detector per recording",
+          "[reports][armse]") {
+  SweepResults r;
+  // shoe: value 1e6 is best on t1 (0.030), 1e8 on t2 (0.050); the single best is 1e7
+  // (mean 0.045 against 0.0525 and 0.0555). ared: 0.1 only, 0.040 on t1 and 0.070 on t2.
+  r.walks = {run("P/shoe", "1e6", "t1", 0.030), run("P/shoe", "1e7", "t1", 0.035), run("P/shoe", "1e8", "t1", 0.051),
+             run("P/shoe", "1e6", "t2", 0.075), run("P/shoe", "1e7", "t2", 0.055), run("P/shoe", "1e8", "t2", 0.050),
+             run("P/ared", "0.1", "t1", 0.040), run("P/ared", "0.1", "t2", 0.070)};
+  auto failed = run("P/ared", "0.2", "t1", 0.010);  // a value that failed on one recording is never the single best
+  failed.failure = "diverged";
+  r.walks.push_back(failed);
+  r.walks.push_back(run("P/ared", "0.2", "t2", 0.001));
+  const auto md = grid_best_markdown(r);
+  INFO(md);
+  CHECK_THAT(md, Catch::Contains("| P/shoe | t1 | 1e6 | armse_2d | 30.000 mm |"));
+  CHECK_THAT(md, Catch::Contains("| P/shoe | t2 | 1e8 | armse_2d | 50.000 mm |"));
+  CHECK_THAT(md, Catch::Contains("| P/shoe | armse_2d | 2 | 1e7 | 45.000 mm | 40.000 mm | 40.000 mm |"));
+  CHECK_THAT(md, Catch::Contains("| P/ared | armse_2d | 2 | 0.1 | 55.000 mm | 20.500 mm | 20.500 mm |"));  // per recording: 40 and 1 mm
+  // over both entries: t1 min(30, 40) = 30, t2 min(50, 1) = 1
+  CHECK_THAT(md, Catch::Contains("| PYSHOE, best entry per recording | armse_2d | 2 | | | 15.500 mm | 15.500 mm |"));
 }
