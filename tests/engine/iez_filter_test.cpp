@@ -158,27 +158,11 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
     auto filter = make_algorithm(id);
     auto smoother = make_algorithm(id);
     REQUIRE(smoother->set_parameter("smoother.rts", 1.0));
-    std::array<pdr::test::TruthErrors, 2> sum{};
-    double worst_stance_vel = 0.0, worst_filtered_vel = 0.0;
-    for (int i = 1; i <= 4; ++i) {
-      const auto walk = pdr::datasets::sim::simulate_walk(req, i);
-      const auto rec = pdr::datasets::sim::to_recording(walk, 2, req.config);
-      const auto f = filter->run(rec.samples);
-      const auto s = smoother->run(rec.samples);
-      REQUIRE(f.ok());
-      REQUIRE(s.ok());
-      CHECK(s.n_pos.back() == f.n_pos.back());  // the last smoothed state is the filtered one
-      const auto e = pdr::test::errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
-      for (std::size_t j = 0; j < 2; ++j) {
-        sum[j].horizontal += e[j].horizontal / 4.0;
-        sum[j].swing += e[j].swing / 4.0;
-      }
-      for (std::size_t k = 0; k < s.n_pos.size(); ++k)
-        if (s.diag.stance[k]) {
-          worst_stance_vel = std::max(worst_stance_vel, s.diag.n_vel[k].norm());
-          worst_filtered_vel = std::max(worst_filtered_vel, f.diag.n_vel[k].norm());
-        }
-    }
+    const auto c = pdr::test::compare_on_walks(*filter, *smoother, req, 4);
+    REQUIRE(c.all_ok);
+    CHECK(c.same_end);
+    const auto& sum = c.mean;
+    const double worst_stance_vel = c.worst_stance_speed_smoothed, worst_filtered_vel = c.worst_stance_speed_filtered;
     INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal
                                          << "; swing RMS " << sum[0].swing << ", " << sum[1].swing
                                          << "; stance |v| smoothed " << worst_stance_vel << ", filtered "

@@ -1,11 +1,14 @@
 #pragma once
 // Errors of a filtered and a smoothed trajectory against a simulated walk's truth, for the
 // smoother tests of the IEZ filters and PYSHOE (tests/engine).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "datasets/sim/simulated_dataset.hpp"
+#include "engine/algorithm.hpp"
 #include "engine/types.hpp"
 
 namespace pdr::test {
@@ -41,6 +44,41 @@ inline std::array<TruthErrors, 2> errors_to_truth(const std::vector<Vec3>& filte
     return TruthErrors{std::sqrt(h / n), std::sqrt(sw / n)};
   };
   return {errors(filtered), errors(smoothed)};
+}
+
+/// A filter and its smoothed twin on simulated walks 1..walks of `req` (IMU 2): the mean errors
+/// against the truth (filtered, smoothed), the worst speed at a stance sample of each, whether
+/// every run succeeded and every smoothed run ends where its filter does.
+struct SmootherComparison {
+  std::array<TruthErrors, 2> mean{};
+  double worst_stance_speed_filtered = 0.0, worst_stance_speed_smoothed = 0.0;  // m/s
+  bool all_ok = true, same_end = true;
+};
+inline SmootherComparison compare_on_walks(const engine::Algorithm& filter, const engine::Algorithm& smoother,
+                                           const datasets::sim::SimulationRequest& req, int walks) {
+  SmootherComparison out;
+  for (int i = 1; i <= walks; ++i) {
+    const auto walk = datasets::sim::simulate_walk(req, i);
+    const auto rec = datasets::sim::to_recording(walk, 2, req.config);
+    const auto f = filter.run(rec.samples);
+    const auto s = smoother.run(rec.samples);
+    if (!f.ok() || !s.ok()) {
+      out.all_ok = false;
+      return out;
+    }
+    out.same_end = out.same_end && s.n_pos.back() == f.n_pos.back();  // the last smoothed state is the filtered one
+    const auto e = errors_to_truth(f.n_pos, s.n_pos, walk.truth.n_pos, f.diag.stance);
+    for (std::size_t j = 0; j < 2; ++j) {
+      out.mean[j].horizontal += e[j].horizontal / walks;
+      out.mean[j].swing += e[j].swing / walks;
+    }
+    for (std::size_t k = 1; k < s.n_pos.size(); ++k)
+      if (s.diag.stance[k]) {
+        out.worst_stance_speed_smoothed = std::max(out.worst_stance_speed_smoothed, s.diag.n_vel[k].norm());
+        out.worst_stance_speed_filtered = std::max(out.worst_stance_speed_filtered, f.diag.n_vel[k].norm());
+      }
+  }
+  return out;
 }
 
 }  // namespace pdr::test
