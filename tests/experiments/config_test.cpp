@@ -153,3 +153,37 @@ TEST_CASE("config: a grid's best_by names the metric of the best-value table, ch
   CHECK(error_line(head + "  - label: A\n    id: PYSHOE\n    best_by: armse_2d\n", &msg) == 8);
   CHECK_THAT(msg, Catch::Contains("this entry has no grid"));
 }
+
+TEST_CASE("config: configs/pyshoe-single.yaml gives every ZUPT filter PyShoe's own SHOE grid", "[shared]") {
+  // The goal "one threshold for all trials" compares with PyShoe's filter at the best value of
+  // its grid (run_threshold_optimization.py), so every entry must run exactly that grid, as
+  // configs/pyshoe-grid.yaml writes it out; the IEZ filters use PyShoe's 20-sample alignment.
+  const std::string data = pdr::test::shared_dir() + "/datasets";
+  const auto single = pdr::experiments::load_sweep_config(std::string(PDR_SOURCE_DIR) + "/configs/pyshoe-single.yaml",
+                                                          std::nullopt, data);
+  const auto grid = pdr::experiments::load_sweep_config(std::string(PDR_SOURCE_DIR) + "/configs/pyshoe-grid.yaml",
+                                                        std::nullopt, data);
+  const auto values = [](const pdr::experiments::SweepConfig& c, const std::string& base) {
+    std::vector<std::string> v;
+    for (const auto& a : c.algorithms)
+      if (a.grid_base == base) v.push_back(a.grid_value);
+    return v;
+  };
+  const auto shoe = values(grid, "PYSHOE/shoe");
+  const auto ared = values(grid, "PYSHOE/ared");
+  REQUIRE(shoe.size() == 144);  // PyShoe's SHOE grid (pyshoe-grid.yaml's header)
+  REQUIRE(ared.size() == 112);
+  for (const char* id : {"PYSHOE", "PYSHOE+RTS", "9IEZ", "9IEZ+MAD", "15IEZ+ZARU", "15IEZ+ZARU+MAD", "9IEZ+RTS",
+                         "15IEZ+ZARU+RTS"})
+    CHECK(values(single, std::string(id) + "/shoe") == shoe);
+  for (const char* id : {"15IEZ+ZARU", "15IEZ+ZARU+RTS"}) CHECK(values(single, std::string(id) + "/ared") == ared);
+  CHECK(single.algorithms.size() == 8 * shoe.size() + 2 * ared.size());
+  for (const auto& a : single.algorithms) {
+    const auto has = [&](const std::string& key, const std::string& value) {
+      return std::find(a.parameters.begin(), a.parameters.end(), std::make_pair(key, value)) != a.parameters.end();
+    };
+    CHECK((a.id.rfind("PYSHOE", 0) == 0 || has("alignment.samples", "20")));
+    CHECK((has("stance.detector", "shoe") || has("stance.detector", "ared")));  // neither VICON nor labels
+    CHECK_FALSE(has("floor.level", "true"));
+  }
+}
