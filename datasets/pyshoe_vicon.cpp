@@ -68,8 +68,10 @@ CsvFormat pyshoe_vicon_format() {
   f.name = "pyshoe-vicon";
   f.nominal_rate_hz = 200.0;
   // PyShoe integrates with T = 1/200 s whatever `ts` says (pyshoe.md s2); the paper's detector
-  // window keeps its 0.1 s (10 samples at the paper's 100 Hz).
-  f.algorithm_settings = {{"dt", "0.005"}, {"stance.window_s", "0.1"}};
+  // window keeps its 0.1 s (10 samples at the paper's 100 Hz). The alignment takes PyShoe's own
+  // start window, the first 20 samples (0.1 s, pyshoe.md s4.2): in 8 of the 56 trials the foot
+  // moves before the IEZ filters' default 200 samples (1 s here) are over.
+  f.algorithm_settings = {{"dt", "0.005"}, {"alignment.seconds", "0.1"}, {"stance.window_s", "0.1"}};
   return f;
 }
 

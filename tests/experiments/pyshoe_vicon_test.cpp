@@ -48,6 +48,24 @@ TEST_CASE("walk --format pyshoe-vicon prints PyShoe's stance count and ARMSE", "
   }
 }
 
+TEST_CASE("the trials' format aligns the IEZ filters on PyShoe's 0.1 s start window", "[experiments][pyshoe][shared]") {
+  // On 2017-11-22-11-52-02 the foot moves after 66 samples (0.33 s): an alignment over the IEZ
+  // filters' default 1 s averages the motion into the attitude and the gyro bias.
+  TempDir dir;
+  const auto walk = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"walk", pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-52-02.mat"),
+                                  "--format", "pyshoe-vicon", "--algorithm", "9IEZ", "--set", "stance.detector=shoe",
+                                  "--set", "stance.threshold=3.25e7"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_pdrbench(dir, args);
+    INFO("stderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    return nlohmann::json::parse(r.out)["armse_2d_m"].get<double>();
+  };
+  CHECK(walk({}) < 0.1);                                    // m; measured 0.040
+  CHECK(walk({"--set", "alignment.seconds=1"}) > 1.0);  // m; measured 3.14
+}
+
 TEST_CASE("bench takes --format and --set as walk does", "[experiments][pyshoe][shared]") {
   TempDir dir;
   const auto r = run_pdrbench(dir, {"bench", pdr::test::shared_file(kTrial), "--format", "pyshoe-vicon", "--algorithm",
