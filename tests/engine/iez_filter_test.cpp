@@ -149,7 +149,6 @@ TEST_CASE("too few samples and a foot never at rest are reported as failures", "
   CHECK_THAT(r2.diag.failure, Catch::Contains("no zero-velocity update"));
 }
 
-
 TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter, velocity ~0 at stance, same end",
           "[engine][iez][rts]") {
   pdr::datasets::sim::SimulationRequest req;  // C33, seed 1: the paper sweep's walks
@@ -161,12 +160,8 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
     const auto c = pdr::test::compare_on_walks(*filter, *smoother, req, 4);
     REQUIRE(c.all_ok);
     CHECK(c.same_end);
+    INFO(c.describe());
     const auto& sum = c.mean;
-    const double worst_stance_vel = c.worst_stance_speed_smoothed, worst_filtered_vel = c.worst_stance_speed_filtered;
-    INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal
-                                         << "; swing RMS " << sum[0].swing << ", " << sum[1].swing
-                                         << "; stance |v| smoothed " << worst_stance_vel << ", filtered "
-                                         << worst_filtered_vel << " m/s");
     // The whole-walk error is the heading drift's, which the smoother does not observe: it moves
     // it by a few mm either way (measured 185.7 -> 189.9 mm for 9IEZ, 196.6 -> 195.6 mm for
     // 15IEZ+ZARU; the heel-strike ring's velocity error arrives at the end of the swing, where
@@ -176,8 +171,8 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
     // The first stance samples still carry the ring's aliased velocity, which the smoother can
     // only split between them: on the unclipped real walks (9IEZ + RTS) the worst stance |v| is
     // 0.052-0.086 m/s (12 of 14 walks; 0.32-0.35 on the C33 file), measured here 0.081, 0.080.
-    CHECK(worst_stance_vel < 0.1);  // m/s
-    CHECK(worst_stance_vel < worst_filtered_vel);
+    CHECK(c.worst_stance_speed_smoothed < 0.1);  // m/s
+    CHECK(c.worst_stance_speed_smoothed < c.worst_stance_speed_filtered);
   }
 }
 

@@ -181,13 +181,10 @@ TEST_CASE("PYSHOE+RTS on simulated walks: closer to the truth than PYSHOE, veloc
   const auto c = pdr::test::compare_on_walks(*filter, *smoother, req, 4);
   REQUIRE(c.all_ok);
   CHECK(c.same_end);
+  INFO(c.describe());
   const auto& sum = c.mean;
-  const double worst_stance_vel = c.worst_stance_speed_smoothed, worst_filtered_vel = c.worst_stance_speed_filtered;
-  INFO("mean horizontal RMS filtered " << sum[0].horizontal << " m, smoothed " << sum[1].horizontal << "; swing RMS "
-                                       << sum[0].swing << ", " << sum[1].swing << "; stance |v| smoothed "
-                                       << worst_stance_vel << ", filtered " << worst_filtered_vel << " m/s");
   CHECK(sum[1].horizontal < sum[0].horizontal);  // measured 197.4 vs 200.5 mm
   CHECK(sum[1].swing < sum[0].swing);            // measured 49.5 vs 139.6 mm
-  CHECK(worst_stance_vel < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s; measured 0.020 (filtered 0.067)
-  CHECK(worst_stance_vel < worst_filtered_vel);
+  CHECK(c.worst_stance_speed_smoothed < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s; measured 0.020 (filtered 0.067)
+  CHECK(c.worst_stance_speed_smoothed < c.worst_stance_speed_filtered);
 }

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "datasets/sim/simulated_dataset.hpp"
@@ -53,6 +55,15 @@ struct SmootherComparison {
   std::array<TruthErrors, 2> mean{};
   double worst_stance_speed_filtered = 0.0, worst_stance_speed_smoothed = 0.0;  // m/s
   bool all_ok = true, same_end = true;
+
+  /// The figures, for a test's INFO.
+  std::string describe() const {
+    std::ostringstream o;
+    o << "mean horizontal RMS filtered " << mean[0].horizontal << " m, smoothed " << mean[1].horizontal
+      << "; swing RMS " << mean[0].swing << ", " << mean[1].swing << "; stance |v| smoothed "
+      << worst_stance_speed_smoothed << ", filtered " << worst_stance_speed_filtered << " m/s";
+    return o.str();
+  }
 };
 inline SmootherComparison compare_on_walks(const engine::Algorithm& filter, const engine::Algorithm& smoother,
                                            const datasets::sim::SimulationRequest& req, int walks) {
