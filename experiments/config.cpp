@@ -288,8 +288,9 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
   auto& s = c.statistics;
   s.comparison_sets = {"same_algorithm", "same_configuration"};
   if (!n) return;
-  r.keys(n, "statistics", {"outliers", "alpha", "comparisons", "all_pairs"});
+  r.keys(n, "statistics", {"outliers", "alpha", "comparisons", "all_pairs", "welch_tables"});
   if (n["all_pairs"]) s.all_pairs = r.as<bool>(n["all_pairs"], "all_pairs (true or false)");
+  if (n["welch_tables"]) s.welch_tables = r.as<bool>(n["welch_tables"], "welch_tables (true or false)");
   if (const auto& o = n["outliers"]) {
     r.keys(o, "statistics.outliers", {"rule", "k"});
     if (o["rule"]) {

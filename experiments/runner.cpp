@@ -419,7 +419,11 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
                                                     : static_cast<double>(run.diag.stance_samples) /
                                                           static_cast<double>(rec.samples.size());
         TruthPaths paths;
-        if (ref.kind == DatasetKind::kCatalog) w.truth = truth_figures(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
+        // Every walk with a truth beyond its length is scored against it (the reports show each
+        // such dataset); EP and ED above already cover a length.
+        if (ref.kind == DatasetKind::kCatalog || (!std::holds_alternative<datasets::LengthTruth>(rec.truth) &&
+                                                  !std::holds_alternative<std::monostate>(rec.truth)))
+          w.truth = truth_figures(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
         if (c.outputs.figures) {
           w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
           w.aligned_path = downsample(paths.estimate, c.outputs.trajectory_stride);

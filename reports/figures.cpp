@@ -1,6 +1,7 @@
 #include "reports/figures.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -13,9 +14,19 @@ namespace pdr::reports {
 
 namespace {
 
-constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                                    "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
-const char* color(std::size_t i) { return kPalette[i % (sizeof kPalette / sizeof kPalette[0])]; }
+// Matplotlib's tab10, then ten more picked greedily for the largest CIE76 distance to those
+// before them (pale ones and black, the truth's colour, excluded): at least 26 apart pairwise.
+constexpr std::array<const char*, kSeriesColors> kPalette = {
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22",
+    "#ff00ff", "#f99379", "#c2b280", "#008856", "#a1caf1", "#b3446c", "#800000", "#9a6324", "#4363d8", "#808000"};
+const char* color(std::size_t i) { return kPalette[i % kPalette.size()]; }
+
+/// One log10 axis when the positive values spread over more than a decade (and none is <= 0).
+bool wants_log_axis(const std::vector<double>& v) {
+  if (v.empty()) return false;
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return *lo > 0.0 && *hi / *lo > 10.0;
+}
 
 std::string f1(double x) {
   char buf[32];
@@ -72,14 +83,27 @@ std::string line(double x1, double y1, double x2, double y2, const char* stroke 
          "\" stroke=\"" + stroke + "\" stroke-width=\"" + f1(width) + "\"" + extra + "/>\n";
 }
 
-/// Frame, grid, ticks and axis titles.
-std::string axes(const Frame& f, const std::string& xlabel, const std::string& ylabel, bool xticks = true) {
+/// Frame, grid, ticks and axis titles; `log_y`: the y data are log10 of the values, ticked at
+/// 1, 2 and 5 times each power of ten.
+std::string axes(const Frame& f, const std::string& xlabel, const std::string& ylabel, bool xticks = true,
+                 bool log_y = false) {
   std::string s = "<rect x=\"" + f1(f.x0) + "\" y=\"" + f1(f.y0) + "\" width=\"" + f1(f.w) + "\" height=\"" +
                   f1(f.h) + "\" fill=\"#fff\" stroke=\"#444\"/>\n";
-  const double ys = nice_step(f.ymax - f.ymin, 5);
-  for (double y = std::ceil(f.ymin / ys) * ys; y <= f.ymax + ys * 1e-9; y += ys) {
-    s += line(f.x0, f.py(y), f.x0 + f.w, f.py(y), "#e4e4e4");
-    s += text(f.x0 - 5, f.py(y) + 4, tick_text(y, ys), "end", 11);
+  if (log_y) {
+    for (double decade = std::floor(f.ymin); decade <= f.ymax; decade += 1.0)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double y = decade + std::log10(m);
+        if (y < f.ymin || y > f.ymax) continue;
+        const double value = std::pow(10.0, y);
+        s += line(f.x0, f.py(y), f.x0 + f.w, f.py(y), m == 1.0 ? "#cfcfcf" : "#ededed");
+        s += text(f.x0 - 5, f.py(y) + 4, tick_text(value, std::pow(10.0, decade)), "end", 11);
+      }
+  } else {
+    const double ys = nice_step(f.ymax - f.ymin, 5);
+    for (double y = std::ceil(f.ymin / ys) * ys; y <= f.ymax + ys * 1e-9; y += ys) {
+      s += line(f.x0, f.py(y), f.x0 + f.w, f.py(y), "#e4e4e4");
+      s += text(f.x0 - 5, f.py(y) + 4, tick_text(y, ys), "end", 11);
+    }
   }
   if (xticks) {
     const double xs = nice_step(f.xmax - f.xmin, 5);
@@ -174,12 +198,21 @@ Figure box_figure(const std::string& file, const std::string& title, const std::
   const double W = std::max(520.0, left + slot * double(groups.size()) + 40);
   const bool rotate = groups.size() > 8;
   const double H = top + plot_h + (rotate ? 120 : 60) + (legend.empty() ? 0 : 20);
-  double vmax = 0.0;
-  for (const auto& g : groups)
-    for (double v : g.values) vmax = std::max(vmax, v);
-  Frame f{left, top, slot * double(groups.size()), plot_h, 0.0, double(groups.size()), 0.0, vmax > 0 ? vmax * 1.05 : 1.0};
+  std::vector<double> all;
+  for (const auto& g : groups) all.insert(all.end(), g.values.begin(), g.values.end());
+  // Heavy-tailed errors on a linear axis show one flat box and a cloud of outliers.
+  const bool log_y = wants_log_axis(all);
+  const auto y_of = [&](double v) { return log_y ? std::log10(v) : v; };
+  double ymin = 0.0, ymax = 1.0;
+  if (log_y) {
+    const auto [lo, hi] = std::minmax_element(all.begin(), all.end());
+    ymin = std::log10(*lo) - 0.05, ymax = std::log10(*hi) + 0.05;
+  } else if (const double vmax = all.empty() ? 0.0 : *std::max_element(all.begin(), all.end()); vmax > 0) {
+    ymax = vmax * 1.05;
+  }
+  Frame f{left, top, slot * double(groups.size()), plot_h, 0.0, double(groups.size()), ymin, ymax};
   std::string body = text(W / 2, 24, title, "middle", 16, " font-weight=\"bold\"");
-  body += axes(f, "", ylabel, false);
+  body += axes(f, "", log_y ? ylabel + " (log scale)" : ylabel, false, log_y);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const auto& g = groups[i];
     const double xc = f.px(double(i) + 0.5), half = slot * 0.3;
@@ -191,19 +224,21 @@ Figure box_figure(const std::string& file, const std::string& title, const std::
     if (g.values.empty()) continue;
     std::vector<double> v = g.values;
     std::sort(v.begin(), v.end());
+    // Quartiles and whiskers of the values themselves; a log axis only moves them on the page.
     const double q1 = stats::quantile_sorted(v, 0.25), med = stats::quantile_sorted(v, 0.5),
                  q3 = stats::quantile_sorted(v, 0.75);
     const double lo_fence = q1 - 1.5 * (q3 - q1), hi_fence = q3 + 1.5 * (q3 - q1);
     const double wlo = *std::find_if(v.begin(), v.end(), [&](double x) { return x >= lo_fence; });
     const double whi = *std::find_if(v.rbegin(), v.rend(), [&](double x) { return x <= hi_fence; });
-    body += line(xc, f.py(wlo), xc, f.py(q1)) + line(xc, f.py(q3), xc, f.py(whi));
-    body += line(xc - half / 2, f.py(wlo), xc + half / 2, f.py(wlo)) + line(xc - half / 2, f.py(whi), xc + half / 2, f.py(whi));
-    body += "<rect x=\"" + f1(xc - half) + "\" y=\"" + f1(f.py(q3)) + "\" width=\"" + f1(2 * half) + "\" height=\"" +
-            f1(std::max(0.5, f.py(q1) - f.py(q3))) + "\" fill=\"" + g.fill + "\" fill-opacity=\"0.55\" stroke=\"#222\"/>\n";
-    body += line(xc - half, f.py(med), xc + half, f.py(med), "#000", 2.0);
+    const auto py = [&](double x) { return f.py(y_of(x)); };
+    body += line(xc, py(wlo), xc, py(q1)) + line(xc, py(q3), xc, py(whi));
+    body += line(xc - half / 2, py(wlo), xc + half / 2, py(wlo)) + line(xc - half / 2, py(whi), xc + half / 2, py(whi));
+    body += "<rect x=\"" + f1(xc - half) + "\" y=\"" + f1(py(q3)) + "\" width=\"" + f1(2 * half) + "\" height=\"" +
+            f1(std::max(0.5, py(q1) - py(q3))) + "\" fill=\"" + g.fill + "\" fill-opacity=\"0.55\" stroke=\"#222\"/>\n";
+    body += line(xc - half, py(med), xc + half, py(med), "#000", 2.0);
     for (double x : v)
       if (x < wlo || x > whi)
-        body += "<circle cx=\"" + f1(xc) + "\" cy=\"" + f1(f.py(x)) + "\" r=\"2.5\" fill=\"none\" stroke=\"#222\"/>\n";
+        body += "<circle cx=\"" + f1(xc) + "\" cy=\"" + f1(py(x)) + "\" r=\"2.5\" fill=\"none\" stroke=\"#222\"/>\n";
   }
   double lx = left;
   for (const auto& [name, fill] : legend) {
@@ -212,15 +247,17 @@ Figure box_figure(const std::string& file, const std::string& title, const std::
             "\" fill-opacity=\"0.55\" stroke=\"#222\"/>\n" + text(lx + 16, ly, name, "start", 12);
     lx += 30 + 7.5 * double(name.size());
   }
-  return {file, title + " (all successful walks; whiskers at 1.5 IQR)", svg_document(W, H, body)};
+  return {file, title + " (all successful walks; whiskers at 1.5 IQR" + (log_y ? "; log axis: the values span more than a decade)" : ")"),
+          svg_document(W, H, body)};
 }
 
-/// One walk of a catalog dataset (its first), the truth in black and each algorithm's estimate
-/// in the truth's frame (footsteps: the measured footsteps turned onto the estimate).
+/// One walk of a dataset (its first), the truth in black and each algorithm's estimate in the
+/// truth's frame (footsteps: the measured footsteps turned onto the estimate), each start (o) and
+/// end (x); on a closed loop the final displacement, end to start, dashed.
 Figure field_trajectory_figure(const SweepResults& r, const FieldDataset& d) {
   const WalkRecord* first = nullptr;
   for (const auto& w : r.walks)
-    if (w.dataset == d.name && w.ok()) {
+    if (w.config == d.name && w.ok() && !w.trajectory.empty()) {
       first = &w;
       break;
     }
@@ -231,7 +268,7 @@ Figure field_trajectory_figure(const SweepResults& r, const FieldDataset& d) {
   std::vector<const WalkRecord*> runs;
   if (first)
     for (const auto& w : r.walks)
-      if (w.dataset == d.name && w.walk == first->walk && w.ok()) runs.push_back(&w);
+      if (w.config == d.name && w.walk == first->walk && w.ok()) runs.push_back(&w);
   const auto grow = [&](const std::vector<Point2>& pts) {
     for (const auto& p : pts) {
       xmin = std::min(xmin, double(p[0]));
@@ -272,22 +309,37 @@ Figure field_trajectory_figure(const SweepResults& r, const FieldDataset& d) {
     }
     legend.emplace_back("ground truth", "#000");
   }
+  const bool loop = d.truth_kind == "closed_loop" || (first && first->truth_value("final_displacement_2d_m"));
+  std::string ends;
   for (const auto* w : runs) {
     std::size_t a = 0;
     while (a < r.algorithms.size() && r.algorithms[a].label != w->algorithm) ++a;
-    body += polyline(path_of(*w), color(a), 1.2, 0.8);
-    legend.emplace_back(w->algorithm, color(a));
+    const auto& path = path_of(*w);
+    body += polyline(path, color(a), 1.2, 0.8);
+    // On a loop the legend gives the figure it is scored by: the end's distance from the start.
+    const auto shift = w->truth_value("final_displacement_2d_m");
+    legend.emplace_back(w->algorithm + (loop && shift ? ": end " + fixed(*shift, 3) + " m from start" : ""), color(a));
+    if (path.empty()) continue;
+    const double sx = f.px(path.front()[0]), sy = f.py(path.front()[1]);
+    const double ex = f.px(path.back()[0]), ey = f.py(path.back()[1]);
+    ends += "<circle cx=\"" + f1(sx) + "\" cy=\"" + f1(sy) + "\" r=\"4\" fill=\"none\" stroke=\"" + color(a) +
+            "\" stroke-width=\"1.5\"/>\n";
+    ends += line(ex - 4, ey - 4, ex + 4, ey + 4, color(a), 2.0) + line(ex - 4, ey + 4, ex + 4, ey - 4, color(a), 2.0);
+    if (loop) ends += line(sx, sy, ex, ey, color(a), 1.2, " stroke-dasharray=\"4 3\"");
   }
+  body += ends;
   double ly = top + 14;
   for (const auto& [name, fill] : legend) {
     body += "<rect x=\"" + f1(left + side + 20) + "\" y=\"" + f1(ly - 10) + "\" width=\"12\" height=\"12\" fill=\"" + fill +
             "\"/>\n" + text(left + side + 36, ly, name, "start", 12);
     ly += 20;
   }
+  const double H = std::max(top + side + 60, ly + 10);
   return {"trajectory_" + d.name + ".svg",
           d.name + ": the first walk, each algorithm against the ground truth (" + d.truth_kind +
-              (d.truth_kind == "trajectory" ? ", estimate moved onto the truth by the ATE alignment)" : ")"),
-          svg_document(left + side + 200, top + side + 60, body)};
+              (d.truth_kind == "trajectory" ? ", estimate moved onto the truth by the ATE alignment" : "") +
+              (loop ? "; dashed: end to start, the final displacement" : "") + "; o start, x end)",
+          svg_document(left + side + 300, H, body)};
 }
 
 std::vector<double> values(const SweepResults& r, Metric m, const std::string* alg, const std::string* conf,
@@ -302,19 +354,21 @@ std::vector<double> values(const SweepResults& r, Metric m, const std::string* a
 
 }  // namespace
 
+const char* series_color(std::size_t i) { return color(i); }
+
 std::vector<Figure> make_figures(const SweepResults& r) {
   std::vector<Figure> out;
-  for (const auto& d : r.field_datasets) {
+  for (const auto& d : report_datasets(r)) {
     out.push_back(field_trajectory_figure(r, d));
-    const auto metrics = field_metrics(d.truth_kind);
-    // The box plot shows the figure the owners publish, else the kind's first.
-    std::string key = d.published.empty() ? metrics.front() : d.published.front().metric;
+    // The box plot shows the dataset's headline figure (the owners' published one, else by its truth).
+    const std::string key = headline_metric(r, d.name);
+    if (key.empty()) continue;
     std::vector<Group> groups;
     for (std::size_t a = 0; a < r.algorithms.size(); ++a) {
       std::vector<double> v;
       for (const auto& w : r.walks)
-        if (w.dataset == d.name && w.algorithm == r.algorithms[a].label && w.ok())
-          if (const auto x = w.truth_value(key); x && std::isfinite(*x)) v.push_back(*x);
+        if (w.config == d.name && w.algorithm == r.algorithms[a].label && w.ok())
+          if (const auto x = walk_figure(w, key); x && std::isfinite(*x)) v.push_back(*x);
       groups.push_back({r.algorithms[a].label, v, color(a)});
     }
     out.push_back(box_figure("box_" + d.name + "_" + key + ".svg", d.name + ": " + key + " by algorithm", key, groups, {}));

@@ -26,8 +26,9 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
   s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, " +
        (armse ? "<a href=\"armse.md\">armse.md</a> (ARMSE against the trajectory truth), " : "") +
        "<a href=\"walks.csv\">walks.csv</a>.</p>\n";
+  s += to_html(summary_table(r));
   if (!paper_columns(r).empty()) s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
-  for (const auto& d : r.field_datasets)
+  for (const auto& d : report_datasets(r))
     for (const auto& t : field_tables(r, d)) s += to_html(t);
   if (!figures.empty()) {
     s += "<h2>Figures</h2>\n";
@@ -35,9 +36,11 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
       s += "<figure><img src=\"figures/" + f.file + "\" alt=\"" + f.file + "\"><figcaption>" + f.caption +
            "</figcaption></figure>\n";
   }
-  s += "<h2>Comparisons and per-cell statistics</h2>\n";
-  for (Metric m : kMetrics) s += to_html(comparisons_table(r, m));
+  s += "<h2>Per-cell statistics and comparisons</h2>\n";
   for (Metric m : kMetrics) s += to_html(cell_statistics_table(r, m));
+  if (welch_tables_shown(r))
+    for (Metric m : kMetrics) s += to_html(comparisons_table(r, m));
+  if (const auto note = welch_tables_note(r); !note.empty()) s += "<p class=\"note\">" + note + "</p>\n";
   return s + "</body></html>\n";
 }
 

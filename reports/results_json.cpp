@@ -144,7 +144,8 @@ std::string results_to_json(const SweepResults& r) {
                              {"alpha", s.alpha},
                              {"comparison_sets", s.comparison_sets},
                              {"comparison_pairs", pairs},
-                             {"all_pairs", s.all_pairs}};
+                             {"all_pairs", s.all_pairs},
+                             {"welch_tables", s.welch_tables ? json(*s.welch_tables) : json(nullptr)}};
   j["failed_walks"] = r.failed();
   json walks = json::array();
   for (const auto& w : r.walks) walks.push_back(walk_json(w));
@@ -216,6 +217,7 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   r.statistics.alpha = get<double>(so, "alpha", name);
   r.statistics.comparison_sets = get<std::vector<std::string>>(so, "comparison_sets", name);
   r.statistics.all_pairs = !so.contains("all_pairs") || so["all_pairs"].get<bool>();  // older results: on
+  if (so.contains("welch_tables") && !so["welch_tables"].is_null()) r.statistics.welch_tables = so["welch_tables"].get<bool>();
   for (const auto& c : field(so, "comparison_pairs", name))
     r.statistics.comparison_pairs.emplace_back(get<std::string>(c, "a", name), get<std::string>(c, "b", name));
   for (const auto& w : field(j, "walks", name)) {

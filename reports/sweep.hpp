@@ -124,7 +124,14 @@ struct StatisticsOptions {
   std::vector<std::string> comparison_sets;  ///< e.g. same_algorithm, same_configuration
   std::vector<std::pair<std::string, std::string>> comparison_pairs;  ///< "LABEL@CODE"
   bool all_pairs = true;  ///< Welch tests of every pair of cells (off for big grids: cells^2 tests)
+  /// `statistics.welch_tables`: print the named comparisons' Welch tables in tables.md and
+  /// index.html; unset: only while a metric has at most kWelchTableRows of them.
+  std::optional<bool> welch_tables;
 };
+
+/// Past this many named comparisons per metric the Welch tables are left out of tables.md
+/// unless the config asks for them (a 13-entry sweep gives 78 per metric; the paper's 48).
+inline constexpr std::size_t kWelchTableRows = 60;
 
 /// An owners' published figure for a catalog dataset (configs/datasets/*.yaml).
 struct PublishedFigure {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 
 #include "reports/armse_tables.hpp"
 #include "reports/paper_tables.hpp"
@@ -83,16 +84,60 @@ std::vector<std::string> field_metrics(const std::string& kind) {
 namespace {
 /// The file a walk id names ("imu_sample.csv#left" -> "imu_sample.csv").
 std::string walk_file(const std::string& walk) { return walk.substr(0, walk.find('#')); }
+
+/// The kind of truth of a column's walks: the first that names one, "length" when they only have
+/// a true length, "none" otherwise.
+std::string column_truth_kind(const SweepResults& r, const std::string& column) {
+  bool length = false;
+  for (const auto& w : r.walks) {
+    if (w.config != column) continue;
+    if (!w.truth_kind.empty() && w.truth_kind != "none") return w.truth_kind;
+    length = length || w.true_length_m > 0.0;
+  }
+  return length ? "length" : "none";
+}
+
+bool is_catalog(const SweepResults& r, const std::string& column) {
+  return std::any_of(r.field_datasets.begin(), r.field_datasets.end(), [&](const FieldDataset& d) { return d.name == column; });
+}
+
+/// An owners' figure over the files of the run (per file: their mean over the files present),
+/// and those files (empty: the figure is for the whole dataset).
+std::pair<double, std::vector<std::string>> owners_figure(const SweepResults& r, const FieldDataset& d,
+                                                          const PublishedFigure& f) {
+  if (f.value) return {*f.value, {}};
+  std::vector<std::string> files;
+  double sum = 0.0;
+  for (const auto& [file, v] : f.per_file) {
+    const bool present = std::any_of(r.walks.begin(), r.walks.end(),
+                                     [&](const WalkRecord& w) { return w.config == d.name && walk_file(w.walk) == file; });
+    if (!present) continue;
+    files.push_back(file);
+    sum += v;
+  }
+  return {files.empty() ? std::nan("") : sum / static_cast<double>(files.size()), files};
+}
+
+/// Decimals a figure is printed with: EP and |ED| as Tables III and IV, metres to 0.1 mm.
+int decimals_of(const std::string& metric) { return metric == "EP" || metric == "abs_ED" ? 5 : 4; }
 }  // namespace
 
-std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& dataset, const std::string& algorithm,
+std::optional<double> walk_figure(const WalkRecord& w, const std::string& metric) {
+  if (const auto v = w.truth_value(metric)) return v;
+  // EP and ED (eqs. 30-31) are kept in their own fields, against the walk's true length.
+  if (w.true_length_m > 0.0 && metric == "EP") return w.EP;
+  if (w.true_length_m > 0.0 && metric == "abs_ED") return std::abs(w.ED);
+  return std::nullopt;
+}
+
+std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& column, const std::string& algorithm,
                                           const std::string& metric, const std::vector<std::string>& files) {
   double sum = 0.0;
   std::size_t n = 0;
   for (const auto& w : r.walks) {
-    if (w.dataset != dataset || w.algorithm != algorithm || !w.ok()) continue;
+    if (w.config != column || w.algorithm != algorithm || !w.ok()) continue;
     if (!files.empty() && std::find(files.begin(), files.end(), walk_file(w.walk)) == files.end()) continue;
-    const auto v = w.truth_value(metric);
+    const auto v = walk_figure(w, metric);
     if (!v || !std::isfinite(*v)) continue;
     sum += *v;
     ++n;
@@ -100,11 +145,111 @@ std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::stri
   return {n > 0 ? sum / static_cast<double>(n) : std::nan(""), n};
 }
 
+std::vector<FieldDataset> report_datasets(const SweepResults& r) {
+  std::vector<FieldDataset> out = r.field_datasets;
+  const auto paper = paper_columns(r);
+  for (const auto& c : r.configurations) {
+    if (is_catalog(r, c) || std::find(paper.begin(), paper.end(), c) != paper.end()) continue;
+    const auto kind = column_truth_kind(r, c);
+    if (kind == "none") continue;
+    FieldDataset d;
+    d.name = c;
+    d.title = "listed files";
+    d.truth_kind = kind;
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::string headline_metric(const SweepResults& r, const std::string& column) {
+  for (const auto& d : r.field_datasets)
+    if (d.name == column && !d.published.empty()) return d.published.front().metric;
+  const auto kind = column_truth_kind(r, column);
+  if (kind == "trajectory") return "ate_2d_m";
+  if (kind == "footsteps") return "footstep_error_mean_m";
+  if (kind == "closed_loop") return "final_displacement_3d_m";
+  if (kind == "length") return "EP";
+  return "";
+}
+
+TextTable summary_table(const SweepResults& r) {
+  TextTable t;
+  t.title = "Summary: each dataset's headline figure, mean over walks (lower is better; best in bold)";
+  t.header = {"algorithm"};
+  struct Column {
+    std::string name, metric;
+    const FieldDataset* catalog = nullptr;
+    const PublishedFigure* owners = nullptr;
+    std::vector<std::string> files;  ///< the owners' files (empty: all walks)
+    double owners_value = std::nan("");
+  };
+  std::vector<Column> columns;
+  for (const auto& c : r.configurations) {
+    Column col;
+    col.name = c;
+    col.metric = headline_metric(r, c);
+    if (col.metric.empty()) {
+      t.notes.push_back(c + ": no ground truth and no true length, so no figure.");
+      continue;
+    }
+    for (const auto& d : r.field_datasets)
+      if (d.name == c) {
+        col.catalog = &d;
+        for (const auto& f : d.published)
+          if (f.metric == col.metric) {
+            col.owners = &f;
+            std::tie(col.owners_value, col.files) = owners_figure(r, d, f);
+            break;
+          }
+      }
+    t.header.push_back(c + " " + col.metric);
+    columns.push_back(std::move(col));
+  }
+  std::vector<std::vector<double>> ours(r.algorithms.size(), std::vector<double>(columns.size(), std::nan("")));
+  for (std::size_t a = 0; a < r.algorithms.size(); ++a)
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      ours[a][k] = field_mean(r, columns[k].name, r.algorithms[a].label, columns[k].metric, columns[k].files).first;
+  bool paper_values = false;
+  for (std::size_t a = 0; a < r.algorithms.size(); ++a) {
+    const auto& alg = r.algorithms[a];
+    std::vector<std::string> row{alg.label};
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const auto& col = columns[k];
+      const double v = ours[a][k];
+      bool best = std::isfinite(v);
+      for (std::size_t b = 0; b < r.algorithms.size(); ++b) best = best && !(ours[b][k] < v);
+      std::string text = fixed(v, decimals_of(col.metric));
+      if (best) text = "**" + text + "**";
+      // The paper's value belongs to the default parameters of the algorithm id (Tables III, IV).
+      if (!col.catalog && (col.metric == "EP" || col.metric == "abs_ED") && alg.parameters.empty())
+        if (const auto p = paper_tables().lookup(col.metric == "EP", alg.id, col.name)) {
+          text += " (" + fixed(*p, 5) + ")";
+          paper_values = true;
+        }
+      row.push_back(text);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  std::vector<std::string> owners_row{"owners' published"};
+  bool any_owners = false;
+  for (const auto& col : columns) {
+    owners_row.push_back(col.owners ? fixed(col.owners_value, decimals_of(col.metric)) : "-");
+    if (!col.owners) continue;
+    any_owners = true;
+    t.notes.push_back(col.name + ": the owners' " + col.metric + " by " + col.owners->method + " (" + col.owners->source +
+                      ")" + (col.files.empty() ? "" : ", over the " + std::to_string(col.files.size()) +
+                                                          " files of theirs this run holds; ours over the same files") + ".");
+  }
+  if (any_owners) t.rows.push_back(std::move(owners_row));
+  if (paper_values) t.notes.push_back("In parentheses: the paper's Table III or IV value for the same cell.");
+  return t;
+}
+
 std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d) {
   std::vector<std::string> metrics;
   for (const auto& m : field_metrics(d.truth_kind)) {  // only the figures some walk has
     const bool any = std::any_of(r.walks.begin(), r.walks.end(),
-                                 [&](const WalkRecord& w) { return w.dataset == d.name && w.truth_value(m); });
+                                 [&](const WalkRecord& w) { return w.config == d.name && walk_figure(w, m); });
     if (any) metrics.push_back(m);
   }
   TextTable ours;
@@ -115,7 +260,7 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
   for (const auto& a : r.algorithms) {
     std::size_t total = 0, ok = 0, all_found = 0;
     for (const auto& w : r.walks)
-      if (w.dataset == d.name && w.algorithm == a.label) {
+      if (w.config == d.name && w.algorithm == a.label) {
         ++total;
         ok += w.ok();
         const auto found = w.truth_value("strides_found"), expected = w.truth_value("strides_expected");
@@ -132,7 +277,7 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
                          "start, heading matched where the estimate is 0.8 m from it); max_dist_error_m needs no "
                          "alignment. Owners who start their filter from the true position and heading score a harder "
                          "test than a least-squares fit.");
-  ours.notes.push_back("Dataset: " + d.citation + ". Public origin: " + d.origin + ".");
+  if (!d.citation.empty()) ours.notes.push_back("Dataset: " + d.citation + ". Public origin: " + d.origin + ".");
   std::vector<TextTable> out{ours};
   if (d.published.empty()) return out;
   TextTable vs;
@@ -141,19 +286,7 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
   for (const auto& a : r.algorithms) vs.header.push_back(a.label);
   vs.header.push_back("best of ours");
   for (const auto& f : d.published) {
-    std::vector<std::string> files;
-    double owners = f.value.value_or(0.0);
-    if (!f.value) {  // per file: the owners' mean over the files this run has
-      double sum = 0.0;
-      for (const auto& [file, v] : f.per_file) {
-        const bool present = std::any_of(r.walks.begin(), r.walks.end(),
-                                         [&](const WalkRecord& w) { return w.dataset == d.name && walk_file(w.walk) == file; });
-        if (!present) continue;
-        files.push_back(file);
-        sum += v;
-      }
-      owners = files.empty() ? std::nan("") : sum / static_cast<double>(files.size());
-    }
+    const auto [owners, files] = owners_figure(r, d, f);
     std::vector<std::string> row{f.metric, f.method, files.empty() ? "all" : std::to_string(files.size()) + " files",
                                  fixed(owners, 4)};
     std::string best;
@@ -176,7 +309,7 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
 
 std::string field_tables_markdown(const SweepResults& r) {
   std::string s;
-  for (const auto& d : r.field_datasets)
+  for (const auto& d : report_datasets(r))
     for (const auto& t : field_tables(r, d)) s += to_markdown(t);
   return s;
 }
@@ -322,7 +455,14 @@ std::string to_html(const TextTable& t) {
   s += "</tr>\n";
   for (const auto& row : t.rows) {
     s += "<tr>";
-    for (const auto& c : row) s += "<td>" + escape_html(c) + "</td>";
+    for (const auto& c : row) {
+      // A cell marked best in Markdown ("**x**", maybe with a value after) is bold here too.
+      const auto end = c.rfind("**");
+      if (c.rfind("**", 0) == 0 && end != std::string::npos && end > 1)
+        s += "<td><b>" + escape_html(c.substr(2, end - 2)) + "</b>" + escape_html(c.substr(end + 2)) + "</td>";
+      else
+        s += "<td>" + escape_html(c) + "</td>";
+    }
     s += "</tr>\n";
   }
   s += "</table>\n";
@@ -355,16 +495,42 @@ std::string pairs_paragraph(const SweepResults& r) {
   return s.empty() ? s : "### Named pairs\n\n" + s + "\n";
 }
 
+std::size_t welch_rows(const SweepResults& r) {
+  std::size_t most = 0;
+  for (Metric m : kMetrics)
+    most = std::max<std::size_t>(most, static_cast<std::size_t>(std::count_if(
+                                           r.comparisons.begin(), r.comparisons.end(), [&](const PairTest& t) { return t.metric == m; })));
+  return most;
+}
+
+bool welch_tables_shown(const SweepResults& r) {
+  return r.statistics.welch_tables.value_or(welch_rows(r) <= kWelchTableRows);
+}
+
+std::string welch_tables_note(const SweepResults& r) {
+  const auto n = welch_rows(r);
+  if (r.statistics.welch_tables.has_value())
+    return *r.statistics.welch_tables ? "" : "The Welch tables are off (statistics.welch_tables: false); results.json holds all " +
+                                                 std::to_string(2 * n) + " named comparisons.";
+  if (n <= kWelchTableRows) return "";
+  return "The Welch tables are left out: " + std::to_string(n) + " named comparisons per metric, more than " +
+         std::to_string(kWelchTableRows) + ". Set statistics.welch_tables: true in the config to print them; results.json "
+         "holds them all.";
+}
+
 std::string tables_markdown(const SweepResults& r) {
   const bool paper = !paper_columns(r).empty();
   std::string s = "# " + r.provenance.config_name + (paper ? ": Tables III and IV" : ": results") + "\n\n" +
                   summary_paragraph(r) + "\n\n";
+  s += to_markdown(summary_table(r));
   s += main_tables_markdown(r);
   s += field_tables_markdown(r);
   s += armse_table_markdown(r) + grid_best_markdown(r);  // also alone in armse.md
-  s += pairs_paragraph(r);
-  for (Metric m : kMetrics) s += to_markdown(comparisons_table(r, m));
   for (Metric m : kMetrics) s += to_markdown(cell_statistics_table(r, m));
+  s += pairs_paragraph(r);
+  if (welch_tables_shown(r))
+    for (Metric m : kMetrics) s += to_markdown(comparisons_table(r, m));
+  if (const auto note = welch_tables_note(r); !note.empty()) s += note + "\n";
   return s;
 }
 

@@ -2,6 +2,7 @@
 // Tables III and IV as in the paper (algorithms as rows, configurations as columns, the paper's
 // value beside ours), the per-cell statistics and the named Welch comparisons, rendered as
 // Markdown (tables.md, stdout) or HTML (index.html) from one description.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,14 +38,32 @@ std::string pairs_paragraph(const SweepResults& r);
 /// x-io walks): Tables III and IV are shown over these only.
 std::vector<std::string> paper_columns(const SweepResults& r);
 
-/// Per catalog dataset: our mean of each of its ground-truth figures per algorithm, and the
+/// A walk's figure by name: its ground-truth figures, EP and abs_ED against its true length.
+std::optional<double> walk_figure(const WalkRecord& w, const std::string& metric);
+/// The datasets the report shows one by one: the catalog datasets, then every column of listed
+/// files whose walks have a truth (named as the column, title "listed files").
+std::vector<FieldDataset> report_datasets(const SweepResults& r);
+/// The figure a column is summed up by: the owners' first published one, else by its truth
+/// (trajectory: ate_2d_m, footsteps: footstep_error_mean_m, closed loop: final_displacement_3d_m,
+/// a length: EP); empty when the column has no truth.
+std::string headline_metric(const SweepResults& r, const std::string& column);
+/// Algorithms x columns (datasets), each column's headline figure, the best in bold, the owners'
+/// published figure (a row) or the paper's value (in parentheses) beside ours.
+TextTable summary_table(const SweepResults& r);
+/// The most named comparisons of one metric, whether tables.md shows their Welch tables
+/// (statistics.welch_tables, else at most kWelchTableRows) and, when not, the sentence saying so.
+std::size_t welch_rows(const SweepResults& r);
+bool welch_tables_shown(const SweepResults& r);
+std::string welch_tables_note(const SweepResults& r);
+
+/// Per dataset (report_datasets): our mean of each of its ground-truth figures per algorithm, and the
 /// owners' published figures beside ours on the same files.
 std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d);
 /// The ground-truth figures shown for a kind of truth (the column order of field_tables).
 std::vector<std::string> field_metrics(const std::string& truth_kind);
-/// Our mean of `metric` for `algorithm` on dataset `d`, over its walks whose file is in `files`
-/// (all walks when empty), and how many walks that is.
-std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& dataset, const std::string& algorithm,
+/// Our mean of `metric` (walk_figure) for `algorithm` in a column (a dataset), over its walks whose
+/// file is in `files` (all walks when empty), and how many walks that is.
+std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& column, const std::string& algorithm,
                                           const std::string& metric, const std::vector<std::string>& files = {});
 /// Every dataset's field tables (empty when the run has no catalog dataset).
 std::string field_tables_markdown(const SweepResults& r);

@@ -121,3 +121,82 @@ TEST_CASE("tables: tables.md holds the ARMSE table of a trajectory-truth sweep, 
   CHECK_THAT(tables_markdown(r), Catch::Contains("## ARMSE against the trajectory truth") &&
                                      Catch::Contains("| 9IEZ | - | 10 | 0 | 50.0 | 50.0 | 50.0 | 50.0 |"));
 }
+
+namespace {
+/// Two algorithms on the paper's column C00 (EP against a 22.1 m course), on a catalog dataset
+/// "d" with a trajectory truth and the owners' ATE, and on a column C33 with no truth at all.
+SweepResults summary_fixture() {
+  SweepResults r;
+  r.algorithms = {{"A", "9IEZ", {}}, {"B", "9IEZ+MAD", {}}};
+  r.configurations = {"C00", "d", "C33"};
+  FieldDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "trajectory", {}};
+  d.published.push_back({"ate_2d_m", 0.5, {}, "theirs", "their paper, Table 2"});
+  r.field_datasets = {d};
+  const auto add = [&](const std::string& alg, const std::string& config, const std::string& dataset, double value) {
+    WalkRecord w;
+    w.algorithm = alg;
+    w.config = config;
+    w.dataset = dataset;
+    w.walk = "w" + std::to_string(r.walks.size());
+    if (config == "C00") w.true_length_m = 22.1, w.EP = value;
+    if (config == "d") w.truth_kind = "trajectory", w.truth = {{"ate_2d_m", value}};
+    r.walks.push_back(w);
+  };
+  for (double v : {0.02, 0.04}) add("A", "C00", "real", v), add("B", "C00", "real", v / 2);
+  for (double v : {0.3, 0.5}) add("A", "d", "d", v), add("B", "d", "d", v + 0.2);
+  add("A", "C33", "files", 0.0), add("B", "C33", "files", 0.0);
+  for (const auto& a : r.algorithms)  // the cells the statistics would fill (none needed here)
+    for (const auto& c : r.configurations) r.cells.push_back(Cell{a.label, c, 2, 0, {}});
+  return r;
+}
+}  // namespace
+
+TEST_CASE("tables: the summary puts each dataset's headline figure per algorithm, the best in bold, the owners' beside") {
+  const auto r = summary_fixture();
+  CHECK(headline_metric(r, "C00") == "EP");
+  CHECK(headline_metric(r, "d") == "ate_2d_m");  // the owners' published figure
+  CHECK(headline_metric(r, "C33").empty());
+  const auto t = summary_table(r);
+  CHECK(t.header == std::vector<std::string>{"algorithm", "C00 EP", "d ate_2d_m"});
+  REQUIRE(t.rows.size() == 3);
+  // A's EP mean 0.03 beside the paper's Table III 9IEZ C00 (0.02477); B is lower and marked.
+  CHECK(t.rows[0] == std::vector<std::string>{"A", "0.03000 (0.02477)", "**0.4000**"});
+  CHECK_THAT(t.rows[1][1], Catch::StartsWith("**0.01500** ("));
+  CHECK(t.rows[1][2] == "0.6000");
+  CHECK(t.rows[2] == std::vector<std::string>{"owners' published", "-", "0.5000"});
+  const auto notes = to_markdown(t);
+  CHECK_THAT(notes, Catch::Contains("C33: no ground truth") && Catch::Contains("d: the owners' ate_2d_m by theirs"));
+  CHECK_THAT(to_html(t), Catch::Contains("<td><b>0.4000</b></td>"));
+  // tables.md opens with it, before the per-dataset tables.
+  const auto md = tables_markdown(r);
+  const auto summary = md.find("### Summary"), table3 = md.find("Table III"), per_d = md.find("### d: a dataset");
+  REQUIRE(summary != std::string::npos);
+  CHECK(summary < table3);
+  CHECK(table3 < per_d);
+}
+
+TEST_CASE("tables: the Welch tables follow the means and are left out past kWelchTableRows unless asked for") {
+  auto r = cell(0.03);
+  const auto with_tests = [&](std::size_t n) {
+    r.comparisons.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      PairTest t;
+      t.note = "fewer than 2 walks";
+      r.comparisons.push_back(t);
+    }
+    return tables_markdown(r);
+  };
+  const auto small = with_tests(kWelchTableRows);
+  const auto welch = small.find("Welch's t-tests on EP"), means = small.find("Per-cell statistics of |ED|");
+  REQUIRE(welch != std::string::npos);
+  CHECK(means < welch);
+  const auto big = with_tests(kWelchTableRows + 1);
+  CHECK_THAT(big, !Catch::Contains("Welch's t-tests on EP"));
+  CHECK_THAT(big, Catch::Contains(std::to_string(kWelchTableRows + 1) + " named comparisons per metric, more than " +
+                                  std::to_string(kWelchTableRows)) &&
+                      Catch::Contains("statistics.welch_tables: true"));
+  r.statistics.welch_tables = true;
+  CHECK_THAT(with_tests(kWelchTableRows + 1), Catch::Contains("Welch's t-tests on EP"));
+  r.statistics.welch_tables = false;
+  CHECK_THAT(with_tests(1), !Catch::Contains("Welch's t-tests on EP") && Catch::Contains("statistics.welch_tables: false"));
+}
