@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "datasets/csv_text.hpp"
 #include "datasets/input_error.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "datasets/loader.hpp"
@@ -405,7 +406,7 @@ SweepConfig load_sweep_config(const std::string& path, const std::optional<std::
                               const std::optional<std::string>& data_root) {
   std::string text;
   try {
-    text = reports::read_file(path);
+    text = datasets::read_text_file(path);
   } catch (const std::runtime_error&) {
     throw datasets::InputError(path, 0, "cannot read the sweep config");
   }

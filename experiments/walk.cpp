@@ -127,8 +127,7 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["format"] = format_name.empty() ? nlohmann::json(nullptr) : nlohmann::json(format_name);
   j["algorithm"] = a.id();
   j["samples"] = rec.samples.size();
-  j["stationary_samples"] = result.diag.stance_samples;
-  j["stance_samples"] = result.diag.stance_samples;
+  j["stationary_samples"] = result.diag.stance_samples;  // the key README documents; one name per value
   j["updates"] = result.diag.updates;
   j["final_position"] = {m.final_position.x(), m.final_position.y(), m.final_position.z()};
   j["distance_m"] = m.D_E;

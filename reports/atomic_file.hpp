@@ -12,7 +12,4 @@ void write_file_atomic(const std::string& path, std::string_view content);
 /// throws std::invalid_argument naming the directory otherwise. Called before any work starts.
 void ensure_writable_dir(const std::string& dir);
 
-/// The whole text of a file; throws std::runtime_error naming the path when it cannot be read.
-std::string read_file(const std::string& path);
-
 }  // namespace pdr::reports

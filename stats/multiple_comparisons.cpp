@@ -1,12 +1,9 @@
 #include "stats/multiple_comparisons.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
-
-#include "stats/descriptive.hpp"
 
 namespace pdr::stats {
 
@@ -26,18 +23,6 @@ std::vector<double> holm_adjust(std::span<const double> p) {
     adjusted[order[rank]] = std::min(1.0, running_max);
   }
   return adjusted;
-}
-
-double hedges_g(std::span<const double> a, std::span<const double> b) {
-  if (a.size() < 2 || b.size() < 2) throw std::invalid_argument("Hedges' g needs at least 2 values in each sample");
-  require_finite(a, "Hedges' g, first sample");
-  require_finite(b, "Hedges' g, second sample");
-  const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
-  // Hedges (1981): d with the pooled sd, times J = 1 - 3 / (4 (na + nb) - 9).
-  const double pooled_var = ((na - 1.0) * variance(a) + (nb - 1.0) * variance(b)) / (na + nb - 2.0);
-  if (!(pooled_var > 0.0)) throw std::invalid_argument("Hedges' g: both samples are constant (pooled sd is zero)");
-  const double d = (mean(a) - mean(b)) / std::sqrt(pooled_var);
-  return d * (1.0 - 3.0 / (4.0 * (na + nb) - 9.0));
 }
 
 }  // namespace pdr::stats

@@ -26,6 +26,7 @@
 #include <optional>
 #include <set>
 
+#include "datasets/csv_text.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/results.hpp"
 #include "experiments/truth_report.hpp"
@@ -54,7 +55,7 @@ reports::SweepResults read_results(const std::string& where) {
   const auto path = fs::is_directory(where) ? (fs::path(where) / "results.json").string() : where;
   std::string text;
   try {
-    text = reports::read_file(path);
+    text = datasets::read_text_file(path);
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }

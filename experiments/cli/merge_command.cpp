@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "datasets/csv_text.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/results.hpp"
 #include "reports/atomic_file.hpp"
@@ -26,13 +27,13 @@ int merge(const MergeCli& o) {
     const auto path = (fs::path(d) / "results.json").string();
     std::string text;
     try {
-      text = reports::read_file(path);
+      text = datasets::read_text_file(path);
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument(std::string(e.what()) + " (each argument of merge is the --out folder of a shard)");
     }
     auto part = reports::results_from_json(text, path);
     const auto tpath = (fs::path(d) / "trajectories.json").string();
-    if (fs::exists(tpath)) reports::trajectories_from_json(reports::read_file(tpath), tpath, part);
+    if (fs::exists(tpath)) reports::trajectories_from_json(datasets::read_text_file(tpath), tpath, part);
     else trajectories = false;
     parts.push_back(std::move(part));
   }

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/loader.hpp"
-#include "datasets/signature.hpp"
+#include "experiments/signature.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/format_file.hpp"
@@ -46,23 +46,23 @@ std::vector<Measured> measure_set(const std::vector<std::string>& files, const S
       auto zupt = experiments::make_algorithm_or_throw("9IEZ");
       experiments::apply_format_settings(*zupt, loaded.format);
       const auto& c = loaded.recording.config;
-      out.push_back({c ? engine::config_code(*c) : "-", datasets::measure_signature(loaded.recording, *zupt)});
+      out.push_back({c ? engine::config_code(*c) : "-", experiments::measure_signature(loaded.recording, *zupt)});
       if (loaded.recording.imu != i) break;  // single-IMU formats
     }
   return out;
 }
 
-std::string cell(const datasets::SignatureSummary& s, std::size_t j) {
+std::string cell(const experiments::SignatureSummary& s, std::size_t j) {
   if (s.count[j] == 0) return "-";
   char buf[96];
   std::snprintf(buf, sizeof buf, "%.4g [%.4g, %.4g]", s.median[j], s.min[j], s.max[j]);
   return buf;
 }
 
-nlohmann::json to_json(const datasets::SignatureSummary& s, const std::vector<std::string>& files) {
+nlohmann::json to_json(const experiments::SignatureSummary& s, const std::vector<std::string>& files) {
   nlohmann::json j;
   j["files"] = files;
-  const auto& q = datasets::signature_quantities();
+  const auto& q = experiments::signature_quantities();
   for (std::size_t k = 0; k < q.size(); ++k) {
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     j["quantities"][q[k].key] = {{"unit", q[k].unit}, {"median", num(s.median[k])}, {"min", num(s.min[k])},
@@ -73,12 +73,12 @@ nlohmann::json to_json(const datasets::SignatureSummary& s, const std::vector<st
 
 // Each configuration's medians of the --vs set against the range of FILES (the simulator's
 // acceptance: every configuration inside the real walks' range).
-nlohmann::json print_by_config(const datasets::SignatureSummary& a, const std::vector<Measured>& vs) {
+nlohmann::json print_by_config(const experiments::SignatureSummary& a, const std::vector<Measured>& vs) {
   std::map<std::string, std::vector<Measured>> groups;
   for (const auto& m : vs) groups[m.config].push_back(m);
-  std::map<std::string, datasets::SignatureSummary> by;
-  for (const auto& [config, members] : groups) by[config] = datasets::summarize_signatures(values_of(members));
-  const auto& q = datasets::signature_quantities();
+  std::map<std::string, experiments::SignatureSummary> by;
+  for (const auto& [config, members] : groups) by[config] = experiments::summarize_signatures(values_of(members));
+  const auto& q = experiments::signature_quantities();
   std::printf("\n%-26s %-24s %-24s %s\n", "quantity", "FILES [min, max]", "--vs medians by config", "outside");
   std::size_t outside = 0, compared = 0;
   nlohmann::json j = nlohmann::json::object();
@@ -115,7 +115,7 @@ bool unclipped(const std::string& config) {
 // configuration's --vs median lies inside the unclipped FILES range (issue 18: the simulator's
 // path length must not have the opposite sign of the real walks').
 nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::vector<Measured>& vs) {
-  const auto& q = datasets::signature_quantities();
+  const auto& q = experiments::signature_quantities();
   const auto k = static_cast<std::size_t>(
       std::find_if(q.begin(), q.end(), [](const auto& x) { return x.key == "signed_ed"; }) - q.begin());
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> by;
@@ -129,7 +129,7 @@ nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::ve
   auto summary = [k](const std::vector<double>& v) {
     std::vector<std::vector<double>> rows(v.size(), std::vector<double>(k + 1, NAN));
     for (std::size_t i = 0; i < v.size(); ++i) rows[i][k] = v[i];
-    return datasets::summarize_signatures(rows);
+    return experiments::summarize_signatures(rows);
   };
   std::printf("\nsigned ED of the ZUPT path by configuration (unclipped: accel >= +-4 g, gyro >= +-500 deg/s)\n");
   std::printf("%-8s %-10s %-30s %-30s %s\n", "config", "clipping", "FILES median [min, max]", "--vs median [min, max]", "--vs median against the unclipped FILES");
@@ -156,12 +156,12 @@ nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::ve
 
 int run_signature(const SignatureOptions& o) {
   const auto set_a = measure_set(o.files, o);
-  const auto a = datasets::summarize_signatures(values_of(set_a));
+  const auto a = experiments::summarize_signatures(values_of(set_a));
   const bool two = !o.vs.empty();
   std::vector<Measured> set_b;
-  datasets::SignatureSummary b;
-  if (two) b = datasets::summarize_signatures(values_of(set_b = measure_set(o.vs, o)));
-  const auto& q = datasets::signature_quantities();
+  experiments::SignatureSummary b;
+  if (two) b = experiments::summarize_signatures(values_of(set_b = measure_set(o.vs, o)));
+  const auto& q = experiments::signature_quantities();
   std::printf("%-26s %-10s %-32s %s\n", "quantity", "unit", "FILES median [min, max]", two ? "--vs median [min, max]" : "");
   for (std::size_t k = 0; k < q.size(); ++k)
     std::printf("%-26s %-10s %-32s %-32s %s\n", q[k].key.c_str(), q[k].unit.c_str(), cell(a, k).c_str(),

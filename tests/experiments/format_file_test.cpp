@@ -186,13 +186,13 @@ TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detect
   INFO("stderr: " << run.err);
   REQUIRE(run.exit_code == 0);
   const auto j = nlohmann::json::parse(run.out);
-  CHECK(j["stance_samples"] == ones);
+  CHECK(j["stationary_samples"] == ones);
   CHECK(j["updates"] == ones - 1);  // zv[0] is never used (pyshoe.md s4.5)
   // The other label column (all ones) gives another count: the labels, not a detector, decide.
   const auto all = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
                                                "--set", "stance.labels=other"});
   REQUIRE(all.exit_code == 0);
-  CHECK(nlohmann::json::parse(all.out)["stance_samples"] == 300);
+  CHECK(nlohmann::json::parse(all.out)["stationary_samples"] == 300);
   const auto missing = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
                                                    "--set", "stance.labels=zv_hand"});
   CHECK(missing.exit_code == 2);

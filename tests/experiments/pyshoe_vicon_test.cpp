@@ -38,7 +38,7 @@ TEST_CASE("walk --format pyshoe-vicon prints PyShoe's stance count and ARMSE", "
     REQUIRE(r.exit_code == 0);
     const auto j = nlohmann::json::parse(r.out);
     // reference_pyshoe.json, 2017-11-22-11-22-03 shoe: stance_count 1780, armse_2d, armse_3d
-    CHECK(j["stance_samples"] == 1780);
+    CHECK(j["stationary_samples"] == 1780);
     CHECK(std::abs(j["armse_2d_m"].get<double>() - 0.029988271881262327) < 1e-12);
     CHECK(std::abs(j["armse_3d_m"].get<double>() - 0.044055696454075796) < 1e-12);
     CHECK(j["align_index"] == 756);

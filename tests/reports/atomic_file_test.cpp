@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "support/pdrbench_exe.hpp"
 
@@ -10,7 +12,10 @@ TEST_CASE("atomic files: written whole, no temporary left; unwritable folders re
   const auto path = dir.file("a.txt");
   pdr::reports::write_file_atomic(path, "first");
   pdr::reports::write_file_atomic(path, "second");
-  CHECK(pdr::reports::read_file(path) == "second");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str() == "second");
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
   CHECK(files == 1);
@@ -19,5 +24,4 @@ TEST_CASE("atomic files: written whole, no temporary left; unwritable folders re
   CHECK(std::filesystem::is_directory(dir.file("new/sub")));
   const auto blocker = dir.write("blocker", "x");
   CHECK_THROWS_AS(pdr::reports::ensure_writable_dir(blocker + "/sub"), std::invalid_argument);
-  CHECK_THROWS_AS(pdr::reports::read_file(dir.file("none")), std::runtime_error);
 }

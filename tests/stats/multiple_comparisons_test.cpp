@@ -4,7 +4,6 @@
 #include <cmath>
 #include <vector>
 
-using pdr::stats::hedges_g;
 using pdr::stats::holm_adjust;
 
 // Expected values: R 4.2.2 (Debian r-base-core), printed with sprintf("%.17g").
@@ -24,14 +23,4 @@ TEST_CASE("Holm adjustment equals R's p.adjust(p, \"holm\")", "[holm]") {
 TEST_CASE("Holm adjustment rejects values that are not probabilities", "[holm]") {
   CHECK_THROWS_WITH(holm_adjust(std::vector<double>{0.1, 1.5}), Catch::Contains("p-value 2"));
   CHECK_THROWS_AS(holm_adjust(std::vector<double>{std::nan("")}), std::invalid_argument);
-}
-
-TEST_CASE("Hedges' g", "[hedges]") {
-  const std::vector<double> a{1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
-  const std::vector<double> b{0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
-  // R: (mean(a) - mean(b)) / sqrt(((na-1) var(a) + (nb-1) var(b)) / (na+nb-2)) * (1 - 3/(4(na+nb)-9))
-  CHECK(std::abs(hedges_g(a, b) - 0.5410703865078641) <= 1e-12);
-  CHECK(std::abs(hedges_g(b, a) + 0.5410703865078641) <= 1e-12);  // antisymmetric
-  CHECK_THROWS_WITH(hedges_g(std::vector<double>{1, 1}, std::vector<double>{2, 2}), Catch::Contains("constant"));
-  CHECK_THROWS_AS(hedges_g(std::vector<double>{1}, b), std::invalid_argument);
 }

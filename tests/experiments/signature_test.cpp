@@ -1,4 +1,4 @@
-#include "datasets/signature.hpp"
+#include "experiments/signature.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "support/shared_data.hpp"
 
 using namespace pdr::datasets;
+using namespace pdr::experiments;
 
 namespace {
 double value(const std::vector<double>& v, const std::string& key) {

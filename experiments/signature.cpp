@@ -1,6 +1,7 @@
-#include "datasets/signature.hpp"
+#include "experiments/signature.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <limits>
 
@@ -8,29 +9,23 @@
 #include "engine/metrics.hpp"
 #include "engine/registry.hpp"
 #include "engine/strapdown.hpp"
+#include "stats/descriptive.hpp"
 
-namespace pdr::datasets {
+namespace pdr::experiments {
 
 namespace {
 using engine::Vec3;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kG = engine::kReferenceGravity;
 
-double median(std::vector<double> v) {
+/// R's type-7 quantile (stats::quantile_sorted) of the values that are not NaN; NaN when none is.
+double quantile(std::vector<double> v, double q) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
   if (v.empty()) return kNaN;
   std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return stats::quantile_sorted(v, q);
 }
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
+double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 double wrap(double a) { return std::remainder(a, 2.0 * engine::kPi); }
 
 struct Run { std::size_t begin, end; };  // stance samples [begin, end)
@@ -104,9 +99,9 @@ const std::vector<SignatureQuantity> kQuantities{
 
 const std::vector<SignatureQuantity>& signature_quantities() { return kQuantities; }
 
-std::vector<double> measure_signature(const Recording& rec) { return measure_signature(rec, *engine::make_algorithm("9IEZ")); }
+std::vector<double> measure_signature(const datasets::Recording& rec) { return measure_signature(rec, *engine::make_algorithm("9IEZ")); }
 
-std::vector<double> measure_signature(const Recording& rec, const engine::Algorithm& zupt) {
+std::vector<double> measure_signature(const datasets::Recording& rec, const engine::Algorithm& zupt) {
   std::vector<double> out;
   out.reserve(kQuantities.size());
   const auto& x = rec.samples;
@@ -305,4 +300,4 @@ SignatureSummary summarize_signatures(const std::vector<std::vector<double>>& pe
   return s;
 }
 
-}  // namespace pdr::datasets
+}  // namespace pdr::experiments
