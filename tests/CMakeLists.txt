@@ -9,9 +9,10 @@ set(deps_stats pdr::stats pdr::datasets nlohmann_json::nlohmann_json)
 set(deps_datasets pdr::datasets nlohmann_json::nlohmann_json PkgConfig::MATIO)  # matio writes bad-input fixtures
 set(deps_reports pdr::reports nlohmann_json::nlohmann_json)
 set(deps_experiments pdr::experiments PkgConfig::MATIO)
+set(deps_docs "")  # README.md and docs/: files only
 
 # One test executable per source folder; tests/<folder>/<unit>_test.cpp mirrors <folder>/<unit>.
-foreach(folder engine stats datasets reports experiments)
+foreach(folder engine stats datasets reports experiments docs)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp")
   if(NOT srcs)
     continue()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The gate's sensitivity table (issue 18 item 3). Each injected regression is set on every
+# The gate's sensitivity table. Each injected regression is set on every
 # algorithm entry of the three gated sweeps: configs/paper.yaml (simulated walks),
 # configs/real.yaml (the prototype's 14 real walks) and configs/field-gate.yaml (the catalog's
 # ground-truth datasets); each run is checked against a baseline of the unchanged code made here
@@ -8,16 +8,17 @@
 # unchanged code on 20 other seed sets of the paper sweep (walks the baseline does not hold:
 # the Welch path), the fraction of tested means flagged.
 #
-#   experiments/scripts/sensitivity.sh [--readme] [WORKDIR]
+#   experiments/scripts/sensitivity.sh [--docs] [WORKDIR]
 #     PDRBENCH = the binary (build/pdrbench), DATA_ROOT = the datasets (../shared/datasets)
-#     --readme: also replace the table between the sensitivity markers of README.md
+#     --docs: also replace the table between the sensitivity markers of
+#               docs/results/gate-sensitivity.md (--readme: the old name of --docs)
 #
 # Prints a Markdown table: per dataset kind, "caught" with the means flagged WORSE (and cells
 # whose walks stopped running), or "missed" with the largest worsening of any mean.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-readme=false
-if [[ "${1:-}" == "--readme" ]]; then readme=true; shift; fi
+write_docs=false
+if [[ "${1:-}" == "--docs" || "${1:-}" == "--readme" ]]; then write_docs=true; shift; fi
 pdrbench=${PDRBENCH:-build/pdrbench}
 # shellcheck source=gate.sh
 source experiments/scripts/gate.sh  # the gate's data arguments and tolerances
@@ -121,14 +122,15 @@ done
 alarms=$(awk -v f="$flagged" -v f0="$flagged0" -v raw="$raw" -v t="$tested" -v r="$runs_flagged" \
   'BEGIN {printf "False alarms, unchanged code on seeds 2-21 against seed 1 (Welch path, alpha 0.05): %d of %d tested means flagged (%.2f %%), %d of 20 runs with any flag; on significance alone (--tolerance 0) %d (%.2f %%); before Holm, Welch p < 0.05 in %d (%.1f %%, nominal 5 %%).", f, t, 100 * f / t, r, f0, 100 * f0 / t, raw, 100 * raw / t}')
 printf '%s\n\n%s\n' "$table" "$alarms"
-if $readme; then
+if $write_docs; then
   /usr/bin/python3 - "$table" "$alarms" <<'EOF'
 import re, sys
-text = open("README.md").read()
-block = "<!-- sensitivity:begin (experiments/scripts/sensitivity.sh --readme) -->\n" + sys.argv[1] + "\n\n" + sys.argv[2] + "\n<!-- sensitivity:end -->"
+page = "docs/results/gate-sensitivity.md"
+text = open(page).read()
+block = "<!-- sensitivity:begin (experiments/scripts/sensitivity.sh --docs) -->\n" + sys.argv[1] + "\n\n" + sys.argv[2] + "\n<!-- sensitivity:end -->"
 new, n = re.subn(r"<!-- sensitivity:begin.*?<!-- sensitivity:end -->", lambda m: block, text, flags=re.S)
 if n != 1:
-    sys.exit("README.md: no sensitivity markers")
-open("README.md", "w").write(new)
+    sys.exit(page + ": no sensitivity markers")
+open(page, "w").write(new)
 EOF
 fi

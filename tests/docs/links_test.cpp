@@ -1,0 +1,128 @@
+// README.md and docs/**/*.md: every relative link names a file or folder of the repository, and
+// every #anchor a heading of its page (GitHub's anchor rule), so a moved page cannot leave a
+// dead link behind.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kRoot{PDR_SOURCE_DIR};
+
+std::vector<std::string> read_lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// GitHub's heading anchor: lower case, punctuation other than '-' and '_' dropped, spaces to '-'.
+std::string anchor_of(const std::string& heading) {
+  std::string a;
+  for (const char ch : heading) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) || c == '-' || c == '_' || c >= 0x80)
+      a += static_cast<char>(std::tolower(c));
+    else if (c == ' ')
+      a += '-';
+  }
+  return a;
+}
+
+bool fence(const std::string& line) { return line.rfind("```", 0) == 0; }
+
+std::set<std::string> anchors_of(const fs::path& page) {
+  std::set<std::string> out;
+  bool in_code = false;
+  for (const auto& line : read_lines(page)) {
+    if (fence(line)) in_code = !in_code;
+    if (in_code || line.empty() || line[0] != '#') continue;
+    const auto text = line.find_first_not_of('#');
+    if (text == std::string::npos) continue;
+    std::string heading = line.substr(text);
+    heading.erase(0, heading.find_first_not_of(' '));
+    heading.erase(std::remove(heading.begin(), heading.end(), '`'), heading.end());
+    out.insert(anchor_of(heading));
+  }
+  return out;
+}
+
+struct Link {
+  std::string where;  // file:line
+  fs::path page;
+  std::string target;
+};
+
+std::vector<Link> links_of(const fs::path& page) {
+  static const std::regex code_span("`[^`]*`");
+  static const std::regex link(R"(\]\(([^)\s]+)\))");
+  std::vector<Link> out;
+  const auto lines = read_lines(page);
+  bool in_code = false;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (fence(lines[i])) in_code = !in_code;
+    if (in_code) continue;
+    const std::string text = std::regex_replace(lines[i], code_span, "");
+    for (std::sregex_iterator m(text.begin(), text.end(), link), end; m != end; ++m)
+      out.push_back({fs::relative(page, kRoot).string() + ":" + std::to_string(i + 1), page, (*m)[1]});
+  }
+  return out;
+}
+
+std::vector<fs::path> pages() {
+  std::vector<fs::path> out{kRoot / "README.md"};
+  for (const auto& e : fs::recursive_directory_iterator(kRoot / "docs"))
+    if (e.is_regular_file() && e.path().extension() == ".md") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// "" when the link resolves, else what is wrong with it.
+std::string problem(const Link& l) {
+  const std::string& t = l.target;
+  if (t.rfind("http://", 0) == 0 || t.rfind("https://", 0) == 0 || t.rfind("mailto:", 0) == 0)
+    return "";
+  const auto hash = t.find('#');
+  const std::string file = t.substr(0, hash);
+  const fs::path target = file.empty() ? l.page : (l.page.parent_path() / file).lexically_normal();
+  if (!fs::exists(target)) return "no file " + fs::relative(target, kRoot).string();
+  if (hash != std::string::npos && target.extension() == ".md") {
+    const std::string anchor = t.substr(hash + 1);
+    if (anchors_of(target).count(anchor) == 0)
+      return "no heading #" + anchor + " in " + fs::relative(target, kRoot).string();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("every relative link in README.md and docs/ resolves", "[docs]") {
+  std::size_t checked = 0;
+  for (const auto& page : pages()) {
+    for (const auto& l : links_of(page)) {
+      ++checked;
+      INFO(l.where << ": (" << l.target << ")");
+      CHECK(problem(l) == "");
+    }
+  }
+  CHECK(checked > 50);  // the README alone links every docs page
+}
+
+TEST_CASE("the link check finds a dead file and a dead anchor", "[docs]") {
+  const fs::path readme = kRoot / "README.md";
+  CHECK(problem({"x", readme, "docs/no-such-page.md"}) == "no file docs/no-such-page.md");
+  CHECK(problem({"x", readme, "#no-such-heading"}) == "no heading #no-such-heading in README.md");
+  CHECK(problem({"x", readme, "#quick-start"}).empty());
+  CHECK(problem({"x", kRoot / "docs" / "index.md", "../README.md#your-own-walks"}).empty());
+  CHECK(anchor_of("Big sweeps: shards, Slurm, GNU parallel") == "big-sweeps-shards-slurm-gnu-parallel");
+}
