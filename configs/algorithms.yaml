@@ -6,7 +6,7 @@
 # `pdrbench algorithms --parameters` lists every key with its unit and meaning.
 
 common:
-  # Reference semantics of the authors' 9IEZ (shared/spec/algorithms.md sections 2-5).
+  # Reference semantics of the authors' 9IEZ (docs/methods/iez-filters.md s2-s5).
   alignment.samples: 200          # samples
   alignment.gyro_bias_from_rest: true  # bool
   stance.gyro_threshold: 0.6      # rad/s
@@ -19,13 +19,13 @@ common:
   ekf.sigma_accel: 0.1            # m/s^2
   ekf.sigma_zupt: 0.01            # m/s
   # Level floor (offline option, off): 1 cm of foot-flat height repeatability, set a priori,
-  # not tuned (README "Other labs' walks"). smoother.rts is on in the +RTS ids, off otherwise.
+  # not tuned (docs/results/xio.md). smoother.rts is on in the +RTS ids, off otherwise.
   floor.level: false              # bool
   floor.sigma: 0.01               # m
 
 15IEZ+ZARU:
   # The paper gives no values. Chosen on the 28 real recordings (14 files x 2 IMUs):
-  # - gyro bias: the prior and random walk that algorithms.md section 6 measured as "about equal
+  # - gyro bias: the prior and random walk that docs/methods/iez-filters.md s6 measured as "about equal
   #   to 9IEZ"; larger priors (0.05-0.3 rad/s) let ZARU read real foot roll at stance (rates up
   #   to 0.6 rad/s pass the detector) as bias and raise median EP from 0.007 to 0.02-0.05.
   # - ZARU noise 0.1 rad/s for the same reason (0.01 rad/s made EP worse; 0.1-0.35 equal).
@@ -44,7 +44,7 @@ common:
   ekf.sigma_gyro_bias_rw: 0.000001  # rad/s/sqrt(s)
   ekf.prior_accel_bias: 20        # mg
   ekf.sigma_accel_bias_rw: 0.1    # mg/sqrt(s)
-  # Paper reproduction (algorithms.md section 7): Madgwick runs on its own (no EKF feedback);
+  # Paper reproduction (docs/methods/madgwick.md s2): Madgwick runs on its own (no EKF feedback);
   # with beta = 0.033 the Madgwick variants' abs(ED) reaches the size of the paper's Table IV.
   madgwick.beta: 0.033            # rad/s
   madgwick.feedback: false        # bool

@@ -1,4 +1,4 @@
-# The CI gate on the catalog's ground-truth datasets (issue 18): the paper's four algorithms on
+# The CI gate on the catalog's ground-truth datasets: the paper's four algorithms on
 # every catalog dataset with a truth of its own (the prototype's walks, iez, have the real-walk
 # gate, configs/real.yaml). `pdrbench check` compares each cell's truth figure with
 # reports/baselines/field.json: ATE 2D on trajectories (pyshoe-vicon, gaitmap, fgo, pooled per

@@ -1,4 +1,4 @@
-# A parameter sweep, the example for sharded runs (README "Big sweeps"): the stance detector's
+# A parameter sweep, the example for sharded runs (docs/usage/cluster-sweeps.md): the stance detector's
 # gyro threshold x Madgwick's gain, over 100 simulated walks of each of the 16 range
 # configurations: 12 labelled algorithms x 1600 walks = 19,200 walk runs. An algorithm id may
 # appear under several labels with different parameters; each label is one row of the tables.

@@ -36,7 +36,7 @@ double time_scale(TimeUnit u) {
   return 1.0;
 }
 
-/// SI value = field * factor (not used for counts, converted as algorithms.md s.1).
+/// SI value = field * factor (not used for counts, converted as docs/methods/mpu6050.md s2).
 double unit_factor(SensorUnit u, double g) {
   switch (u) {
     case SensorUnit::kG: return g;

@@ -16,7 +16,7 @@ namespace pdr::datasets {
 
 /// kSamples: the column is a sample number; time = number / nominal_rate_hz.
 enum class TimeUnit { kSeconds, kMilliseconds, kMicroseconds, kSamples };
-/// kCounts: raw MPU-6050 int16 counts converted with a range index 0..3 (algorithms.md s.1);
+/// kCounts: raw MPU-6050 int16 counts converted with a range index 0..3 (docs/methods/mpu6050.md s2);
 /// saturated counts are counted as clipping.
 enum class SensorUnit { kMps2, kG, kRadps, kDegps, kCounts };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Other labs' foot-mounted recordings with ground truth (issue 14): the CSV layouts of the gdin,
+// Other labs' foot-mounted recordings with ground truth: the CSV layouts of the gdin,
 // gaitmap and fgo datasets as CsvFormats, and the readers of their ground truth, each from the
 // file the dataset's README names beside the IMU file. Every truth is brought into a
 // right-handed z-up frame in metres, the engine's navigation-frame convention.

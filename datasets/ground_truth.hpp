@@ -1,5 +1,5 @@
 #pragma once
-// What a dataset knows about the true motion, loaded beside the IMU series (issue 14). One of:
+// What a dataset knows about the true motion, loaded beside the IMU series. One of:
 // a trajectory (position per sample, with time), footsteps (floor positions per stride number),
 // a closed loop (the foot ends where it started), or only a known walk length. The metrics that
 // compare an estimate with each kind are pure functions in engine/ (they take plain vectors).

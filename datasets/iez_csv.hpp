@@ -27,7 +27,7 @@ std::vector<IezRow> read_iez_csv(const std::string& path);
 /// Configuration of IMU 1 or 2 from a file name "conf-<a1><g1><a2><g2>-...".
 std::optional<engine::RangeConfig> config_from_filename(const std::string& path, int imu);
 
-/// Counts of one IMU to SI (algorithms.md section 1), with clipping counted.
+/// Counts of one IMU to SI (docs/methods/mpu6050.md s2), with clipping counted.
 Recording to_recording(const std::vector<IezRow>& rows, int imu, engine::RangeConfig config,
                        const std::string& path);
 

@@ -47,7 +47,7 @@ Recording read_pyshoe_vicon(const std::string& path) {
       const auto v = mat.read_integer_vector(zv, n);
       auto& labels = r.labels[zv];
       labels.resize(n);
-      for (std::size_t k = 0; k < n; ++k) labels[k] = v[k] != 0;  // nonzero is stance (pyshoe.md s1)
+      for (std::size_t k = 0; k < n; ++k) labels[k] = v[k] != 0;  // nonzero is stance (docs/methods/pyshoe.md s1)
     }
     if (const std::string g = "G_" + det + "_opt"; mat.has(g)) {
       const double value = mat.read_scalar(g);
@@ -67,9 +67,9 @@ CsvFormat pyshoe_vicon_format() {
   CsvFormat f;
   f.name = "pyshoe-vicon";
   f.nominal_rate_hz = 200.0;
-  // PyShoe integrates with T = 1/200 s whatever `ts` says (pyshoe.md s2); the paper's detector
+  // PyShoe integrates with T = 1/200 s whatever `ts` says (docs/methods/pyshoe.md s2); the paper's detector
   // window keeps its 0.1 s (10 samples at the paper's 100 Hz). The alignment takes PyShoe's own
-  // start window, the first 20 samples (0.1 s, pyshoe.md s4.2): in 8 of the 56 trials the foot
+  // start window, the first 20 samples (0.1 s, docs/methods/pyshoe.md s4.2): in 8 of the 56 trials the foot
   // moves before the IEZ filters' default 200 samples (1 s here) are over.
   f.algorithm_settings = {{"dt", "0.005"}, {"alignment.seconds", "0.1"}, {"stance.window_s", "0.1"}};
   return f;

@@ -1,6 +1,6 @@
 #pragma once
-// The quantities of simulator.md's table "What the real walks look like", measured the same way
-// on any recording (real or simulated): stance from the paper's detector (algorithms.md s.3),
+// The quantities of the real walks' table (docs/methods/simulator.md s1), measured the same way
+// on any recording (real or simulated): stance from the paper's detector (docs/methods/iez-filters.md s3),
 // strides from one foot-flat to the next, positions from 9IEZ (the ZUPT solution).
 // Late timestamp steps are those above 1.05 times the median step (10 ms files: above 10 ms).
 #include <string>
@@ -14,7 +14,7 @@ namespace pdr::datasets {
 struct SignatureQuantity {
   std::string key;   ///< e.g. "stride_time_median_s"
   std::string unit;
-  std::string doc;   ///< the simulator.md row it measures
+  std::string doc;   ///< the row of docs/methods/simulator.md s1 it measures
 };
 
 /// Every quantity measured, in table order.

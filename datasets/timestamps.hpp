@@ -1,5 +1,5 @@
 #pragma once
-// Timestamp sanity of a loaded recording (issue 8). A step backwards or a jump over many
+// Timestamp sanity of a loaded recording. A step backwards or a jump over many
 // nominal steps (lost samples, a logger pause) is reported by the loader: a warning on stderr
 // naming file:line and the gap, or an InputError with LoadOptions::strict_timestamps.
 // Duplicated timestamps (step 0) are not reported here: x-io files have them by design and the

@@ -33,7 +33,7 @@ struct RunResult {
   bool ok() const { return diag.failure.empty(); }
 };
 
-/// Design (issue 15): `run` takes a RunInput, the IMU series plus what the recording stores
+/// Design: `run` takes a RunInput, the IMU series plus what the recording stores
 /// beside it (stance labels, truth positions for the VICON detector). RunInput converts
 /// implicitly from an ImuSeries, so every caller's `a.run(imu)` is unchanged; an algorithm
 /// written against the older `run(const ImuSeries& imu)` becomes `run(const RunInput& in)` and

@@ -1,5 +1,5 @@
 #pragma once
-// Initial (static) alignment, reference semantics (algorithms.md section 2).
+// Initial (static) alignment, reference semantics (docs/methods/iez-filters.md s2).
 #include "engine/types.hpp"
 
 namespace pdr::engine {

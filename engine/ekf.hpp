@@ -4,7 +4,7 @@
 // paper eqs. (13)-(16) (with the "+Q"/"+R" of the reference; the paper prints "-").
 // Two forms of each step: dense matrices, and the structure the IEZ models have (F = I plus a
 // few 3x3 blocks, H = rows of the identity), which gives the same P up to rounding at a
-// fraction of the cost (issue 7).
+// fraction of the cost (docs/results/speed.md).
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>

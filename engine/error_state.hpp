@@ -2,13 +2,13 @@
 // Error-state layouts with named indices. Attitude, position and velocity errors are
 // estimate minus truth (the reference subtracts them); bias errors are truth minus estimate
 // (so the ZARU residual w - b_w equals +db_w and biases are corrected by +=), as eq. (19)
-// needs for its "+dt C" blocks (algorithms.md section 6).
+// needs for its "+dt C" blocks (docs/methods/iez-filters.md s6).
 #include "engine/ekf.hpp"
 #include "engine/types.hpp"
 
 namespace pdr::engine {
 
-/// 9IEZ: dx = [dphi, dp, dv] (algorithms.md section 5).
+/// 9IEZ: dx = [dphi, dp, dv] (docs/methods/iez-filters.md s5).
 struct ErrorState9 {
   static constexpr int kSize = 9;
   static constexpr int kAtt = 0;

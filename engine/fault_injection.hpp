@@ -1,6 +1,7 @@
 #pragma once
-// Injected faults, for measuring what the CI gate catches (issue 18, the sensitivity table of
-// experiments/scripts/sensitivity.sh), never for tuning: each is off at its default and states
+// Injected faults, for measuring what the CI gate catches (the sensitivity table of
+// experiments/scripts/sensitivity.sh, docs/results/gate-sensitivity.md), never for tuning: each
+// is off at its default and states
 // its fault relative to whatever the recording's format and the user configured, so one
 // setting means the same fault on 100, 200 and 400 Hz datasets alike.
 #include "engine/parameter_info.hpp"

@@ -1,4 +1,4 @@
-// Stage A of xio_gait_tracking.md in binary32. Every expression keeps the spec's order and
+// Stage A of docs/methods/xio-gait-tracking.md (s4-s7) in binary32. Every expression keeps the documented order and
 // grouping, every constant is a float constant, nothing is widened to double, and CMake compiles
 // this file with -ffp-contract=off (s1: an FMA changes the result).
 #include "engine/fusion_ahrs.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // x-io's Fusion AHRS as the release imufusion 1.1.0 (Fusion 6c0de47) computes it: the gyroscope
 // offset correction, the complementary filter with acceleration rejection, and the Earth
-// acceleration (xio_gait_tracking.md s4-s7). Stage A of x-io's Gait-Tracking: binary32
+// acceleration (docs/methods/xio-gait-tracking.md s4-s7). Stage A of x-io's Gait-Tracking: binary32
 // throughout, float constants, the fast inverse square root, no FMA (its .cpp is compiled with
 // -ffp-contract=off), glibc's atan2f/sinf/cosf. Units are the library's: deg/s, g, s.
 #include <array>

@@ -220,7 +220,7 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
 
   // Without feedback and bias states (and with the fixed step), Madgwick's q does not depend on
   // the filter: step k+1's quaternion is computed at step k before the EKF algebra, so the
-  // square roots and divisions of eq. (26) overlap that work instead of stalling it (issue 7).
+  // square roots and divisions of eq. (26) overlap that work instead of stalling it (docs/results/speed.md).
   // Same function, same inputs: the same numbers.
   const bool q_ahead = orientation == Orientation::kMadgwick && !s.madgwick.feedback && !L::kHasBiases &&
                        !s.time.use_timestamps;

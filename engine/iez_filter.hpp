@@ -24,7 +24,7 @@ struct IezSettings {
   double sigma_gyro = 0.01;       ///< attitude process noise, Q = (sigma dt)^2 [rad/s]
   double sigma_accel = 0.1;       ///< velocity process noise, Q = (sigma dt)^2 [m/s^2]
   double sigma_zupt = 0.01;       ///< ZUPT measurement noise [m/s]
-  // 15-state only (algorithms.md section 6; values chosen on the real walks, see
+  // 15-state only (docs/methods/iez-filters.md s6; values chosen on the real walks, see
   // configs/algorithms.yaml).
   double sigma_zaru = 0.1;              ///< ZARU measurement noise [rad/s]
   double sigma_gyro_bias_rw = 1e-6;     ///< gyro-bias random walk [rad/s/sqrt(s)]

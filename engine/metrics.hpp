@@ -1,5 +1,5 @@
 #pragma once
-// Walk metrics, paper eqs. (30)-(31) (algorithms.md section 8): horizontal positions only.
+// Walk metrics, paper eqs. (30)-(31) (docs/metrics.md "EP and ED"): horizontal positions only.
 #include <vector>
 
 #include "engine/types.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// MPU-6050 full-scale ranges and the counts-to-SI conversion (algorithms.md section 1).
+// MPU-6050 full-scale ranges and the counts-to-SI conversion (docs/methods/mpu6050.md s2).
 #include <array>
 #include <cstdint>
 #include <optional>

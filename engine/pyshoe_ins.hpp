@@ -1,5 +1,5 @@
 #pragma once
-// PyShoe's INS (utiasSTARS/pyshoe INS.baseline and geometry_helpers), pyshoe.md s3-s4: the
+// PyShoe's INS (utiasSTARS/pyshoe INS.baseline and geometry_helpers), docs/methods/pyshoe.md s3-s4: the
 // filter given the stance labels. Kept apart from the registry entry (algorithms/pyshoe.cpp)
 // so the tests and the benchmark reach its pieces.
 #include <cstdint>

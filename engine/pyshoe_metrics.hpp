@@ -1,6 +1,6 @@
 #pragma once
 // PyShoe's trajectory metric (Wagstaff, Peretroukhin and Kelly, utiasSTARS/pyshoe util.py):
-// align_plots' heading alignment (pyshoe.md s6) and compute_error's ARMSE (s7), exactly as the
+// align_plots' heading alignment (docs/methods/pyshoe.md s6) and compute_error's ARMSE (s7), exactly as the
 // code runs, quirks included. Pure functions on plain position vectors.
 #include <cstddef>
 #include <vector>
@@ -23,12 +23,12 @@ struct PyshoeAlignment {
   std::vector<Vec3> truth;       ///< gt_al: truth - truth[0]; z of sample `index` zeroed
 };
 
-/// pyshoe.md s6. `estimate` and `truth` are z-up, one row per sample, same length, which must
+/// docs/methods/pyshoe.md s6. `estimate` and `truth` are z-up, one row per sample, same length, which must
 /// exceed the fallback index (checked by the caller: PyShoe itself would index out of range).
 PyshoeAlignment pyshoe_align(const std::vector<Vec3>& estimate, const std::vector<Vec3>& truth,
                              const PyshoeAlignSettings& s = kDefaultPyshoeAlign);
 
-/// pyshoe.md s7: mean over all samples of sqrt(mean over the first `dims` (2 or 3) axes of e^2).
+/// docs/methods/pyshoe.md s7: mean over all samples of sqrt(mean over the first `dims` (2 or 3) axes of e^2).
 double pyshoe_armse(const std::vector<Vec3>& aligned_estimate, const std::vector<Vec3>& aligned_truth, int dims);
 
 /// numpy's round(x, 3): rint(1000 x) / 1000, halves to even (PyShoe's reported figure).

@@ -1,7 +1,7 @@
 #pragma once
 // The stance (zero-velocity) detector as a component every algorithm shares: the paper's
 // detector (eqs. 27-28, engine/stance_detector.hpp), PyShoe's SHOE, ARED, AMVD, MBGTD and
-// VICON (engine/zv_detectors.hpp, pyshoe.md s5), or labels stored with the recording.
+// VICON (engine/zv_detectors.hpp, docs/methods/pyshoe.md s5), or labels stored with the recording.
 // Parameters: stance.detector, stance.threshold (the chosen detector's unit), stance.lrt_window
 // (PyShoe's W), stance.labels (a label variable of the recording), and the paper detector's own.
 #include <array>
@@ -35,9 +35,9 @@ struct StanceSettings {
   StanceDetectorKind detector = StanceDetectorKind::kPaper;
   StanceDetectorSettings paper = kDefaultStanceDetector;  ///< eqs. (27)-(28)
   double paper_window_s = 0.0;  ///< paper window [s] when > 0, replaces paper.window at the step dt
-  int lrt_window = 5;           ///< W of PyShoe's detectors [samples] (pyshoe.md s5)
+  int lrt_window = 5;           ///< W of PyShoe's detectors [samples] (docs/methods/pyshoe.md s5)
   double threshold = 0.0;       ///< G in the detector's unit (kStanceThresholdUnits); 0 = default
-  double shoe_sigma_a = 0.00098;       ///< SHOE accelerometer noise [m/s^2] (pyshoe.md s4.1)
+  double shoe_sigma_a = 0.00098;       ///< SHOE accelerometer noise [m/s^2] (docs/methods/pyshoe.md s4.1)
   double shoe_sigma_w = 8.7266463e-5;  ///< SHOE gyro noise [rad/s]
   double shoe_gravity = 9.8029;        ///< SHOE gravity [m/s^2]
   ParameterText labels{};       ///< label variable of the recording (detector "labels")

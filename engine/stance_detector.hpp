@@ -1,5 +1,5 @@
 #pragma once
-// Zero-velocity (stance) detector, paper eqs. (27)-(28), reference semantics (algorithms.md s.3).
+// Zero-velocity (stance) detector, paper eqs. (27)-(28), reference semantics (docs/methods/iez-filters.md s3).
 #include <cstdint>
 #include <vector>
 
@@ -31,7 +31,7 @@ double round4(double x);
 /// Per-sample threshold test before the window passes.
 std::vector<std::uint8_t> raw_stance(const ImuSeries& imu, const StanceDetectorSettings& s);
 
-/// The two in-place window passes of algorithms.md s.3 (a later k sees what an earlier k wrote).
+/// The two in-place window passes of docs/methods/iez-filters.md s3 (a later k sees what an earlier k wrote).
 void window_filter(std::vector<std::uint8_t>& stance, int window);
 
 /// raw_stance followed by window_filter: 1 = foot at rest.

@@ -1,6 +1,6 @@
 #pragma once
 // Strapdown mechanization, paper eqs. (5)-(8) with the reference's trapezoidal integration
-// (algorithms.md section 4).
+// (docs/methods/iez-filters.md s4).
 #include "engine/types.hpp"
 
 namespace pdr::engine {

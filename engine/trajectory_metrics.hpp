@@ -1,5 +1,5 @@
 #pragma once
-// Errors of an estimated trajectory against other labs' ground truth (issue 14): ATE after the
+// Errors of an estimated trajectory against other labs' ground truth (docs/metrics.md): ATE after the
 // least-squares rotation about z and translation, the distance-from-start error gaitmap scores,
 // and the footstep error of the gdin dataset. Pure: plain vectors in, numbers out. The
 // navigation frame is z up; the caller brings the truth into a right-handed z-up frame first.

@@ -1,4 +1,4 @@
-// Stage B of xio_gait_tracking.md (s8-s12) in binary64, in the script's order of operations;
+// Stage B of docs/methods/xio-gait-tracking.md (s8-s12) in binary64, in the script's order of operations;
 // compiled with -ffp-contract=off like stage A (s1: no FMA anywhere).
 #include "engine/xio_gait_tracking.hpp"
 

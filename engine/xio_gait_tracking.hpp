@@ -1,5 +1,5 @@
 #pragma once
-// x-io's Gait-Tracking (revision 85ad848 with imufusion 1.1.0), xio_gait_tracking.md: stage A
+// x-io's Gait-Tracking (revision 85ad848 with imufusion 1.1.0), docs/methods/xio-gait-tracking.md: stage A
 // (engine/fusion_ahrs.hpp, binary32) gives the Earth acceleration; stage B (here, binary64 as the
 // script's numpy code) detects moving samples with margins, integrates the velocity within each
 // moving run, removes a linear velocity drift per moving period and integrates the position.

@@ -10,7 +10,7 @@ namespace {
 
 double sq(const Vec3& v) { return v.x() * v.x() + v.y() * v.y() + v.z() * v.z(); }
 
-/// pyshoe.md s5 block windowing: every sample of block b gets S_b / W, the tail stays 0.
+/// docs/methods/pyshoe.md s5 block windowing: every sample of block b gets S_b / W, the tail stays 0.
 template <class BlockSum>
 std::vector<double> block_statistic(std::size_t n, int window, BlockSum&& block_sum) {
   std::vector<double> T(n, 0.0);
@@ -76,7 +76,7 @@ std::vector<double> mbgtd_statistic(const ImuSeries& imu, int window) {
         suffix[i * (W + 1) + j] = acc;
       }
     }
-    // D(s, t) = sum_{i<=s} suffix_i(t) / ((t - s)(W - t + 1)), s < t (pyshoe.md s5, keep the
+    // D(s, t) = sum_{i<=s} suffix_i(t) / ((t - s)(W - t + 1)), s < t (docs/methods/pyshoe.md s5, keep the
     // normaliser); the sum over i grows with s, so each t walks s upwards once.
     double best = -1.0;
     for (std::size_t t = 1; t < W; ++t) {
@@ -103,7 +103,7 @@ std::vector<double> vicon_statistic(const std::vector<Vec3>& pos, const ImuSerie
     double acc = 0.0;
     for (std::size_t j = 0; j < N; ++j) C[j] = acc += pos[j][c];  // sequential cumulative sum
     for (std::size_t j = 0; j < N; ++j) v[j] = j >= w ? C[j] - C[j - w] : C[j];
-    // v[w-1 .. N-3] / w (N-w-1 values), edge-padded by `pad` on both sides (pyshoe.md s5)
+    // v[w-1 .. N-3] / w (N-w-1 values), edge-padded by `pad` on both sides (docs/methods/pyshoe.md s5)
     const std::size_t count = N - w - 1;
     for (std::size_t i = 0; i < count; ++i) smooth[pad + i][c] = v[w - 1 + i] / static_cast<double>(w);
     for (std::size_t i = 0; i < pad; ++i) {

@@ -1,6 +1,6 @@
 #pragma once
 // PyShoe's zero-velocity detectors (Wagstaff, Peretroukhin and Kelly, utiasSTARS/pyshoe EKF.py
-// compute_zv_lrt), as the code runs: pyshoe.md s5. Each returns the statistic T[n] per sample;
+// compute_zv_lrt), as the code runs: docs/methods/pyshoe.md s5. Each returns the statistic T[n] per sample;
 // the label is T[n] < G (labels_below). Block detectors use non-overlapping blocks of W from
 // sample 0 and leave the last N mod W samples at T = 0 (stance for any G > 0: keep); MBGTD
 // slides start-indexed windows and leaves the last W-1 samples at T = 1.
@@ -25,7 +25,7 @@ std::vector<double> mbgtd_statistic(const ImuSeries& imu, int window);
 /// differentiated with the timestamps [m/s]. `pos` has one row per IMU sample; t from imu.
 std::vector<double> vicon_statistic(const std::vector<Vec3>& pos, const ImuSeries& imu, int window);
 
-/// zv[n] = T[n] < G (strict, pyshoe.md s5).
+/// zv[n] = T[n] < G (strict, docs/methods/pyshoe.md s5).
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold);
 
 }  // namespace pdr::engine

@@ -1,5 +1,5 @@
 #pragma once
-// Ctrl-C (SIGINT) and SIGTERM must never leave a half-written set of results (issue 8). Until
+// Ctrl-C (SIGINT) and SIGTERM must never leave a half-written set of results. Until
 // the outputs are written nothing is on disk, so the default action (terminate at once) is right;
 // while they are written, DeferInterrupts holds the signal and re-raises it once the last file
 // is complete, so the folder has either the previous files or the new complete ones.

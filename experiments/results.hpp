@@ -1,5 +1,5 @@
 #pragma once
-// Statistics of a sweep from its walk records (algorithms.md section 9): per cell and metric,
+// Statistics of a sweep from its walk records (docs/methods/iez-filters.md s9): per cell and metric,
 // one pass of outlier removal, descriptive statistics and Shapiro-Wilk on what remains; Welch's
 // test for every pair of cells and for the named comparisons (Holm-adjusted within each metric).
 // Run on a whole sweep, or on the union of merged shards.

@@ -1,5 +1,5 @@
 #pragma once
-// A run scored against its recording's trajectory truth with PyShoe's metric (pyshoe.md s6-s7),
+// A run scored against its recording's trajectory truth with PyShoe's metric (docs/methods/pyshoe.md s6-s7),
 // shared by `walk` and the sweep runner.
 #include <optional>
 #include <string>

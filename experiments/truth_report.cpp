@@ -36,7 +36,7 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
                  {"h_err_mean_m", ate.mean_2d_m},
                  {"max_dist_error_m", engine::max_distance_from_start_error(run.n_pos, p_truth)},
                  {"truth_samples", static_cast<double>(truth.pos_m.size())}};
-  // PyShoe's own alignment and ARMSE (pyshoe.md s6-s7) where the truth is per sample; its 2D
+  // PyShoe's own alignment and ARMSE (docs/methods/pyshoe.md s6-s7) where the truth is per sample; its 2D
   // figure divides the horizontal error by sqrt(2), so sqrt(2) ARMSE_2D is the mean horizontal
   // error after aligning the start and the heading at 0.8 m only.
   if (const auto s = pyshoe_truth_score(rec, run)) {

@@ -46,7 +46,7 @@ nlohmann::json time_report(const std::string& file, const datasets::Recording& r
   static constexpr const char* kBad[] = {"drop", "nominal", "fail"};
   static constexpr const char* kGap[] = {"integrate", "nominal", "fail"};
   const auto name = [](const char* const* names, int code) { return code >= 0 && code <= 2 ? names[code] : "?"; };
-  // "keep": every row is integrated over its recorded step (XIO, xio_gait_tracking.md s3)
+  // "keep": every row is integrated over its recorded step (XIO, docs/methods/xio-gait-tracking.md s3)
   const std::string bad_step = has_policies ? name(kBad, t.bad_step_policy) : "keep";
   const std::string gap = has_policies ? name(kGap, t.gap_policy) : "integrate";
   nlohmann::json gaps = nlohmann::json::array();
@@ -96,7 +96,7 @@ void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* f
 }
 
 namespace {
-/// PyShoe's ARMSE against a per-sample trajectory truth (pyshoe.md s6-s7), at the top level of
+/// PyShoe's ARMSE against a per-sample trajectory truth (docs/methods/pyshoe.md s6-s7), at the top level of
 /// the record as PyShoe reports it; the ground_truth object carries it too.
 void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const engine::RunResult& result) {
   const auto s = pyshoe_truth_score(rec, result);

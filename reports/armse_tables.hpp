@@ -1,6 +1,6 @@
 #pragma once
 // Tables for sweeps over recordings with a trajectory truth scored by PyShoe's ARMSE
-// (pyshoe.md s6-s7): per algorithm entry, mean and median ARMSE 2-D and 3-D beside the
+// (docs/methods/pyshoe.md s6-s7): per algorithm entry, mean and median ARMSE 2-D and 3-D beside the
 // recording's own stored figure; and, for a threshold grid, the best value per recording.
 // Empty strings when no walk carries an ARMSE (the paper's sweeps).
 #include <optional>
@@ -29,7 +29,7 @@ std::string armse_table_markdown(const SweepResults& r);
 
 /// Markdown: per recording and grid entry, the grid value with the smallest unrounded value of
 /// the entry's best_by metric (SweepResults::grid_best_by, else kDefaultGridMetric); exact
-/// ties go to the later grid value, as in PyShoe's own search (pyshoe.md s5 end), which
+/// ties go to the later grid value, as in PyShoe's own search (docs/methods/pyshoe.md s5 end), which
 /// compares 2-D ARMSE rounded to mm instead.
 std::string grid_best_markdown(const SweepResults& r);
 

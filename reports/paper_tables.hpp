@@ -1,6 +1,6 @@
 #pragma once
 // The paper's Tables III (mean EP) and IV (mean |ED|), compiled in from
-// reports/data/paper_tables.json (a copy of shared/spec/paper_tables.json).
+// reports/data/paper_tables.json (the paper's Tables III and IV as published).
 #include <map>
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// results.json: the machine-readable record of a sweep (schema in the README, version
+// results.json: the machine-readable record of a sweep (schema in docs/usage/reports.md, version
 // kSchemaVersion). Walks, options and provenance are read back by merge and check, which
 // recompute the statistics from the walks.
 #include <string>

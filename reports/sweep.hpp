@@ -48,7 +48,7 @@ struct WalkRecord {
   std::size_t clipped_accel = 0;  ///< samples with an accelerometer axis saturated
   std::size_t clipped_gyro = 0;
   std::string failure;        ///< empty when the run succeeded
-  // Against a per-sample trajectory truth (PyShoe's metric, pyshoe.md s6-s7), when there is one.
+  // Against a per-sample trajectory truth (PyShoe's metric, docs/methods/pyshoe.md s6-s7), when there is one.
   std::optional<double> armse_2d_m, armse_3d_m;
   std::string detector;                    ///< the run's stance detector (zv_<d>_opt labels: d)
   std::optional<double> stored_armse_2d_m; ///< the recording's own figure for that detector (PyShoe's trial_error)
@@ -67,7 +67,7 @@ struct WalkRecord {
   bool ok() const { return failure.empty(); }
 };
 
-/// Statistics of one metric within one cell, after outlier removal (algorithms.md section 9).
+/// Statistics of one metric within one cell, after outlier removal (docs/methods/iez-filters.md s9).
 struct MetricStats {
   std::size_t n_valid = 0;  ///< successful walks before outlier removal
   std::vector<std::string> removed_walks;

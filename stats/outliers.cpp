@@ -1,4 +1,4 @@
-// One-pass outlier removal of algorithms.md section 9: the centre and scale are computed once
+// One-pass outlier removal of docs/methods/iez-filters.md s9: the centre and scale are computed once
 // from the whole group, then every value farther than k scales from the centre is dropped.
 #include "stats/outliers.hpp"
 

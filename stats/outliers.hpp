@@ -1,5 +1,5 @@
 #pragma once
-// Outlier removal, algorithms.md section 9: one pass per group, auditable.
+// Outlier removal, docs/methods/iez-filters.md s9: one pass per group, auditable.
 #include <cstddef>
 #include <span>
 #include <vector>

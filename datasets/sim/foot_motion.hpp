@@ -1,6 +1,6 @@
 #pragma once
 // Foot motion of one walk: a smooth pose of the sensor point and the foot's orientation as
-// functions of time (simulator.md "What the simulator must do"). Every quantity is written once
+// functions of time (docs/methods/simulator.md s3). Every quantity is written once
 // over Jet, so velocity, acceleration and angular rate are exact derivatives of the pose.
 //
 // Foot frame f: x forward along the foot, y left, z up; with the foot flat on level ground

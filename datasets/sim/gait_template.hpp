@@ -13,7 +13,7 @@
 // so strides join without a jolt. Fit residuals are below 0.7 deg. The progression makes the specific force
 // along the step and up (with the levers' part) match the real median stride's.
 // The real foot is never quite still: between loading and heel-off it keeps rolling forward at
-// 10-20 deg/s, which the detector still calls stance (simulator.md: foot-flat 0.42 s).
+// 10-20 deg/s, which the detector still calls stance (docs/methods/simulator.md s1: foot-flat 0.42 s).
 #include <algorithm>
 #include <array>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Second-order forward-mode automatic differentiation: a value with its first and second time
 // derivatives. The foot pose is written once over Jet, so velocity, acceleration and angular
-// rate are exact derivatives of the same smooth functions (simulator.md: "derive exactly").
+// rate are exact derivatives of the same smooth functions (docs/methods/simulator.md s3: derived exactly).
 #include <cmath>
 
 namespace pdr::datasets::sim {

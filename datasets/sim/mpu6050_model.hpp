@@ -1,5 +1,5 @@
 #pragma once
-// MPU-6050 model (simulator.md "MPU-6050 facts"): mounting, scale and cross-axis errors,
+// MPU-6050 model (docs/methods/simulator.md s2): mounting, scale and cross-axis errors,
 // offsets, turn-on gyro bias, slow bias drift, g-sensitivity, DLPF, white noise, jittered
 // 100 Hz point sampling, quantisation with the configuration's LSB and int16 clipping last.
 // Datasheet tolerances are read as 3 sigma. Where the real walks (shared/datasets/iez) pin a
@@ -25,7 +25,7 @@ struct DeviceSettings {
 };
 
 struct SensorSettings {
-  // Box on the foot (simulator.md: pitched about 30 deg toe-down in stance, yawed about 15 deg).
+  // Box on the foot (docs/methods/simulator.md s1: pitched about 30 deg toe-down in stance, yawed about 15 deg).
   Triple box_rpy_deg{6.3, 27.4, kTemplateYawDeg};  ///< mean roll, pitch, yaw of the box on the foot [deg]
   Triple box_rpy_sd_deg{1.0, 1.5, 2.5};  ///< walk-to-walk spread (re-strapping) [deg]
   // The two IMUs' tilts differ by about 8 deg; rest readings of the real files set the rest.
@@ -63,7 +63,7 @@ struct SensorSettings {
   // per stride in gaitmap's motion capture). Each strike rings with its own frequency, phase and
   // amplitudes, normal with these sd on the foot's axes (x forward, y left, z up), set so that
   // 9IEZ's signed ED, its hook, per-stride peak |a| and the stance height of floor.level + RTS
-  // on simulated unclipped walks land in the real walks' ranges (issue 18; a vertical ring of
+  // on simulated unclipped walks land in the real walks' ranges (docs/results/simulator.md; a vertical ring of
   // 1.2 g puts that height at 30 mm, against 4-20 mm on the real walks).
   Triple shock_accel_sd_g{1.0, 0.2, 0.4};    ///< ring specific-force amplitude sd [g]
   Triple shock_gyro_sd_dps{0.0, 300.0, 0.0};  ///< ring rate amplitude sd, the box rocking in pitch [deg/s]
@@ -131,7 +131,7 @@ inline engine::ImuSeries sense(const FootPath& path, const std::vector<double>& 
   return sense(sample_motion(path, t_s, s), t_s, e, s, rng);
 }
 
-/// SI reading to raw counts with the configuration's LSB (algorithms.md s.1), clipped last.
+/// SI reading to raw counts with the configuration's LSB (docs/methods/mpu6050.md s2), clipped last.
 std::array<std::int32_t, 6> to_counts(const engine::ImuSample& x, engine::RangeConfig config);
 
 }  // namespace pdr::datasets::sim

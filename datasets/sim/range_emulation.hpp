@@ -1,7 +1,7 @@
 #pragma once
-// Range emulation (issue 5 item 5): from a recording made with wider full-scale ranges, what a
+// Range emulation: from a recording made with wider full-scale ranges, what a
 // narrower configuration would have recorded - the same physical walk, clipped at the narrower
-// limits and requantised with its LSB (algorithms.md s.1). The emulated counts keep the wider
+// limits and requantised with its LSB (docs/methods/mpu6050.md s2). The emulated counts keep the wider
 // range's physical resolution (coarser than a real narrow-range recording) and its noise.
 #include <vector>
 

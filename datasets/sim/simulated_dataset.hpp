@@ -1,6 +1,6 @@
 #pragma once
 // The embedded dataset: simulated walks in the prototype's format, with their truth
-// (simulator.md). Pure: nothing here touches files (sim_writer.hpp writes them).
+// (docs/methods/simulator.md). Pure: nothing here touches files (sim_writer.hpp writes them).
 //
 // Walk `index` of `seed` depends only on (seed, index, config, regime, length, settings), so
 // walks can be generated in any order and on any number of threads.

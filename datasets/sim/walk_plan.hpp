@@ -1,5 +1,5 @@
 #pragma once
-// Randomised gait of one walk around the closed clockwise rectangle (simulator.md table:
+// Randomised gait of one walk around the closed clockwise rectangle (docs/methods/simulator.md s1:
 // strides, speed, stride time and length, turns, standing times, per-stride shape).
 #include <string>
 
@@ -26,7 +26,7 @@ struct RegimeSettings {
 inline constexpr RegimeSettings kSeedRegime{};
 inline constexpr RegimeSettings kNormalRegime{1.2, 1.4, 1.43, 1.59, 1.0};
 
-/// Every gait parameter, with the simulator.md figure it comes from.
+/// Every gait parameter, with the figure of docs/methods/simulator.md s1 it comes from.
 struct GaitSettings {
   double width = 2.15;                 ///< short side of the course rectangle [m] (real ZUPT paths 2.07-2.37)
   double first_short_min = 0.55;       ///< a short first stride [m] (real 0.55-0.69)

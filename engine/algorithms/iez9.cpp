@@ -1,4 +1,4 @@
-// 9IEZ (Table I): 9-state EKF, ZUPT, orientation by eq. (5). Reference-exact (algorithms.md s.5).
+// 9IEZ (Table I): 9-state EKF, ZUPT, orientation by eq. (5). Reference-exact (docs/methods/iez-filters.md s5).
 #include "engine/iez_filter.hpp"
 
 namespace pdr::engine {

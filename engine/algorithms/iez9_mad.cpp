@@ -1,4 +1,4 @@
-// 9IEZ+MAD (Table I): 9-state EKF, ZUPT, Madgwick orientation (eq. 26, algorithms.md s.7).
+// 9IEZ+MAD (Table I): 9-state EKF, ZUPT, Madgwick orientation (eq. 26, docs/methods/madgwick.md s2).
 #include "engine/iez_filter.hpp"
 
 namespace pdr::engine {

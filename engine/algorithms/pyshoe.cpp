@@ -1,6 +1,6 @@
 // PYSHOE: PyShoe's ZUPT-aided error-state EKF (Wagstaff, Peretroukhin and Kelly, "Robust
 // Data-Driven Zero-Velocity Detection for Foot-Mounted Inertial Navigation"; utiasSTARS/pyshoe
-// INS.baseline), exactly as its code runs: pyshoe.md s3-s4, every "keep" kept. Output in the
+// INS.baseline), exactly as its code runs: docs/methods/pyshoe.md s3-s4, every "keep" kept. Output in the
 // engine's right-handed z-up n frame: PyShoe's z-down (x, y, z) becomes (x, -y, -z).
 #include <Eigen/Dense>
 #include <cmath>

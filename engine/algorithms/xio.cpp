@@ -1,6 +1,6 @@
 // XIO: x-io Technologies' Gait-Tracking method (AHRS with acceleration rejection, moving
 // detection from the Earth acceleration with margins, per-period linear velocity drift removal),
-// exactly as xio_gait_tracking.md describes it (engine/xio_gait_tracking.hpp). Positions are in
+// exactly as docs/methods/xio-gait-tracking.md describes it (engine/xio_gait_tracking.hpp). Positions are in
 // the AHRS's NWU frame (x North, y West, z Up, heading 0 at the end of initialisation).
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,6 +1,6 @@
 // ZVR: strapdown INS whose velocity is simply reset to zero at every stance sample - the
-// baseline that every ZUPT-aided filter must beat, and the worked example of README.md
-// "Adding an algorithm": one file like this plus one line in engine/registry.cpp.
+// baseline that every ZUPT-aided filter must beat, and the worked example of
+// docs/adding-an-algorithm.md: one file like this plus one line in engine/registry.cpp.
 #include <string>
 
 #include "engine/alignment.hpp"

@@ -1,4 +1,4 @@
-// Throughput of every stage of pdrbench (issue 7), with Google Benchmark. Rates are per core
+// Throughput of every stage of pdrbench (docs/results/speed.md), with Google Benchmark. Rates are per core
 // (CPU time of the benchmark thread) except the whole sweep, which is wall time:
 //   algorithm/real/<id>   samples/s on a real walk (IMU 1 of the C33 recording)
 //   algorithm/sim/<id>    samples/s on a simulated walk (seed 1, walk 1, C33, IMU 1)

@@ -1,4 +1,4 @@
-// pdrbench bench: throughput of one algorithm on the user's own recording (issue 7), so
+// pdrbench bench: throughput of one algorithm on the user's own recording, so
 // algorithms can be compared on one's data in one line. One thread; the file is loaded once.
 #include <chrono>
 #include <ctime>

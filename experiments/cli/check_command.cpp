@@ -4,7 +4,7 @@
 // more than the relative tolerance AND the change is significant after Holm's adjustment across
 // every cell checked. A cell where walks that ran in the baseline fail now fails too.
 //
-// Which test judges a cell (issue 18):
+// Which test judges a cell (docs/ci-gate.md):
 // - the run and the baseline hold the same walks in the cell (same dataset, ids and seeds): the
 //   per-walk differences, over the walks kept in both. Paired t-test, unless Shapiro-Wilk
 //   rejects normality of the differences (p < 0.05), then the Wilcoxon signed-rank test (R's

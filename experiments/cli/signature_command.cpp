@@ -104,7 +104,7 @@ nlohmann::json print_by_config(const datasets::SignatureSummary& a, const std::v
   return j;
 }
 
-// Neither range clips a walk: accel +-4 g or more and gyro +-500 deg/s or more (simulator.md:
+// Neither range clips a walk: accel +-4 g or more and gyro +-500 deg/s or more (docs/methods/simulator.md s1:
 // no clipped samples at +-500 deg/s and +-4 g).
 bool unclipped(const std::string& config) {
   const auto c = engine::parse_config_code(config);
@@ -112,7 +112,7 @@ bool unclipped(const std::string& config) {
 }
 
 // Signed ED of the ZUPT path per configuration, both sets, and whether each unclipped
-// configuration's --vs median lies inside the unclipped FILES range (issue 18: the simulator's
+// configuration's --vs median lies inside the unclipped FILES range (docs/results/simulator.md: the simulator's
 // path length must not have the opposite sign of the real walks').
 nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::vector<Measured>& vs) {
   const auto& q = datasets::signature_quantities();
@@ -185,7 +185,7 @@ int run_signature(const SignatureOptions& o) {
 
 void add_signature_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SignatureOptions>();
-  auto* sub = app.add_subcommand("signature", "Measure the simulator.md walk quantities on recordings, side by side with another set");
+  auto* sub = app.add_subcommand("signature", "Measure the real walks' quantities (docs/methods/simulator.md s1) on recordings, side by side with another set");
   sub->add_option("FILES", o->files, "Recordings (a CSV in one of the --format layouts)")->required();
   sub->add_option("--vs", o->vs, "Second set of recordings to compare with");
   sub->add_option("--imu", o->imu, "IMU of prototype files (1 or 2; default both)")->check(CLI::Range(1, 2));

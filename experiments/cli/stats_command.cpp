@@ -1,5 +1,5 @@
 // pdrbench stats {shapiro, welch, paired, wilcoxon, mannwhitney}: the statistics of stats/ on columns of
-// numbers, one JSON object on stdout (issue 4), so results can be checked against R.
+// numbers, one JSON object on stdout, so results can be checked against R.
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>

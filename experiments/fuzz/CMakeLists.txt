@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 8), built only with -DPDR_BUILD_FUZZERS=ON and clang:
+# libFuzzer targets, built only with -DPDR_BUILD_FUZZERS=ON and clang:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DPDR_BUILD_FUZZERS=ON \
 #         -DPDR_BUILD_TESTS=OFF -DPDR_BUILD_BENCHMARKS=OFF
 #   ninja -C build-fuzz fuzz_iez_csv fuzz_csv_format fuzz_sweep_config fuzz_mat_file

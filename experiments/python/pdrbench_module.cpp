@@ -1,4 +1,4 @@
-// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python (issue 17).
+// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python (docs/usage/python.md).
 // Arrays out of the engine are numpy views of its own memory (no copy); arrays in are checked
 // for dtype, shape and finite values, then copied once into the engine's sample layout. Every
 // engine call runs without the GIL. Bad input raises ValueError with the command line's message.

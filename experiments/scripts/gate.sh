@@ -21,7 +21,7 @@ gate_data_args() {  # KIND
 # datasets: 10 %. The 14 real walks are the same files in every run (the paired differences of
 # unchanged code are exactly 0, no false alarm is possible), so their gate is tighter: 5 %, the
 # size of a 1 mm/s velocity bias there (9IEZ EP over all configurations +5.6 %, Holm p 0.002,
-# README "What the gate catches").
+# docs/results/gate-sensitivity.md).
 gate_tolerance() {  # KIND
   case $1 in
     real) echo 0.05 ;;

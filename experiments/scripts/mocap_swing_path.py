@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The true foot's horizontal path in swing, from motion capture (issue 18, item 4).
+"""The true foot's horizontal path in swing, from motion capture (docs/results/simulator.md, the path length).
 
 Per swing (one stance run to the next; stance = horizontal marker speed below 0.1 m/s for at
 least 50 ms, after a 4th-order 20 Hz zero-phase low-pass that removes marker jitter but keeps the

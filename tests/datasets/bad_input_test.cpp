@@ -1,4 +1,4 @@
-// End-to-end: `pdrbench walk` on bad recordings (the README's table of bad inputs). Bad files
+// End-to-end: `pdrbench walk` on bad recordings (the table of docs/usage/bad-input.md). Bad files
 // exit 2 with "file:line: problem"; data a filter cannot use exit 2 naming the file and the
 // reason; nothing dies by a signal.
 #include <catch2/catch.hpp>

@@ -33,7 +33,7 @@ TEST_CASE("signature of a simulated walk recovers its truth", "[sim]") {
   CHECK(value(v, "noise_gyro_dps") == Approx(0.105).epsilon(0.25));
 }
 
-TEST_CASE("signature of a real walk matches the simulator.md table", "[shared]") {
+TEST_CASE("signature of a real walk matches the real walks' table (docs/methods/simulator.md s1)", "[shared]") {
   const std::string path = pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv");
   LoadOptions o;
   o.imu = 2;

@@ -1,6 +1,8 @@
 // README.md and docs/**/*.md: every relative link names a file or folder of the repository, and
 // every #anchor a heading of its page (GitHub's anchor rule), so a moved page cannot leave a
-// dead link behind.
+// dead link behind. The code's citations of docs/ ("docs/methods/pyshoe.md s4.2") name a page
+// and a numbered section that exist, and no source file cites a document or an issue the
+// repository does not hold.
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -104,7 +106,71 @@ std::string problem(const Link& l) {
   return "";
 }
 
+// Every numbered heading of a page: "## 4. The filter" and "### 4.2 Initialisation" give 4, 4.2.
+std::set<std::string> sections_of(const fs::path& page) {
+  static const std::regex numbered(R"(^#{2,4} (\d+(?:\.\d+)?)\.? )");
+  std::set<std::string> out;
+  for (const auto& line : read_lines(page)) {
+    std::smatch m;
+    if (std::regex_search(line, m, numbered)) out.insert(m[1]);
+  }
+  return out;
+}
+
+std::vector<fs::path> source_files() {
+  std::vector<fs::path> out;
+  for (const char* folder : {"engine", "stats", "datasets", "reports", "experiments", "tests", "configs", ".ci"}) {
+    for (const auto& e : fs::recursive_directory_iterator(kRoot / folder)) {
+      const auto ext = e.path().extension();
+      if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".py" || ext == ".sh" ||
+                                  ext == ".yaml" || ext == ".txt" || ext.empty()))
+        out.push_back(e.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// "" when a citation "docs/PAGE.md sN[-sM]" names an existing page and sections, else the problem.
+std::string citation_problem(const std::string& page, const std::string& first, const std::string& last) {
+  const fs::path p = kRoot / page;
+  if (!fs::exists(p)) return "no page " + page;
+  const auto sections = sections_of(p);
+  for (const auto& s : {first, last})
+    if (!s.empty() && sections.count(s) == 0) return "no section " + s + " in " + page;
+  return "";
+}
+
 }  // namespace
+
+TEST_CASE("the code's citations of docs/ name pages and sections that exist", "[docs]") {
+  static const std::regex citation(R"(docs/([A-Za-z0-9_/-]+\.md)(?:[ (]+s(\d+(?:\.\d+)?)(?:-s(\d+))?)?)");
+  std::size_t cited = 0;
+  for (const auto& file : source_files()) {
+    if (file.parent_path() == kRoot / "tests" / "docs") continue;  // this file's own examples
+    const auto lines = read_lines(file);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      for (std::sregex_iterator m(lines[i].begin(), lines[i].end(), citation), end; m != end; ++m) {
+        ++cited;
+        INFO(fs::relative(file, kRoot).string() << ":" << i + 1 << ": " << (*m)[0]);
+        CHECK(citation_problem("docs/" + (*m)[1].str(), (*m)[2], (*m)[3]) == "");
+      }
+    }
+  }
+  CHECK(cited > 50);  // the methods pages are cited throughout engine/ and tests/
+}
+
+TEST_CASE("no source file cites the spec folder or an issue number", "[docs]") {
+  // Built so that this file does not match itself.
+  static const std::regex forbidden(std::string("shared/spe") + "c|[Ii]ssues? [0-9]");
+  for (const auto& file : source_files()) {
+    const auto lines = read_lines(file);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      INFO(fs::relative(file, kRoot).string() << ":" << i + 1 << ": " << lines[i]);
+      CHECK_FALSE(std::regex_search(lines[i], forbidden));
+    }
+  }
+}
 
 TEST_CASE("every relative link in README.md and docs/ resolves", "[docs]") {
   std::size_t checked = 0;
@@ -118,11 +184,14 @@ TEST_CASE("every relative link in README.md and docs/ resolves", "[docs]") {
   CHECK(checked > 50);  // the README alone links every docs page
 }
 
-TEST_CASE("the link check finds a dead file and a dead anchor", "[docs]") {
+TEST_CASE("the checks find a dead file, anchor, page and section", "[docs]") {
   const fs::path readme = kRoot / "README.md";
   CHECK(problem({"x", readme, "docs/no-such-page.md"}) == "no file docs/no-such-page.md");
   CHECK(problem({"x", readme, "#no-such-heading"}) == "no heading #no-such-heading in README.md");
   CHECK(problem({"x", readme, "#quick-start"}).empty());
   CHECK(problem({"x", kRoot / "docs" / "index.md", "../README.md#your-own-walks"}).empty());
   CHECK(anchor_of("Big sweeps: shards, Slurm, GNU parallel") == "big-sweeps-shards-slurm-gnu-parallel");
+  CHECK(citation_problem("docs/methods/pyshoe.md", "4.2", "").empty());
+  CHECK(citation_problem("docs/methods/pyshoe.md", "4.9", "") == "no section 4.9 in docs/methods/pyshoe.md");
+  CHECK(citation_problem("docs/methods/nope.md", "", "") == "no page docs/methods/nope.md");
 }

@@ -1,4 +1,4 @@
-// Stage A of x-io's Gait-Tracking (engine/fusion_ahrs.hpp) against xio_gait_tracking.md: the
+// Stage A of x-io's Gait-Tracking (engine/fusion_ahrs.hpp) against docs/methods/xio-gait-tracking.md: the
 // library's constants bit for bit, the offset's counter semantics, and the AHRS outputs the spec
 // lists for the short walk (s13), compared exactly (they are floats written in full).
 #include "engine/fusion_ahrs.hpp"

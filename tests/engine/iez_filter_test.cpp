@@ -50,7 +50,7 @@ double worst_against_reference(const RunResult& out, const nlohmann::json& r) {
   return worst;
 }
 
-// Agreement with the authors' code: 9IEZ matched it to 1.7e-13 m when written (issue 19); 1e-9 m
+// Agreement with the authors' code: 9IEZ matched it to 1.7e-13 m when written; 1e-9 m
 // leaves room for compiler and libm differences and is 1e6 times below any modelling change.
 constexpr double kReferenceTolerance = 1e-9;  // m
 }  // namespace
@@ -76,7 +76,8 @@ TEST_CASE("9IEZ reproduces the authors' implementation on the three reference re
   }
 }
 
-// The two equivalences of algorithms.md: 15 states with frozen biases are 9IEZ, and Madgwick with
+// The two equivalences (docs/methods/iez-filters.md s6, docs/methods/madgwick.md s3): 15 states
+// with frozen biases are 9IEZ, and Madgwick with
 // beta = 0 and the EKF's corrections fed back integrates the gyro as eq. (5) does. Both are
 // checked against the authors' 9IEZ itself, on real walks with turns, so that a frame or
 // ordering slip in either path shows.

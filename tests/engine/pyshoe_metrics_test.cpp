@@ -1,4 +1,4 @@
-// engine/pyshoe_metrics: PyShoe's alignment and ARMSE (pyshoe.md s6-s7) on hand-made cases.
+// engine/pyshoe_metrics: PyShoe's alignment and ARMSE (docs/methods/pyshoe.md s6-s7) on hand-made cases.
 #include "engine/pyshoe_metrics.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
-// PYSHOE and PyShoe's detectors against PyShoe's own outputs (shared/spec/reference_pyshoe.json,
-// pyshoe.md s2): stance counts, alignment index, aligned trajectory every 100th sample to 1e-9 m
+// PYSHOE and PyShoe's detectors against PyShoe's own outputs (reference_pyshoe.json,
+// docs/methods/pyshoe.md s2): stance counts, alignment index, aligned trajectory every 100th sample to 1e-9 m
 // and ARMSE to 1e-12 m on three trials; and the stored labels of all 56 trials x 5 detectors
 // recomputed from imu (and gt, ts for VICON) with W = 5 and the stored G.
 #include <algorithm>
@@ -84,7 +84,7 @@ TEST_CASE("PYSHOE reproduces PyShoe on the three reference trials", "[engine][py
           worst = std::max(worst, std::abs(a.estimate[100 * j][static_cast<Eigen::Index>(c)] - traj[j][c].get<double>()));
       for (std::size_t c = 0; c < 3; ++c)
         worst = std::max(worst, std::abs(a.estimate.back()[static_cast<Eigen::Index>(c)] - r["final_aligned_pos"][c].get<double>()));
-      CHECK(worst < 1e-9);  // m (pyshoe.md: reference-compatible within 1e-9 m)
+      CHECK(worst < 1e-9);  // m (docs/methods/pyshoe.md: reproduced within 1e-9 m)
       CHECK(std::abs(pyshoe_armse(a.estimate, a.truth, 2) - r["armse_2d"].get<double>()) < 1e-12);
       CHECK(std::abs(pyshoe_armse(a.estimate, a.truth, 3) - r["armse_3d"].get<double>()) < 1e-12);
       // and the run on the stored labels is the same run

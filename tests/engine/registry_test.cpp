@@ -49,7 +49,7 @@ TEST_CASE("registry ids are unique and resolvable", "[engine][registry]") {
 /// Samples at the start that an algorithm may spend settling at rest. Only XIO has any, by
 /// construction: x-io's AHRS starts level while the foot is tilted, so its first Earth
 /// accelerations exceed the moving threshold, and x-io's method never corrects a run that is
-/// moving at sample 0 (xio_gait_tracking.md s8, s10); its margin echo follows within 2 margins.
+/// moving at sample 0 (docs/methods/xio-gait-tracking.md s8, s10); its margin echo follows within 2 margins.
 std::size_t settling_samples(const Algorithm& a, const RunResult& r) {
   if (a.id() != "XIO") return 0;
   std::size_t k = 0;
@@ -128,7 +128,7 @@ double stance_fraction_of_walking(const std::vector<std::uint8_t>& stance) {
 TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", "[engine][battery]") {
   // Four walks of the embedded simulator (seed 19, C33, IMU 1): three 90 deg turns, the foot's
   // slow roll in stance, turn-on gyro bias and drift, noise, scale and cross-axis errors, within
-  // simulator.md's ranges of the real walks. Bounds from simulator.md: on the real walks the
+  // the real walks' ranges (docs/methods/simulator.md s1). Bounds from there: on the real walks the
   // detector marks 0.314-0.336 of the walking time as stance (widened to 0.29-0.37 for four
   // walks: the simulated ones give 0.315-0.344), and the acceptance asks abs(ED) below about 0.1
   // on unclipped configurations (correct code: 0.03-0.07 on average, ZVR included). A halved
@@ -149,10 +149,11 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     }
     CHECK(stance > 0.29);
     CHECK(stance < 0.37);
-    // simulator.md's acceptance is stated for the paper's filters. The peers' methods run with
+    // The simulator's acceptance (docs/methods/simulator.md s5) is stated for the paper's
+    // filters. The peers' methods run with
     // their publishers' settings for other sensors and are held to bounds of their own, 0.05
     // above what they give here: XIO 0.385 (on the 20 unclipped real walks 0.037-0.092, a
-    // simulator gap the README records; 0.25 before the heel-strike ring of issue 18), PYSHOE
+    // simulator gap; 0.25 without the heel-strike ring), PYSHOE
     // 0.401 (PyShoe's MicroStrain noise and SHOE threshold on an MPU-6050; 0.31 before).
     const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : 0.1;  // and PYSHOE+RTS
     CHECK(abs_ed < bound);
@@ -160,7 +161,7 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
 }
 
 /// x-io's method is defined by its own moving detection (Earth acceleration with margins,
-/// xio_gait_tracking.md s8), which the stance component does not replace.
+/// docs/methods/xio-gait-tracking.md s8), which the stance component does not replace.
 bool has_stance_component(const Algorithm& a) { return a.id() != "XIO"; }
 
 TEST_CASE("battery: every algorithm with every stance detector walks straight", "[engine][battery]") {

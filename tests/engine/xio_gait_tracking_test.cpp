@@ -1,5 +1,5 @@
 // Stage B of x-io's Gait-Tracking and the whole method (engine/xio_gait_tracking.hpp) against
-// xio_gait_tracking.md s8-s13 and reference_xio.json (positions to 1e-9 m, the spec's bound).
+// docs/methods/xio-gait-tracking.md s8-s13 and reference_xio.json (positions to 1e-9 m, the spec's bound).
 #include "engine/xio_gait_tracking.hpp"
 
 #include <catch2/catch.hpp>
@@ -76,7 +76,7 @@ TEST_CASE("XIO on the short walk equals x-io's reference outputs", "[engine][xio
     const Vec3 r(pos[j][0].get<double>(), pos[j][1].get<double>(), pos[j][2].get<double>());
     worst = std::max(worst, (tr.n_pos[idx[j].get<std::size_t>()] - r).norm());
   }
-  CHECK(worst < 1e-9);  // m (xio_gait_tracking.md: "to within 1e-9 m")
+  CHECK(worst < 1e-9);  // m (docs/methods/xio-gait-tracking.md: reproduced to 1e-9 m)
   const auto& f = ref["final_position_m"];
   CHECK((tr.n_pos.back() - Vec3(f[0].get<double>(), f[1].get<double>(), f[2].get<double>())).norm() < 1e-9);
   CHECK(std::abs(tr.n_pos.back().norm() - ref["final_displacement_m"].get<double>()) < 1e-9);

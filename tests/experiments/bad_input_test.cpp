@@ -1,5 +1,5 @@
 // End-to-end: `pdrbench run` on bad sweep configs, bad output folders, bad walks inside a sweep
-// and interrupted sweeps (the README's table of bad inputs). Bad configs exit 2 with
+// and interrupted sweeps (the table of docs/usage/bad-input.md). Bad configs exit 2 with
 // "file:line: problem" before any work; a walk the filter cannot use is recorded as failed with
 // its reason while the sweep goes on; an interrupted run leaves complete files or none.
 #include <signal.h>

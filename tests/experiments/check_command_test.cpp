@@ -68,12 +68,13 @@ TEST_CASE("check: the paper sweep matches its committed baseline, paired on the 
 }
 
 TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulated walks") {
-  // Rows of the README's sensitivity table (experiments/scripts/sensitivity.sh), each set on one
+  // Rows of the sensitivity table (docs/results/gate-sensitivity.md, written by
+  // experiments/scripts/sensitivity.sh), each set on one
   // algorithm of configs/paper.yaml and checked paired on the same walks, Holm across the 32
   // cells. Measured against the baseline (9IEZ unless named): threshold halved (0.6 -> 0.3
   // rad/s) EP of C00 +247 %; the ZUPT 30 times less trusted, EP of C00 +311 %; every step 1 %
   // long, EP of C33 +44 %; the gyro-bias prior x10, EP of 15IEZ+ZARU over all configurations.
-  // The doubled threshold is no row: with the heel-strike ring (issue 18 item 4) it lowers
+  // The doubled threshold is no row: with the heel-strike ring (docs/methods/simulator.md s4) it lowers
   // simulated abs(ED), as it does on the real walks.
   struct Row {
     std::string algorithm, parameters, flagged;
@@ -101,7 +102,7 @@ TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulate
 TEST_CASE("check: the real walks match their baseline; a halved detector threshold fails them", "[shared]") {
   // configs/real.yaml: 2 walks per cell (no test possible), 28 per algorithm over all
   // configurations, where the gate judges. On real walks the halved threshold triples abs(ED)
-  // of 9IEZ (README, "CI regression check").
+  // of 9IEZ (docs/results/gate-sensitivity.md).
   const std::string real = std::string(PDR_SOURCE_DIR) + "/configs/real.yaml";
   const std::string baseline = std::string(PDR_SOURCE_DIR) + "/reports/baselines/real.json";
   const std::string data = pdr::test::shared_dir() + "/datasets/iez";

@@ -107,9 +107,10 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
   const double d2 = j["displacement_2d_m"], d3 = j["displacement_3d_m"], dist = j["distance_m"];
   // Measured: 2D 0.182 m, 3D 0.356 m (vertical drift 0.31 m), path 24.38 m against the
   // publisher's "about 25 m". 2D bound: EP 0.01 of the 25 m loop, between the authors' 9IEZ on
-  // the C33 reference walk (EP 0.0066, reference_9iez.json) and simulator.md's 0.012; the
+  // the C33 reference walk (EP 0.0066, reference_9iez.json) and the simulator's
+  // acceptance bound 0.012 (docs/methods/simulator.md s5); the
   // publisher's smoother reaches 0.082 m (reference_xio.json). 3D: the same plus the 0.31 m
-  // vertical drift a forward-only filter keeps (README). A broken time base (fixed 0.01 s steps
+  // vertical drift a forward-only filter keeps (docs/results/xio.md). A broken time base (fixed 0.01 s steps
   // at 400 Hz) gives metres.
   CHECK(std::isfinite(d2));
   CHECK(d2 < 0.25);
@@ -148,7 +149,7 @@ TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm; format 
   REQUIRE(short_walk.exit_code == 0);
   const auto s = nlohmann::json::parse(short_walk.out);
   CHECK(std::abs(s["displacement_3d_m"].get<double>() - 0.0815038513861089) < 1e-9);  // reference_xio.json
-  CHECK(s["updates"] == 17);  // moving periods (xio_gait_tracking.md s13)
+  CHECK(s["updates"] == 17);  // moving periods (docs/methods/xio-gait-tracking.md s13)
   const auto long_walk = pdr::test::run_pdrbench(
       d, {"walk", pdr::test::shared_file("datasets/xio/long_walk.csv"), "--format", "xio", "-a", "XIO"});
   REQUIRE(long_walk.exit_code == 0);
@@ -187,7 +188,7 @@ TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detect
   REQUIRE(run.exit_code == 0);
   const auto j = nlohmann::json::parse(run.out);
   CHECK(j["stance_samples"] == ones);
-  CHECK(j["updates"] == ones - 1);  // zv[0] is never used (pyshoe.md s4.5)
+  CHECK(j["updates"] == ones - 1);  // zv[0] is never used (docs/methods/pyshoe.md s4.5)
   // The other label column (all ones) gives another count: the labels, not a detector, decide.
   const auto all = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
                                                "--set", "stance.labels=other"});

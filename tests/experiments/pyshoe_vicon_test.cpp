@@ -1,5 +1,5 @@
 // End-to-end on PyShoe's VICON trials: `walk --format pyshoe-vicon` prints PyShoe's stance count
-// and ARMSE (shared/spec/reference_pyshoe.json), `bench` takes --format and --set, and bad
+// and ARMSE (PyShoe's reference outputs, reference_pyshoe.json), `bench` takes --format and --set, and bad
 // detector settings or recordings exit 2 naming the variable.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -26,7 +26,7 @@ TEST_CASE("signature: a real walk beside simulated ones, table and JSON", "[shar
   const auto& b = j["vs"]["quantities"];
   CHECK(a["strides"]["recordings"] == 2);  // both IMUs of the real file
   CHECK(b["strides"]["recordings"] == 6);
-  // simulator.md: stance 0.314-0.336 of the walking time, toe-off gyro-y peak 283-442 deg/s.
+  // docs/methods/simulator.md s1: stance 0.314-0.336 of the walking time, toe-off gyro-y peak 283-442 deg/s.
   for (const auto* q : {&a, &b}) {
     CHECK((*q)["stance_fraction"]["median"].get<double>() == Approx(0.326).margin(0.02));
     CHECK((*q)["gy_toe_off_dps"]["median"].get<double>() > 283.0);
@@ -55,11 +55,11 @@ TEST_CASE("signature --by-config: each configuration's medians against the first
 
 TEST_CASE("signature --by-config: simulated walks of the paper's configurations lie inside the real range",
           "[shared]") {
-  // The simulator's acceptance (simulator.md, "What the simulator must do"; issue 5): every
+  // The simulator's acceptance (docs/methods/simulator.md s5): every
   // quantity of the table, measured on the simulated walks of each configuration, lands inside
-  // the range of the 14 real files. Issue 5 measured 0 of 768 medians outside (30 walks of each of
+  // the range of the 14 real files. 0 of 768 medians were measured outside (30 walks of each of
   // 16 configurations, seed 1); here 10 walks of each paper configuration, 0 of 200 outside (the
-  // ZUPT path's hook and signed ED included, issue 18). A simulator walking 20 % faster
+  // ZUPT path's hook and signed ED included). A simulator walking 20 % faster
   // (0.98-1.15 m/s) puts 73 of the 192 outside. Signed ED on the unclipped configuration (C33):
   // median -0.041 against the unclipped real walks' -0.095 to -0.002; without the heel-strike
   // ring +0.044, outside.

@@ -94,7 +94,7 @@ TEST_CASE("walk: time_steps reports the policy the algorithm applies (XIO keeps 
   CHECK(iez.record["time_steps"]["zero_steps"] == 1);
   CHECK(iez.record["time_steps"]["negative_steps"] == 1);
   // XIO has no time.* policy: it integrates every recorded step, zero and negative ones included
-  // (xio_gait_tracking.md s3), and says so.
+  // (docs/methods/xio-gait-tracking.md s3), and says so.
   const auto xio = experiments::run_walk(*experiments::make_algorithm_or_throw("XIO"), rec, "rest.csv", "si");
   REQUIRE(xio.failure.empty());
   CHECK(xio.record["time_steps"]["bad_step_policy"] == "keep");

@@ -1,5 +1,5 @@
 #pragma once
-// R 4.2 reference values of shared/spec/stats_reference.json, loaded once for the stats tests.
+// R 4.2 reference values (stats_reference.json of the shared reference files), loaded once for the stats tests.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>

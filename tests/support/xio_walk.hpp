@@ -1,5 +1,5 @@
 #pragma once
-// The x-io walks for the XIO tests: parsed as x-io's script does (xio_gait_tracking.md s2:
+// The x-io walks for the XIO tests: parsed as x-io's script does (docs/methods/xio-gait-tracking.md s2:
 // every row, strtod, then float), independent of pdrbench's loader; and the reference outputs.
 #include <cstdlib>
 #include <fstream>

@@ -34,7 +34,7 @@ TEST_CASE("the B-spline's derivatives are those of its value", "[sim]") {
   }
 }
 
-TEST_CASE("the template's stride has the real walks' shape (simulator.md gyro-y profile)", "[sim]") {
+TEST_CASE("the template's stride has the real walks' shape (docs/methods/simulator.md s1)", "[sim]") {
   // Pitch (toe down +) from the template at the median stride time: toe-off about 55 deg,
   // heel strike about -22 deg, and between loading and heel-off the foot keeps rolling forward
   // at 10-20 deg/s, below the detector's 0.6 rad/s (34 deg/s) but above half of it for part

@@ -51,7 +51,8 @@ TEST_CASE("9IEZ on simulated C33 walks closes the loop like on the real ones", "
       REQUIRE(res.ok());
       const auto m = pdr::engine::compute_metrics(res.n_pos, rec.true_length_m);
       INFO("walk " << i << " imu " << imu);
-      // simulator.md's acceptance: abs(ED) below about 0.1 on unclipped configurations (the real
+      // The simulator's acceptance (docs/methods/simulator.md s5): abs(ED) below about 0.1 on
+      // unclipped configurations (the real
       // unclipped walks: signed ED -0.095 to -0.002). Measured here 0.014-0.092.
       CHECK(std::abs(m.ED) < 0.1);
       ep.push_back(m.EP);
@@ -60,11 +61,11 @@ TEST_CASE("9IEZ on simulated C33 walks closes the loop like on the real ones", "
   }
   std::sort(ep.begin(), ep.end());
   std::sort(ed.begin(), ed.end());
-  // simulator.md: 9IEZ EP below about 0.012 on unclipped configurations, as on the real walks
+  // docs/methods/simulator.md s5: 9IEZ EP below about 0.012 on unclipped configurations, as on the real walks
   // (0.002-0.011; the authors' 9IEZ: EP 0.0066 on the C33 reference walk). The median of the 8
-  // (measured 0.0106); single walks reach 0.036, a wider tail than the real walks' (README).
+  // (measured 0.0106); single walks reach 0.036, a wider tail than the real walks' (docs/results/simulator.md).
   CHECK(0.5 * (ep[3] + ep[4]) < 0.012);
-  // Paths longer than the course, as on every unclipped real walk (issue 18): median signed ED
+  // Paths longer than the course, as on every unclipped real walk (docs/results/simulator.md): median signed ED
   // measured -0.047.
   INFO("median EP " << 0.5 * (ep[3] + ep[4]) << ", median signed ED " << 0.5 * (ed[3] + ed[4]));
   CHECK(0.5 * (ed[3] + ed[4]) < 0.0);
