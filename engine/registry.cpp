@@ -5,7 +5,8 @@
 namespace pdr::engine {
 
 // Each algorithm lives in its own file under engine/algorithms/ and defines its factory.
-// To add one: write the file, then add its factory name to this list (one line).
+// To add one: write the file, then add one line `X(make_my_filter) \` above the end marker
+// (every line ends in a backslash, so the line before is never edited; docs/adding-an-algorithm.md).
 #define PDR_ALGORITHMS(X) \
   X(make_9iez)            \
   X(make_9iez_mad)        \
@@ -16,7 +17,8 @@ namespace pdr::engine {
   X(make_9iez_rts)        \
   X(make_15iez_zaru_rts)  \
   X(make_pyshoe)          \
-  X(make_pyshoe_rts)
+  X(make_pyshoe_rts)      \
+  /* end of the list */
 
 #define PDR_DECLARE(name) std::unique_ptr<Algorithm> name();
 PDR_ALGORITHMS(PDR_DECLARE)

@@ -43,16 +43,16 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       break;
     }
     case StanceDetectorKind::kShoe:
-      out.stance = labels_below(shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity), G);
+      out.statistic = shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
       break;
-    case StanceDetectorKind::kAred: out.stance = labels_below(ared_statistic(in.imu, W), G); break;
-    case StanceDetectorKind::kAmvd: out.stance = labels_below(amvd_statistic(in.imu, W), G); break;
+    case StanceDetectorKind::kAred: out.statistic = ared_statistic(in.imu, W); break;
+    case StanceDetectorKind::kAmvd: out.statistic = amvd_statistic(in.imu, W); break;
     case StanceDetectorKind::kMbgtd:
       if (W < 2) {
         out.failure = "MBGTD needs stance.lrt_window of at least 2 samples";
         return out;
       }
-      out.stance = labels_below(mbgtd_statistic(in.imu, W), G);
+      out.statistic = mbgtd_statistic(in.imu, W);
       break;
     case StanceDetectorKind::kVicon:
       if (!in.truth_pos || in.truth_pos->size() != in.imu.size()) {
@@ -67,7 +67,7 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
         out.failure = "too few samples for the VICON detector's moving average";
         return out;
       }
-      out.stance = labels_below(vicon_statistic(*in.truth_pos, in.imu, W), G);
+      out.statistic = vicon_statistic(*in.truth_pos, in.imu, W);
       break;
     case StanceDetectorKind::kLabels: {
       const std::string name(s.labels.view());
@@ -88,6 +88,11 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       out.stance = it->second;
       break;
     }
+  }
+  // One threshold test for every detector with a statistic (zv[n] = T[n] < G).
+  if (!out.statistic.empty()) {
+    out.threshold = G;
+    out.stance = labels_below(out.statistic, G);
   }
   return out;
 }

@@ -76,6 +76,11 @@ inline bool parse_parameter_text(std::string_view text, ParameterText& t) { retu
 
 struct StanceOutcome {
   std::vector<std::uint8_t> stance;  ///< 1 = at rest, one per sample
+  /// The test statistic T per sample, stance where T < threshold, in the detector's threshold
+  /// unit (kStanceThresholdUnits): shoe, ared, amvd, mbgtd and vicon. Empty for paper (three
+  /// thresholds and a window pass, eqs. 27-28) and labels (stored, not detected).
+  std::vector<double> statistic;
+  double threshold = 0.0;            ///< the G applied (stance.threshold, or its default)
   std::string failure;               ///< empty on success (missing labels or truth, bad window)
 };
 

@@ -206,9 +206,18 @@ TextTable summary_table(const SweepResults& r) {
     columns.push_back(std::move(col));
   }
   std::vector<std::vector<double>> ours(r.algorithms.size(), std::vector<double>(columns.size(), std::nan("")));
+  bool from_cells = false;
   for (std::size_t a = 0; a < r.algorithms.size(); ++a)
-    for (std::size_t k = 0; k < columns.size(); ++k)
-      ours[a][k] = field_mean(r, columns[k].name, r.algorithms[a].label, columns[k].metric, columns[k].files).first;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const auto& col = columns[k];
+      ours[a][k] = field_mean(r, col.name, r.algorithms[a].label, col.metric, col.files).first;
+      // EP and |ED| outside a catalog dataset: the cell's mean after outlier removal, as Tables III and IV.
+      if (col.catalog || (col.metric != "EP" && col.metric != "abs_ED")) continue;
+      const auto i = r.find_cell(r.algorithms[a].label, col.name);
+      if (i == r.cells.size()) continue;
+      const auto& stats = r.cells[i].of(col.metric == "EP" ? Metric::kEP : Metric::kAbsED);
+      if (stats.summary) ours[a][k] = stats.summary->mean, from_cells = true;
+    }
   bool paper_values = false;
   for (std::size_t a = 0; a < r.algorithms.size(); ++a) {
     const auto& alg = r.algorithms[a];
@@ -241,6 +250,7 @@ TextTable summary_table(const SweepResults& r) {
                                                           " files of theirs this run holds; ours over the same files") + ".");
   }
   if (any_owners) t.rows.push_back(std::move(owners_row));
+  if (from_cells) t.notes.push_back("EP and |ED| of the configuration columns after outlier removal, as in the per-cell statistics.");
   if (paper_values) t.notes.push_back("In parentheses: the paper's Table III or IV value for the same cell.");
   return t;
 }

@@ -28,3 +28,12 @@ foreach(folder engine stats datasets reports experiments docs)
   endif()
   catch_discover_tests(test_${folder} TEST_PREFIX "${folder}: ")
 endforeach()
+
+# The template of docs/adding-an-algorithm.md, compiled as a new algorithm file would be and put
+# through the shared battery (registry_test.cpp with the template's factory in place of the
+# registry's), so the documented template cannot rot.
+add_executable(test_algorithm_template engine/registry_test.cpp "${PROJECT_SOURCE_DIR}/docs/adding-an-algorithm/my_filter.cpp")
+target_include_directories(test_algorithm_template PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_algorithm_template PRIVATE pdr_test_main ${deps_engine} pdr::options)
+target_compile_definitions(test_algorithm_template PRIVATE PDR_BATTERY_FACTORY=make_my_filter)
+catch_discover_tests(test_algorithm_template TEST_SPEC "[battery]" TEST_PREFIX "template: ")

@@ -21,10 +21,34 @@ std::unique_ptr<Algorithm> for_fixtures(AlgorithmFactory make) {
   a->set_parameter("gravity", pdr::test::kG);
   return a;
 }
+}  // namespace
+
+#ifdef PDR_BATTERY_FACTORY
+// test_algorithm_template compiles this file with docs/adding-an-algorithm.md's template, which
+// is not registered: the battery runs on it alone, as on a newly added algorithm.
+namespace pdr::engine {
+std::unique_ptr<Algorithm> PDR_BATTERY_FACTORY();
+}
+#endif
+
+namespace {
+/// What the battery runs on: every registered algorithm (or the template, see above).
+std::vector<AlgorithmFactory> battery_factories() {
+#ifdef PDR_BATTERY_FACTORY
+  return {&PDR_BATTERY_FACTORY};
+#else
+  return {algorithm_factories().begin(), algorithm_factories().end()};
+#endif
+}
+/// Names the algorithm and where to look in every failure it causes.
+std::string failing(const Algorithm& a) {
+  return "algorithm " + a.id() + " (the file under engine/algorithms/ defining its factory) fails the shared battery "
+         "of tests/engine/registry_test.cpp";
+}
 void for_each_algorithm(const std::function<void(const Algorithm&)>& f) {
-  for (auto make : algorithm_factories()) {
+  for (auto make : battery_factories()) {
     const auto a = for_fixtures(make);
-    INFO("algorithm " << a->id());
+    INFO(failing(*a));
     f(*a);
   }
 }
@@ -34,6 +58,7 @@ TEST_CASE("registry ids are unique and resolvable", "[engine][registry]") {
   std::set<std::string> ids;
   for (auto make : algorithm_factories()) {
     const auto a = make();
+    INFO("algorithm " << a->id() << " (engine/registry.cpp lists its factory)");
     CHECK(ids.insert(a->id()).second);
     CHECK_FALSE(a->description().empty());
     REQUIRE(make_algorithm(a->id()));
@@ -182,11 +207,11 @@ TEST_CASE("battery: every algorithm with every stance detector walks straight", 
   // acceleration looks constant; then AMVD rest p50 0.0027 / swing p5 0.34 m^2/s^4, MBGTD
   // 0.65 / 9.0 m/s^2. Without a setting: the detector's default (tuned on PyShoe's data).
   const std::map<std::string, std::pair<double, int>> tuned{{"ared", {0.02, 5}}, {"amvd", {0.03, 15}}, {"mbgtd", {3.0, 15}}};
-  for (auto make : algorithm_factories())
+  for (auto make : battery_factories())
     for (const char* det : kStanceDetectorNames) {
       auto a = for_fixtures(make);
       if (!has_stance_component(*a)) continue;
-      INFO("algorithm " << a->id() << ", detector " << det);
+      INFO(failing(*a) << ", detector " << det);
       REQUIRE(a->set_text_parameter("stance.detector", det));
       if (tuned.count(det)) {
         REQUIRE(a->set_parameter("stance.threshold", tuned.at(det).first));
@@ -219,11 +244,11 @@ TEST_CASE("battery: absurd finite readings fail the run instead of returning non
   });
 }
 
-TEST_CASE("every algorithm takes the stance component's parameters", "[engine][registry]") {
-  for (auto make : algorithm_factories()) {
+TEST_CASE("every algorithm takes the stance component's parameters", "[engine][registry][battery]") {
+  for (auto make : battery_factories()) {
     auto a = make();
     if (!has_stance_component(*a)) continue;
-    INFO("algorithm " << a->id());
+    INFO(failing(*a));
     bool detector = false, threshold = false;
     for (const auto& p : a->parameters()) {
       if (p.key == "stance.detector") detector = p.type == ParameterType::kChoice && p.choices.size() == kStanceDetectorNames.size();

@@ -25,7 +25,7 @@ TEST_CASE("configs/algorithms.yaml holds the compiled defaults of every algorith
   for (auto make : engine::algorithm_factories()) {
     const auto defaults = make();
     auto loaded = make();
-    INFO(defaults->id());
+    INFO("algorithm " << defaults->id() << ": its section of configs/algorithms.yaml must hold its compiled defaults");
     experiments::apply_algorithm_params(*loaded, file);
     const auto a = defaults->parameters(), b = loaded->parameters();
     REQUIRE(a.size() == b.size());

@@ -129,8 +129,12 @@ TEST_CASE("config: configs/field.yaml runs every registered algorithm on every c
   CHECK(c.datasets.size() == pdr::experiments::dataset_catalog().size());
   std::vector<std::string> ids;
   for (const auto& a : c.algorithms) ids.push_back(a.id);
-  for (auto make : pdr::engine::algorithm_factories())
-    CHECK(std::find(ids.begin(), ids.end(), make()->id()) != ids.end());
+  for (auto make : pdr::engine::algorithm_factories()) {
+    const auto id = make()->id();
+    INFO("algorithm " << id << " is registered but configs/field.yaml does not run it: add `- {label: " << id
+                      << ", id: " << id << "}` under its algorithms");
+    CHECK(std::find(ids.begin(), ids.end(), id) != ids.end());
+  }
 }
 
 TEST_CASE("config: a grid's best_by names the metric of the best-value table, checked with its unit") {

@@ -167,6 +167,12 @@ TEST_CASE("tables: the summary puts each dataset's headline figure per algorithm
   const auto notes = to_markdown(t);
   CHECK_THAT(notes, Catch::Contains("C33: no ground truth") && Catch::Contains("d: the owners' ate_2d_m by theirs"));
   CHECK_THAT(to_html(t), Catch::Contains("<td><b>0.4000</b></td>"));
+  // A configuration column's EP is its cell's mean after outlier removal once the statistics ran.
+  auto with_cells = r;
+  with_cells.cells[with_cells.find_cell("A", "C00")].metric[metric_index(Metric::kEP)].summary =
+      pdr::stats::describe(std::vector<double>{0.02, 0.02});
+  CHECK(summary_table(with_cells).rows[0][1] == "0.02000 (0.02477)");
+  CHECK_THAT(to_markdown(summary_table(with_cells)), Catch::Contains("after outlier removal"));
   // tables.md opens with it, before the per-dataset tables.
   const auto md = tables_markdown(r);
   const auto summary = md.find("### Summary"), table3 = md.find("Table III"), per_d = md.find("### d: a dataset");
