@@ -1,5 +1,6 @@
 #include "datasets/loader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -30,6 +31,45 @@ CsvFormat resolve_format(std::string_view text, const LoadOptions& o) {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// The header's column names as read_csv resolves them: the first `header_rows` lines after the
+/// skipped ones, a column's cells joined by "/".
+std::vector<std::string> header_names(std::string_view text, const CsvFormat& f) {
+  std::vector<std::string> names;
+  std::size_t seen = 0, skipped = 0;
+  for_each_line(text, [&](std::size_t, std::string_view line) {
+    if (skipped < f.skip_lines) {
+      ++skipped;
+      return;
+    }
+    if (seen >= f.header_rows) return;
+    const auto fields = split_fields(line, f.delimiter);
+    if (seen++ == 0) names.assign(fields.begin(), fields.end());
+    else
+      for (std::size_t i = 0; i < names.size() && i < fields.size(); ++i) {
+        names[i].push_back('/');
+        names[i].append(fields[i]);
+      }
+  });
+  return names;
+}
+
+bool header_fits(std::string_view text, const CsvFormat& f) {
+  const auto names = header_names(text, f);
+  const auto has = [&](const Column& c) {
+    return c.name.empty() ? c.number <= names.size() : std::find(names.begin(), names.end(), c.name) != names.end();
+  };
+  bool all = has(f.time);
+  for (const auto* g : {&f.accel, &f.gyro})
+    for (const auto& c : g->axes) all = all && has(c);
+  return all;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
 
 std::string sibling(const std::string& path, const std::string& name) {
   const auto p = (fs::path(path).parent_path() / name).string();
@@ -83,7 +123,43 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
   }
 }
 
+/// LoadOptions::foot as the IMU of a format that knows its feet.
+void select_foot(LoadOptions& o, const std::string& path) {
+  if (o.foot != "left" && o.foot != "right") throw InputError(path, 0, "foot must be left or right, got '" + o.foot + "'");
+  if (o.format == FileFormat::kGaitmap && !o.csv_format) {
+    o.imu = o.foot == "left" ? 1 : 2;
+    return;
+  }
+  if (o.format == FileFormat::kFgo && !o.csv_format) {  // one file per foot
+    const auto name = fs::path(path).filename().string();
+    if (name.find(o.foot == "left" ? "Left" : "Right") == std::string::npos)
+      throw InputError(path, 0, "the " + o.foot + " foot asked for, but an fgo file names its foot: this is " + name);
+    return;
+  }
+  throw InputError(path, 0, "this format does not know its feet (gaitmap and fgo do): give the IMU as 1 or 2");
+}
+
 }  // namespace
+
+std::vector<std::string> formats_matching(std::string_view text) {
+  std::optional<std::string_view> first;
+  for_each_line(text, [&](std::size_t, std::string_view line) {
+    if (!first) first = line;
+  });
+  if (!first) return {};
+  const char c = first->front();
+  if (c == '-' || c == '+' || c == '.' || (c >= '0' && c <= '9')) return {"iez"};  // numbers: no header
+  std::vector<std::string> out;
+  if (header_fits(text, si_format())) out.emplace_back("si");
+  if (header_fits(text, xio_format())) out.emplace_back("xio");
+  try {
+    if (header_fits(text, gdin_format(text, ""))) out.emplace_back("gdin");
+  } catch (const InputError&) {  // neither gdin layout
+  }
+  if (header_fits(text, gaitmap_format(1)) && header_fits(text, gaitmap_format(2))) out.emplace_back("gaitmap");
+  if (header_fits(text, fgo_format())) out.emplace_back("fgo");
+  return out;
+}
 
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) {
   if (o.imu != 1 && o.imu != 2) throw InputError(path, 0, "IMU must be 1 or 2, got " + std::to_string(o.imu));
@@ -95,7 +171,17 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
     return out;
   }
   const std::string text = read_text_file(path);
-  const CsvFormat format = o.format == FileFormat::kGdin && !o.csv_format ? gdin_format(text, path) : resolve_format(text, o);
+  LoadOptions chosen = o;
+  if (o.format == FileFormat::kAuto && !o.csv_format) {
+    const auto fits = formats_matching(text);
+    if (fits.empty())
+      throw InputError(path, 1, "no --format: the header fits none of the formats iez (numbers, no header), si, xio, "
+                                "gdin, gaitmap, fgo; name one, or a format description file");
+    if (fits.size() > 1) throw InputError(path, 1, "no --format: the header fits formats " + joined(fits) + "; name one");
+    chosen.format = *parse_file_format(fits.front());
+  }
+  if (!o.foot.empty()) select_foot(chosen, path);
+  const CsvFormat format = chosen.format == FileFormat::kGdin && !o.csv_format ? gdin_format(text, path) : resolve_format(text, chosen);
   const bool counts_need_config = (format.accel.unit == SensorUnit::kCounts && !format.accel.range) ||
                                   (format.gyro.unit == SensorUnit::kCounts && !format.gyro.range);
   auto config = o.config;
@@ -110,8 +196,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   auto& rec = out.recording;
   if (o.true_length_m) rec.true_length_m = *o.true_length_m;
   if (!o.csv_format) {
-    const auto kind = o.format != FileFormat::kAuto ? o.format : parse_file_format(format.name).value_or(FileFormat::kAuto);
-    attach_truth(rec, kind, path, o.imu);
+    attach_truth(rec, chosen.format, path, o.imu);
     if (o.true_length_m) rec.true_length_m = *o.true_length_m;  // the user's D_T wins over the truth's
     if (auto* l = std::get_if<LengthTruth>(&rec.truth)) l->length_m = rec.true_length_m;
   }

@@ -15,6 +15,10 @@ namespace pdr::experiments {
 /// when the run is too short for PyShoe's fallback alignment index.
 std::optional<engine::PyshoeScore> pyshoe_truth_score(const datasets::Recording& rec, const engine::RunResult& run);
 
+/// PyShoe's alignment (pyshoe.md s6) behind that score, in the same comparison frame (a
+/// left-handed truth: the estimate's y negated); nullopt when the score is.
+std::optional<engine::PyshoeAlignment> pyshoe_truth_alignment(const datasets::Recording& rec, const engine::RunResult& run);
+
 /// The algorithm's stance detector as a short name: "shoe", ..., or "labels:<variable>".
 std::string detector_of(const engine::Algorithm& a);
 

@@ -1,6 +1,7 @@
 #include "experiments/truth_report.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <variant>
 
 #include "engine/metrics.hpp"
@@ -17,15 +18,25 @@ std::vector<double> times(const datasets::Recording& rec) {
   return t;
 }
 
-TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
-                                const engine::RunResult& run, TruthPaths* paths) {
+/// The truth at the estimate's samples in a right-handed frame, and the ATE against it.
+struct AteFit {
+  std::vector<engine::Vec3> p_truth;
+  engine::AteResult ate;
+};
+AteFit ate_fit(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec, const engine::RunResult& run) {
   // Per-sample truth is used as it is; other truth is interpolated to the estimate's times.
   auto p_truth = truth.per_imu_sample && truth.pos_m.size() == run.n_pos.size()
                      ? truth.pos_m
                      : engine::interpolate_positions(truth.t_s, truth.pos_m, times(rec));
   if (truth.left_handed)  // PyShoe's VICON frame mirrors a right-handed z-up estimate (pyshoe-vicon README)
     for (auto& p : p_truth) p.y() = -p.y();
-  const auto ate = engine::absolute_trajectory_error(run.n_pos, p_truth);
+  auto ate = engine::absolute_trajectory_error(run.n_pos, p_truth);
+  return {std::move(p_truth), ate};
+}
+
+TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
+                                const engine::RunResult& run, TruthPaths* paths) {
+  const auto [p_truth, ate] = ate_fit(truth, rec, run);
   if (paths) {
     paths->estimate.clear();
     for (const auto& p : run.n_pos) paths->estimate.push_back(ate.alignment.apply(p));
@@ -69,6 +80,29 @@ TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResu
     return {{"final_displacement_2d_m", m.D_if}, {"final_displacement_3d_m", m.displacement_3d}};
   if (std::holds_alternative<datasets::LengthTruth>(rec.truth)) return {{"EP", m.EP}, {"abs_ED", std::abs(m.ED)}};
   return {};
+}
+
+std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec, const engine::RunResult& run,
+                                                  TruthAlignment how) {
+  const auto* truth = std::get_if<datasets::TrajectoryTruth>(&rec.truth);
+  if (!truth) throw std::invalid_argument(rec.source + ": no trajectory truth to align the estimate with");
+  if (run.n_pos.empty()) throw std::invalid_argument(rec.source + ": the run has no positions to align");
+  std::vector<engine::Vec3> out;
+  if (how == TruthAlignment::kAte) {
+    const auto fit = ate_fit(*truth, rec, run);
+    for (const auto& p : run.n_pos) out.push_back(fit.ate.alignment.apply(p));
+    if (truth->left_handed)  // fitted in the mirrored, right-handed frame: back into the truth's own
+      for (auto& p : out) p.y() = -p.y();
+    return out;
+  }
+  const auto a = pyshoe_truth_alignment(rec, run);
+  if (!a)
+    throw std::invalid_argument(rec.source + ": PyShoe's alignment needs a truth per IMU sample and more than " +
+                                std::to_string(engine::kDefaultPyshoeAlign.fallback_index) + " samples");
+  // x_al (already in the truth's frame, mirror included) is compared with gt_al = truth - truth[0]
+  // (pyshoe.md s6): x_al + truth[0] lies on the truth
+  for (const auto& p : a->estimate) out.push_back(p + truth->pos_m[0]);
+  return out;
 }
 
 std::optional<std::string> gated_truth_figure(std::string_view truth_kind) {

@@ -49,6 +49,19 @@ TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResu
 /// and abs(ED) there.
 std::optional<std::string> gated_truth_figure(std::string_view truth_kind);
 
+/// The two alignments of an estimate onto a trajectory truth the figures use: kAte, the
+/// least-squares yaw and offset of ate_2d_m / ate_3d_m (truth interpolated to the estimate's
+/// times); kPyshoe, PyShoe's start and heading alignment of armse_2d_m (pyshoe.md s6, per-sample
+/// truth only).
+enum class TruthAlignment { kAte, kPyshoe };
+
+/// The estimate moved into the truth's own frame by that alignment, one row per sample, so it
+/// lies on TrajectoryTruth::pos_m (a left-handed truth's mirror applied). Throws
+/// std::invalid_argument naming what is missing: no trajectory truth, or kPyshoe without a
+/// per-sample truth or with too few samples.
+std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec, const engine::RunResult& run,
+                                                  TruthAlignment how);
+
 /// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
 nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
                             const engine::FootstepSettings& footsteps = engine::kDefaultFootstep);

@@ -74,6 +74,7 @@ datasets::LoadedRecording load_walk(const WalkInput& in) {
   load.imu = in.imu;
   load.true_length_m = in.true_length_m;
   load.strict_timestamps = in.strict_time;
+  load.foot = in.foot;
   select_format(in.format, load);
   if (!in.config.empty()) {
     load.config = engine::parse_config_code(in.config);

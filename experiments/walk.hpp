@@ -20,6 +20,7 @@ struct WalkInput {
   std::string config;           ///< C<a><g> overriding the file name; empty = from the file
   std::optional<double> true_length_m;  ///< D_T; 22.1 m otherwise
   bool strict_time = false;
+  std::string foot;  ///< "left" / "right" instead of imu where the format knows its feet (datasets::LoadOptions)
 };
 
 /// Reads the recording; throws datasets::InputError / std::invalid_argument on bad input.

@@ -1,13 +1,15 @@
-// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python (issue 17).
-// Arrays out of the engine are numpy views of its own memory (no copy); arrays in are checked
-// for dtype, shape and finite values, then copied once into the engine's sample layout. Every
-// engine call runs without the GIL. Bad input raises ValueError with the command line's message.
+// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python.
+// Arrays out of the engine are numpy views of its own memory (no copy); arrays in are whatever
+// np.asarray(x, dtype=float64) reads (float64 arrays without a copy), checked for shape and
+// finite values, then copied once into the engine's sample layout. Every engine call runs
+// without the GIL. Bad input raises ValueError with the command line's message.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -17,11 +19,13 @@
 #include <vector>
 
 #include "datasets/input_error.hpp"
+#include "datasets/timestamps.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/config.hpp"
 #include "experiments/results.hpp"
+#include "experiments/truth_report.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/walk.hpp"
 #include "reports/atomic_file.hpp"
@@ -36,6 +40,37 @@ namespace py = pybind11;
 using namespace pybind11::literals;
 
 namespace pdr::python {
+/// An argument taken as any Python object and converted by the function itself (so the error
+/// names the argument), shown in signatures as `Tag::name` instead of pybind's "object".
+template <class Tag>
+struct Any {
+  py::object obj;
+};
+struct ArrayLikeTag {
+  static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike");
+};
+struct PathTag {
+  static constexpr auto name = py::detail::const_name("str | os.PathLike[str]");
+};
+struct ImuTag {
+  static constexpr auto name = py::detail::const_name("int | str");
+};
+using ArrayLike = Any<ArrayLikeTag>;
+}  // namespace pdr::python
+
+namespace pybind11::detail {
+template <class Tag>
+struct type_caster<pdr::python::Any<Tag>> {
+  PYBIND11_TYPE_CASTER(pdr::python::Any<Tag>, Tag::name);
+  bool load(handle src, bool) {
+    value.obj = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const pdr::python::Any<Tag>& v, return_value_policy, handle) { return v.obj.inc_ref(); }
+};
+}  // namespace pybind11::detail
+
+namespace pdr::python {
 
 namespace {
 
@@ -43,11 +78,14 @@ namespace {
 /// its kind) and the format it was read in.
 struct Recording {
   datasets::Recording rec;
-  std::optional<datasets::CsvFormat> format;  ///< the file format (its algorithm defaults); none for arrays
+  /// The file format (its algorithm defaults); for arrays an unnamed one holding the step and
+  /// time policy of their t / rate_hz.
+  std::optional<datasets::CsvFormat> format;
 };
 
 struct Result {
   engine::RunResult run;
+  std::shared_ptr<const Recording> recording;  ///< what was run: its times and truth
   py::dict metrics;     ///< walk's JSON record
   py::dict parameters;  ///< every parameter after configuration, in its field unit
   std::string algorithm;
@@ -82,20 +120,36 @@ py::array flags_view(const std::vector<std::uint8_t>& v, py::handle owner) {
   return a;
 }
 
-/// One float64 input array of shape (n,) or (n, 3) (cols 0 or 3); TypeError / ValueError naming it.
-py::array checked_array(const py::handle& obj, const char* name, std::size_t cols, std::optional<py::ssize_t> n) {
-  if (!py::isinstance<py::array>(obj))
-    throw py::type_error(std::string(name) + " must be a numpy array, got " + std::string(py::str(py::type::of(obj).attr("__name__"))));
-  auto a = py::reinterpret_borrow<py::array>(obj);
-  if (!a.dtype().is(py::dtype::of<double>()))
-    throw py::type_error(std::string(name) + " must have dtype float64, got " + std::string(py::str(a.dtype())));
+/// One input of shape (n,) or (n, 3) (cols 0 or 3) as np.asarray(x, dtype=float64) reads it (a
+/// float64 array as it is); TypeError / ValueError naming it. `n`: the rows of `ref`.
+py::array as_float64(const py::object& obj, const char* name, std::size_t cols, std::optional<py::ssize_t> n,
+                     const char* ref) {
+  py::array a;
+  try {
+    a = py::module_::import("numpy").attr("asarray")(obj, "dtype"_a = "float64");
+  } catch (py::error_already_set& e) {
+    throw py::type_error(std::string(name) + " must be numbers that np.asarray(x, dtype=float64) reads, got " +
+                         std::string(py::str(py::type::of(obj).attr("__name__"))) + " (" + e.what() + ")");
+  }
   const std::string shape = cols == 0 ? "(N,)" : "(N, 3)";
   if (a.ndim() != (cols == 0 ? 1 : 2) || (cols != 0 && a.shape(1) != 3))
     throw py::value_error(std::string(name) + " must have shape " + shape + ", got " + std::string(py::str(a.attr("shape"))));
   if (n && a.shape(0) != *n)
-    throw py::value_error(std::string(name) + " has " + std::to_string(a.shape(0)) + " rows, t has " + std::to_string(*n));
+    throw py::value_error(std::string(name) + " has " + std::to_string(a.shape(0)) + " rows, " + ref + " has " + std::to_string(*n));
   if (a.shape(0) == 0) throw py::value_error(std::string(name) + " is empty: a recording needs samples");
   return a;
+}
+
+/// A DataFrame's columns by name, in this order, as one object np.asarray reads; nullopt when
+/// `frame` is not a DataFrame or lacks one of them.
+std::optional<py::object> frame_columns(const py::object& frame, std::initializer_list<const char*> names) {
+  if (!py::hasattr(frame, "columns") || !py::hasattr(frame, "loc")) return std::nullopt;
+  py::list wanted;
+  for (const char* c : names) {
+    if (!frame.attr("columns").attr("__contains__")(c).cast<bool>()) return std::nullopt;
+    wanted.append(c);
+  }
+  return frame[wanted];
 }
 
 [[noreturn]] void not_finite(const char* name, py::ssize_t row, int col, double v) {
@@ -103,14 +157,44 @@ py::array checked_array(const py::handle& obj, const char* name, std::size_t col
                         "] is not finite: " + std::string(py::str(py::float_(v))));
 }
 
-std::shared_ptr<Recording> recording_from_arrays(const py::object& t, const py::object& accel, const py::object& gyro,
+/// The shortest decimal text that reads back as the same double (a setting's exact value).
+std::string exact_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, std::optional<ArrayLike> accel_in,
+                                                 std::optional<ArrayLike> gyro_in, std::optional<double> rate_hz,
                                                  const std::optional<std::string>& config, double true_length_m,
                                                  const std::string& id) {
-  const auto ta = checked_array(t, "t", 0, std::nullopt);
-  const auto fa = checked_array(accel, "accel", 3, ta.shape(0));
-  const auto wa = checked_array(gyro, "gyro", 3, ta.shape(0));
+  std::optional<py::object> t, accel, gyro;
+  if (t_in) t = t_in->obj;
+  if (accel_in) accel = accel_in->obj;
+  if (gyro_in) gyro = gyro_in->obj;
+  if (t && !accel && !gyro) {  // one DataFrame with the SI format's column names
+    const py::object frame = *t;
+    accel = frame_columns(frame, {"ax", "ay", "az"});
+    gyro = frame_columns(frame, {"gx", "gy", "gz"});
+    if (!accel || !gyro)
+      throw py::type_error("a Recording from one argument takes a DataFrame with columns ax, ay, az [m/s^2], gx, gy, gz "
+                           "[rad/s] and t [s] (or rate_hz=); got " + std::string(py::str(py::type::of(frame).attr("__name__"))));
+    t = frame_columns(frame, {"t"});
+    if (t) t = (**t)["t"];
+  } else {
+    if (!accel || !gyro) throw py::type_error("Recording needs accel (N, 3) [m/s^2] and gyro (N, 3) [rad/s]");
+    if (auto c = frame_columns(*accel, {"ax", "ay", "az"})) accel = c;  // a DataFrame's columns by name
+    if (auto c = frame_columns(*gyro, {"gx", "gy", "gz"})) gyro = c;
+  }
+  if (rate_hz && !(*rate_hz > 0.0 && std::isfinite(*rate_hz)))
+    throw py::value_error("rate_hz must be a positive rate in Hz, got " + std::string(py::repr(py::float_(*rate_hz))));
+  if (!t && !rate_hz) throw py::value_error("give t (N,) [s] or rate_hz: without either the time step is unknown");
   if (!(true_length_m > 0.0) || !std::isfinite(true_length_m))
     throw py::value_error("true_length_m must be a positive length in m, got " + std::to_string(true_length_m));
+  std::optional<py::array> ta;
+  if (t) ta = as_float64(*t, "t", 0, std::nullopt, "");
+  const auto fa = as_float64(*accel, "accel", 3, ta ? std::optional(ta->shape(0)) : std::nullopt, "t");
+  const auto wa = as_float64(*gyro, "gyro", 3, fa.shape(0), ta ? "t" : "accel");
   auto out = std::make_shared<Recording>();
   auto& rec = out->rec;
   rec.id = rec.source = id;
@@ -119,14 +203,17 @@ std::shared_ptr<Recording> recording_from_arrays(const py::object& t, const py::
     rec.config = engine::parse_config_code(*config);
     if (!rec.config) throw py::value_error("unknown configuration '" + *config + "' (C00 .. C33)");
   }
-  const auto tv = ta.unchecked<double, 1>();  // strided access: any memory layout is read as given
-  const auto fv = fa.unchecked<double, 2>();
+  const auto fv = fa.unchecked<double, 2>();  // strided access: any memory layout is read as given
   const auto wv = wa.unchecked<double, 2>();
-  rec.samples.resize(static_cast<std::size_t>(ta.shape(0)));
-  for (py::ssize_t k = 0; k < ta.shape(0); ++k) {
+  rec.samples.resize(static_cast<std::size_t>(fa.shape(0)));
+  for (py::ssize_t k = 0; k < fa.shape(0); ++k) {
     auto& s = rec.samples[static_cast<std::size_t>(k)];
-    s.t_s = tv(k);
+    s.t_s = ta ? ta->unchecked<double, 1>()(k) : static_cast<double>(k) / *rate_hz;
     if (!std::isfinite(s.t_s)) not_finite("t", k, -1, s.t_s);
+    if (k > 0 && !(s.t_s > rec.samples[static_cast<std::size_t>(k) - 1].t_s))
+      throw py::value_error("t must increase: t[" + std::to_string(k) + "] = " + std::string(py::repr(py::float_(s.t_s))) +
+                            " after t[" + std::to_string(k - 1) + "] = " +
+                            std::string(py::repr(py::float_(rec.samples[static_cast<std::size_t>(k) - 1].t_s))));
     for (int i = 0; i < 3; ++i) {
       s.b_f[i] = fv(k, i);
       s.b_omega[i] = wv(k, i);
@@ -134,6 +221,15 @@ std::shared_ptr<Recording> recording_from_arrays(const py::object& t, const py::
       if (!std::isfinite(s.b_omega[i])) not_finite("gyro", k, i, s.b_omega[i]);
     }
   }
+  // The step the algorithms take, as a format states it for its files (walk.hpp): rate_hz's, or
+  // the median step of t; with t the engine integrates over the recorded steps.
+  const double step_s = rate_hz ? 1.0 / *rate_hz : datasets::check_timestamps(rec.samples, 0.0).nominal_step_s;
+  if (!(step_s > 0.0)) throw py::value_error("one sample has no time step: give rate_hz");
+  datasets::CsvFormat f;
+  f.nominal_rate_hz = 1.0 / step_s;
+  f.algorithm_settings = {{"dt", exact_text(step_s)}};
+  if (ta) f.algorithm_settings.emplace_back("time.use_timestamps", "true");
+  out->format = std::move(f);
   return out;
 }
 
@@ -171,13 +267,44 @@ std::string field_text(const std::string& key, const py::handle& v) {
                        std::string(py::str(py::type::of(v).attr("__name__"))));
 }
 
+/// A parameter's value as Python holds it: a str for choices and names, a bool for switches, an
+/// int for counts (samples, steps, codes), else a float, in its field unit.
+py::object parameter_value(const engine::ParameterInfo& p, double value_si) {
+  if (p.type != engine::ParameterType::kNumber) return py::str(p.text);
+  const double field = value_si / p.to_si;
+  if (p.unit == "bool") return py::bool_(field != 0.0);
+  if ((p.unit == "samples" || p.unit == "steps" || p.unit == "code") && field == std::floor(field) && std::abs(field) < 1e15)
+    return py::int_(static_cast<long long>(field));
+  return py::float_(field);
+}
+
+const char* parameter_type(const engine::ParameterInfo& p) {
+  if (p.type == engine::ParameterType::kChoice) return "choice";
+  if (p.type == engine::ParameterType::kName) return "name";
+  if (p.unit == "bool") return "bool";
+  return p.unit == "samples" || p.unit == "steps" || p.unit == "code" ? "int" : "float";
+}
+
 py::dict parameter_dict(const engine::Algorithm& a) {
   py::dict d;
-  for (const auto& p : a.parameters()) {
-    const double field = p.value_si / p.to_si;
-    d[py::str(p.key)] = p.unit == "bool" ? py::object(py::bool_(field != 0.0)) : py::object(py::float_(field));
-  }
+  for (const auto& p : a.parameters()) d[py::str(p.key)] = parameter_value(p, p.value_si);
   return d;
+}
+
+/// "key=value" assignments in field units, as --set takes them, from dicts of Python values.
+std::vector<std::string> assignments_of(std::initializer_list<const py::dict*> dicts) {
+  std::vector<std::string> out;
+  for (const auto* d : dicts) {
+    if (!d) continue;
+    for (const auto& [k, v] : *d) {
+      if (!py::isinstance<py::str>(k))
+        throw py::type_error("parameter names are strings such as 'stance.threshold', got " +
+                             std::string(py::str(py::type::of(k).attr("__name__"))));
+      const auto key = k.cast<std::string>();
+      out.push_back(key + "=" + field_text(key, v));
+    }
+  }
+  return out;
 }
 
 void warn_all(const std::vector<std::string>& warnings) {
@@ -192,17 +319,46 @@ py::list algorithms() {
   for (auto make : engine::algorithm_factories()) {
     const auto a = make();
     py::dict params;
-    for (const auto& p : a->parameters())
-      params[py::str(p.key)] = py::dict("unit"_a = p.unit, "default"_a = p.value_si / p.to_si, "doc"_a = p.doc);
+    for (const auto& p : a->parameters()) {
+      py::dict info("unit"_a = p.unit, "type"_a = parameter_type(p), "default"_a = parameter_value(p, p.value_si),
+                    "doc"_a = p.doc);
+      if (p.type == engine::ParameterType::kChoice) info["choices"] = p.choices;
+      params[py::str(p.key)] = info;
+    }
     out.append(py::dict("id"_a = a->id(), "description"_a = a->description(), "parameters"_a = params));
   }
   return out;
 }
 
-std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::string& format, int imu,
+/// 1 or 2, or "left" / "right" for formats that know their feet; TypeError for anything else.
+void imu_argument(const py::object& imu, experiments::WalkInput& in) {
+  if (py::isinstance<py::str>(imu)) {
+    in.foot = imu.cast<std::string>();
+    if (in.foot != "left" && in.foot != "right")
+      throw py::value_error("imu must be 1, 2, 'left' or 'right', got '" + in.foot + "'");
+    return;
+  }
+  if (!py::isinstance<py::int_>(imu) || py::isinstance<py::bool_>(imu))
+    throw py::type_error("imu must be 1, 2, 'left' or 'right', got " + std::string(py::str(py::type::of(imu).attr("__name__"))));
+  in.imu = imu.cast<int>();
+}
+
+/// os.fspath(path) as text; TypeError naming the argument.
+std::string path_argument(const py::object& path, const char* name) {
+  try {
+    return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+  } catch (py::error_already_set&) {
+    throw py::type_error(std::string(name) + " must be a str or os.PathLike, got " +
+                         std::string(py::str(py::type::of(path).attr("__name__"))));
+  }
+}
+
+std::shared_ptr<Recording> load(const Any<PathTag>& path, const std::optional<std::string>& format, const Any<ImuTag>& imu,
                                 const std::optional<std::string>& config, std::optional<double> true_length_m,
                                 bool strict_time) {
-  experiments::WalkInput in{path.string(), imu, format, config.value_or(""), true_length_m, strict_time};
+  experiments::WalkInput in{path_argument(path.obj, "path"), 1, format.value_or("auto"), config.value_or(""),
+                            true_length_m, strict_time, ""};
+  imu_argument(imu.obj, in);
   auto out = std::make_shared<Recording>();
   {
     py::gil_scoped_release free;
@@ -213,26 +369,22 @@ std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::st
   return out;  // with the truth, labels and scalars the file's reader found (CSV: a format file's label columns)
 }
 
-Result run(const std::string& algorithm, const Recording& recording, const std::optional<std::filesystem::path>& params_file,
-           const std::optional<py::dict>& params, const py::kwargs& kwargs) {
-  std::vector<std::string> assignments;
-  for (const auto* d : {params ? &*params : nullptr, static_cast<const py::dict*>(&kwargs)}) {
-    if (!d) continue;
-    for (const auto& [k, v] : *d) {
-      const auto key = py::str(k).cast<std::string>();
-      assignments.push_back(key + "=" + field_text(key, v));
-    }
-  }
+Result run(const std::string& algorithm, const std::shared_ptr<Recording>& recording,
+           const std::optional<Any<PathTag>>& params_file, const std::optional<py::dict>& params, const py::kwargs& kwargs) {
+  if (!recording) throw py::type_error("run needs a Recording, got None");
+  const auto assignments = assignments_of({params ? &*params : nullptr, &kwargs});
+  const std::string file = params_file ? path_argument(params_file->obj, "params_file") : "";
   Result r;
   r.algorithm = algorithm;
+  r.recording = recording;
   experiments::WalkOutcome walk;
   std::unique_ptr<engine::Algorithm> a;
   {
     py::gil_scoped_release free;
     a = experiments::make_algorithm_or_throw(algorithm);
-    const auto* format = recording.format ? &*recording.format : nullptr;
-    experiments::configure_walk_algorithm(*a, format, params_file ? params_file->string() : "", assignments);
-    walk = experiments::run_walk(*a, recording.rec, recording.rec.source, format ? format->name : "");
+    const auto* format = recording->format ? &*recording->format : nullptr;
+    experiments::configure_walk_algorithm(*a, format, file, assignments, &recording->rec);
+    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "");
   }
   warn_all(walk.warnings);
   if (!walk.failure.empty()) throw py::value_error(walk.failure);
@@ -240,6 +392,55 @@ Result run(const std::string& algorithm, const Recording& recording, const std::
   r.metrics = to_python(walk.record);
   r.parameters = parameter_dict(*a);
   return r;
+}
+
+/// The parameters `algorithm` runs with after `params` (field units), before any recording's
+/// format: raises what run would for an unknown key or a bad value.
+py::dict configured_parameters(const std::string& algorithm, const std::optional<py::dict>& params) {
+  const auto assignments = assignments_of({params ? &*params : nullptr});
+  auto a = experiments::make_algorithm_or_throw(algorithm);
+  experiments::configure_walk_algorithm(*a, nullptr, "", assignments);
+  return parameter_dict(*a);
+}
+
+/// The estimate in the frame of the recording's trajectory truth (experiments/truth_report.hpp).
+std::vector<engine::Vec3> aligned_positions(const Result& r, const std::string& method) {
+  experiments::TruthAlignment how{};
+  if (method == "ate") how = experiments::TruthAlignment::kAte;
+  else if (method == "pyshoe") how = experiments::TruthAlignment::kPyshoe;
+  else throw py::value_error("method must be 'ate' (the ATE's yaw and offset) or 'pyshoe' (PyShoe's ARMSE alignment), got '" + method + "'");
+  py::gil_scoped_release free;
+  return experiments::estimate_in_truth_frame(r.recording->rec, r.run, how);
+}
+
+/// A DataFrame indexed by the recording's time [s]: positions (and velocities when the run has
+/// them) as columns named with their axis and unit, and the stance flags.
+py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, bool with_velocity) {
+  py::module_ pandas;
+  try {
+    pandas = py::module_::import("pandas");
+  } catch (py::error_already_set&) {
+    throw py::import_error("Result.frame() and Result.aligned() need pandas (Debian: python3-pandas)");
+  }
+  const auto& samples = r.recording->rec.samples;
+  const auto column = [](const std::vector<engine::Vec3>& v, Eigen::Index i) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+    auto m = a.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < v.size(); ++k) m(static_cast<py::ssize_t>(k)) = v[k][i];
+    return a;
+  };
+  py::array_t<double> t(static_cast<py::ssize_t>(samples.size()));
+  for (std::size_t k = 0; k < samples.size(); ++k) t.mutable_at(static_cast<py::ssize_t>(k)) = samples[k].t_s;
+  py::dict cols;
+  const char* axis[] = {"x", "y", "z"};
+  for (Eigen::Index i = 0; i < 3; ++i) cols[py::str(std::string("pos_") + axis[i] + "_m")] = column(pos, i);
+  if (with_velocity && r.run.diag.n_vel.size() == pos.size())
+    for (Eigen::Index i = 0; i < 3; ++i) cols[py::str(std::string("vel_") + axis[i] + "_mps")] = column(r.run.diag.n_vel, i);
+  py::array_t<bool> stance(static_cast<py::ssize_t>(pos.size()));
+  for (std::size_t k = 0; k < pos.size(); ++k)
+    stance.mutable_at(static_cast<py::ssize_t>(k)) = k < r.run.diag.stance.size() && r.run.diag.stance[k] != 0;
+  cols["stance"] = stance;
+  return pandas.attr("DataFrame")(cols, "index"_a = pandas.attr("Index")(t, "name"_a = "t_s"));
 }
 
 py::object sweep(const std::filesystem::path& config_path, const std::optional<std::filesystem::path>& out,
@@ -342,19 +543,32 @@ void bind_truth(py::module_& m) {
                              "true positions K x 3 [m] in `frame`")
       .def_readonly("per_imu_sample", &TrajectoryTruth::per_imu_sample, "position k belongs to IMU sample k")
       .def_readonly("z_up", &TrajectoryTruth::z_up)
-      .def_readonly("frame", &TrajectoryTruth::frame);
+      .def_readonly("left_handed", &TrajectoryTruth::left_handed,
+                    "mirror image of a right-handed frame (PyShoe's VICON); Result.aligned applies it")
+      .def_readonly("frame", &TrajectoryTruth::frame)
+      .def("__repr__", [](const TrajectoryTruth& t) {
+        return "<pdrbench.TrajectoryTruth " + std::to_string(t.pos_m.size()) + " positions" +
+               (t.per_imu_sample ? " (per IMU sample)" : "") + ", " + t.frame + ">";
+      });
   py::class_<FootstepTruth>(m, "FootstepTruth", "Measured floor positions of the foot's footfalls, per stride number")
       .def_property_readonly("kind", [](const FootstepTruth&) { return "footsteps"; })
       .def_readonly("stride", &FootstepTruth::stride)
       .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const FootstepTruth&>().pos_m, self); },
                              "footfall positions K x 3 [m] in `frame`")
-      .def_readonly("frame", &FootstepTruth::frame);
+      .def_readonly("frame", &FootstepTruth::frame)
+      .def("__repr__", [](const FootstepTruth& t) {
+        return "<pdrbench.FootstepTruth " + std::to_string(t.pos_m.size()) + " footfalls, " + t.frame + ">";
+      });
   py::class_<datasets::ClosedLoopTruth>(m, "ClosedLoopTruth", "The foot ends where it started")
-      .def_property_readonly("kind", [](const datasets::ClosedLoopTruth&) { return "closed_loop"; });
+      .def_property_readonly("kind", [](const datasets::ClosedLoopTruth&) { return "closed_loop"; })
+      .def("__repr__", [](const datasets::ClosedLoopTruth&) { return "<pdrbench.ClosedLoopTruth: ends where it started>"; });
   py::class_<datasets::LengthTruth>(m, "LengthTruth", "Only the walk's length is known")
       .def_property_readonly("kind", [](const datasets::LengthTruth&) { return "length"; })
       .def_readonly("length_m", &datasets::LengthTruth::length_m, "[m]")
-      .def_readonly("closed_loop", &datasets::LengthTruth::closed_loop);
+      .def_readonly("closed_loop", &datasets::LengthTruth::closed_loop)
+      .def("__repr__", [](const datasets::LengthTruth& t) {
+        return "<pdrbench.LengthTruth " + std::string(py::str(py::float_(t.length_m))) + " m" + (t.closed_loop ? ", closed loop" : "") + ">";
+      });
 }
 
 }  // namespace
@@ -379,9 +593,13 @@ PYBIND11_MODULE(_core, m) {
   bind_truth(m);
 
   py::class_<Recording, std::shared_ptr<Recording>>(m, "Recording", "One IMU's recording of one walk, SI units")
-      .def(py::init(&recording_from_arrays), "t"_a, "accel"_a, "gyro"_a, py::kw_only(), "config"_a = py::none(),
-           "true_length_m"_a = 22.1, "id"_a = "arrays",
-           "From float64 arrays t (N,) [s], accel (N, 3) [m/s^2], gyro (N, 3) [rad/s] in the body frame.")
+      .def(py::init(&recording_from_arrays), "t"_a = py::none(), "accel"_a = py::none(), "gyro"_a = py::none(), py::kw_only(),
+           "rate_hz"_a = py::none(), "config"_a = py::none(), "true_length_m"_a = 22.1, "id"_a = "arrays",
+           "A recording from arrays: t (N,) [s], accel (N, 3) [m/s^2], gyro (N, 3) [rad/s], body frame, as\n"
+           "anything np.asarray(x, dtype=float64) reads (lists, float32, int64 t, DataFrames: accel by\n"
+           "columns ax, ay, az and gyro by gx, gy, gz when it has them); or one DataFrame with columns\n"
+           "t, ax, ay, az, gx, gy, gz. t must increase; the algorithms integrate over its steps (nominal\n"
+           "step: its median step, or 1 / rate_hz when given). Without t, rate_hz [Hz] gives a fixed step.")
       .def_property_readonly("t", [](py::object self) {
         const auto& s = self.cast<const Recording&>().rec.samples;
         return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
@@ -401,8 +619,11 @@ PYBIND11_MODULE(_core, m) {
         return r.rec.config ? std::optional(engine::config_code(*r.rec.config)) : std::nullopt;
       }, "MPU-6050 range configuration C<accel><gyro>, or None")
       .def_property_readonly("format", [](const Recording& r) -> std::optional<std::string> {
-        return r.format ? std::optional(r.format->name) : std::nullopt;
-      }, "the file format it was read in (its algorithm defaults apply in run), or None")
+        return r.format && !r.format->name.empty() ? std::optional(r.format->name) : std::nullopt;
+      }, "the file format it was read in (its algorithm defaults apply in run), or None for arrays")
+      .def_property_readonly("rate_hz", [](const Recording& r) -> std::optional<double> {
+        return r.format && r.format->nominal_rate_hz > 0.0 ? std::optional(r.format->nominal_rate_hz) : std::nullopt;
+      }, "nominal sample rate [Hz] of the format or the arrays (None when the format states none)")
       .def_property("true_length_m", [](const Recording& r) { return r.rec.true_length_m; },
                     [](Recording& r, double v) {
                       if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("true_length_m must be a positive length in m");
@@ -427,10 +648,37 @@ PYBIND11_MODULE(_core, m) {
                              "named numbers stored with the recording (a simulated walk: its true speed, strides, ...)")
       .def("__len__", [](const Recording& r) { return r.rec.samples.size(); })
       .def("__repr__", [](const Recording& r) {
-        return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples>";
+        std::string format = r.format && !r.format->name.empty() ? ", format " + r.format->name : "";
+        if (r.format && r.format->nominal_rate_hz > 0.0) format += ", " + std::string(py::str(py::float_(r.format->nominal_rate_hz))) + " Hz";
+        return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples" + format + ">";
       });
 
-  py::class_<Result>(m, "Result", "One algorithm's reconstruction of one recording")
+  py::class_<Result>(m, "Result", "One algorithm's reconstruction of one recording (made by run or Algorithm.run)")
+      .def_property_readonly("t", [](py::object self) {
+        const auto& s = self.cast<const Result&>().recording->rec.samples;
+        return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
+      }, "time of each sample (N,) [s], the recording's")
+      .def_property_readonly("velocity", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.n_vel, self); },
+                             "velocity N x 3 [m/s], navigation frame; 0 rows for algorithms that do not report it")
+      .def_property_readonly("recording", [](const Result& r) { return std::const_pointer_cast<Recording>(r.recording); },
+                             "the recording that was run")
+      .def("frame", [](const Result& r) { return data_frame(r, r.run.n_pos, true); },
+           "A pandas DataFrame indexed by time t_s [s]: pos_x_m, pos_y_m, pos_z_m (navigation frame),\n"
+           "vel_x_mps, vel_y_mps, vel_z_mps (when the algorithm reports velocity) and stance (True = at rest).")
+      .def("aligned", [](const Result& r, const std::string& method) { return data_frame(r, aligned_positions(r, method), false); },
+           "method"_a = "ate",
+           "The estimate in its recording's trajectory-truth frame, as a DataFrame like frame() (positions\n"
+           "and stance), by exactly the alignment the metrics use: method='ate' the least-squares yaw and\n"
+           "offset of ate_2d_m (truth interpolated to the samples), 'pyshoe' PyShoe's start and heading\n"
+           "alignment of armse_2d_m; a mirrored (left-handed) truth frame is applied. Plots on truth.position\n"
+           "with no further step. ValueError without a trajectory truth.")
+      .def("aligned_position", [](py::object self, const std::string& method) {
+        auto p = std::make_shared<std::vector<engine::Vec3>>(aligned_positions(self.cast<const Result&>(), method));
+        py::capsule owner(new std::shared_ptr<std::vector<engine::Vec3>>(p), [](void* q) {
+          delete static_cast<std::shared_ptr<std::vector<engine::Vec3>>*>(q);
+        });
+        return vec3_view(*p, owner);
+      }, "method"_a = "ate", "aligned()'s positions as an N x 3 array [m] in the truth's frame")
       .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const Result&>().run.n_pos, self); },
                              "position N x 3 [m], navigation frame (z up), starting at 0")
       .def_property_readonly("stance", [](py::object self) { return flags_view(self.cast<const Result&>().run.diag.stance, self); },
@@ -451,19 +699,25 @@ PYBIND11_MODULE(_core, m) {
         return a;
       }, "final attitude, body to navigation frame")
       .def_readonly("metrics", &Result::metrics, "the record `pdrbench walk` prints (EP, ED, distance_m, ...)")
-      .def_readonly("parameters", &Result::parameters, "every parameter as run, in its field unit")
+      .def_readonly("parameters", &Result::parameters,
+                    "every parameter as run, in its field unit: str for choices and names, bool, int for counts, float")
       .def_readonly("algorithm", &Result::algorithm)
       .def("__repr__", [](const Result& r) {
         return "<pdrbench.Result " + r.algorithm + ": " + std::to_string(r.run.n_pos.size()) + " samples>";
       });
 
-  m.def("algorithms", &algorithms, "Registered algorithms: id, description, parameters (unit, default, doc).");
-  m.def("load", &load, "path"_a, "format"_a = "auto", "imu"_a = 1, py::kw_only(), "config"_a = py::none(),
+  m.def("algorithms", &algorithms,
+        "Registered algorithms: id, description, parameters (unit, type, default in its own type, doc; choices).");
+  m.def("load", &load, "path"_a, "format"_a = py::none(), "imu"_a = 1, py::kw_only(), "config"_a = py::none(),
         "true_length_m"_a = py::none(), "strict_time"_a = false,
-        "Reads a recording as `pdrbench walk FILE --format --imu --config --true-length --strict-time` does.");
+        "Reads a recording as `pdrbench walk FILE --format --imu --config --true-length --strict-time` does.\n"
+        "format None: the one whose columns fit the header (a ValueError names none or several);\n"
+        "imu 1 or 2, or 'left' / 'right' where the format knows its feet (gaitmap, fgo).");
   m.def("run", &run, "algorithm"_a, "recording"_a, py::kw_only(), "params_file"_a = py::none(), "params"_a = py::none(),
         "Runs a registered algorithm. Parameters in field units as --set takes them: "
         "run('15IEZ+ZARU+MAD', rec, **{'madgwick.beta': 0.05}) or params={...}.");
+  m.def("_configured_parameters", &configured_parameters, "algorithm"_a, "params"_a = py::none(),
+        "Every parameter of `algorithm` after `params`, typed; ValueError for an unknown key or a bad value.");
   m.def("sweep", &sweep, "config_path"_a, "out"_a = py::none(), "threads"_a = 0,
         "Runs a sweep config as `pdrbench run` does; returns results.json as a dict (writes the outputs to `out` if given).");
   m.def("simulate", &simulate, "config"_a = "C33", "walks"_a = 1, "seed"_a = 1, py::kw_only(), "imu"_a = 1,
