@@ -19,22 +19,96 @@ def without_source(metrics):
     return {k: v for k, v in metrics.items() if k not in ("file", "format")}
 
 
-def test_arrays_in_equal_a_si_file_in(tmp_path, walk_c33):
-    real = pdrbench.load(walk_c33)
+def write_format(path, rate_hz, dt, use_timestamps):
+    """A format description (experiments/format_file.hpp) of write_si_csv's layout with a step."""
+    path.write_text("header: true\ntime: {column: t, unit: s}\n"
+                    "accel: {columns: [ax, ay, az], unit: m/s^2}\ngyro: {columns: [gx, gy, gz], unit: rad/s}\n"
+                    f"nominal_rate: {rate_hz!r}\nalgorithm:\n  dt: {dt!r}\n"
+                    f"  time.use_timestamps: {'true' if use_timestamps else 'false'}\n")
+    return path
+
+
+def median_step(t):
+    """The nominal step a recording takes from its t: the middle positive step (upper middle)."""
+    steps = np.sort(np.diff(t)[np.diff(t) > 0])
+    return steps[steps.size // 2]
+
+
+def test_arrays_with_t_integrate_as_a_csv_with_that_time_column(tmp_path, walk_c33):
+    real = pdrbench.load(walk_c33)  # the prototype's own clock: steps of 10 ms with jitter
     t, accel, gyro = real.t.copy(), real.accel.copy(), real.gyro.copy()
+    step = median_step(t)
+    assert step == pytest.approx(0.01, abs=1e-9)  # the ms clock of a 100 Hz logger
     write_si_csv(tmp_path / "walk.csv", t, accel, gyro)
-    from_file = pdrbench.load(tmp_path / "walk.csv")  # a pathlib.Path works as a str does
+    fmt = write_format(tmp_path / "timed.yaml", 1.0 / step, step, True)
+    from_file = pdrbench.load(tmp_path / "walk.csv", format=str(fmt))  # a pathlib.Path works as a str does
     from_arrays = pdrbench.Recording(t, accel, gyro)
-    assert from_file.format == "si" and from_arrays.format is None
+    assert from_arrays.format is None and from_arrays.rate_hz == 1.0 / step
     for name in ("t", "accel", "gyro"):
         assert np.array_equal(getattr(from_file, name), getattr(from_arrays, name))
-    for algorithm in ("9IEZ", "15IEZ+ZARU+MAD"):
+    for algorithm in ("9IEZ", "15IEZ+ZARU+MAD", "PYSHOE"):
         a, b = pdrbench.run(algorithm, from_file), pdrbench.run(algorithm, from_arrays)
         assert np.array_equal(a.position, b.position)
         assert without_source(a.metrics) == without_source(b.metrics)
         assert b.metrics["file"] == "arrays" and b.metrics["format"] is None
-    # and the prototype file's own counts give the same walk as its SI values
-    assert np.array_equal(pdrbench.run("9IEZ", real).position, pdrbench.run("9IEZ", from_arrays).position)
+        assert b.metrics["time_steps"]["nominal_dt_s"] == b.parameters["dt"] == step
+        # PyShoe's INS always takes its fixed step (it has no timestamp policy); the IEZ filters integrate over t
+        assert b.metrics["time_steps"]["use_timestamps"] == (algorithm != "PYSHOE")
+    # the recorded steps matter: the same samples at a fixed step end elsewhere
+    fixed = pdrbench.Recording(accel=accel, gyro=gyro, rate_hz=1.0 / step)
+    assert not np.array_equal(pdrbench.run("9IEZ", fixed).position, pdrbench.run("9IEZ", from_arrays).position)
+
+
+def test_arrays_without_t_take_a_fixed_step_from_rate_hz(walk_c33):
+    real = pdrbench.load(walk_c33)  # the prototype's format integrates at a fixed 0.01 s
+    fixed = pdrbench.Recording(accel=real.accel, gyro=real.gyro, rate_hz=100.0)
+    assert np.array_equal(fixed.t, np.arange(len(real)) / 100.0) and fixed.rate_hz == 100.0
+    for algorithm in ("9IEZ", "15IEZ+ZARU+MAD"):
+        a, b = pdrbench.run(algorithm, real), pdrbench.run(algorithm, fixed)
+        assert np.array_equal(a.position, b.position)
+        assert (b.parameters["dt"], b.parameters["time.use_timestamps"]) == (0.01, False)
+
+
+def test_gaitmap_arrays_run_at_their_own_204_8_hz():
+    from conftest import dataset
+    walk = pdrbench.load(dataset("gaitmap/imu_sample.csv"), format="gaitmap")
+    arrays = pdrbench.Recording(walk.t, walk.accel, walk.gyro)
+    # t = sample / 204.8 Hz, so every step is 1 / 204.8 s = 5 / 1024 s, exact in binary
+    assert arrays.rate_hz == 204.8
+    # with the format's own alignment span and window (datasets/field_datasets.cpp), the same walk
+    spans = {"alignment.seconds": 0.6, "stance.window_s": 0.1}
+    a, b = pdrbench.run("15IEZ+ZARU+RTS", walk), pdrbench.run("15IEZ+ZARU+RTS", arrays, **spans)
+    assert b.parameters["dt"] == 1 / 204.8
+    assert np.array_equal(a.position, b.position)
+    assert a.metrics["distance_m"] == pytest.approx(40.6, abs=0.05)  # not the 209 m of a 10 ms step
+
+
+def test_float32_input_equals_float64_converted_by_the_user(walk_c33):
+    real = pdrbench.load(walk_c33)
+    t32, f32, w32 = real.t.astype(np.float32), real.accel.astype(np.float32), real.gyro.astype(np.float32)
+    as32 = pdrbench.Recording(t32, f32, w32)
+    as64 = pdrbench.Recording(t32.astype(np.float64), f32.astype(np.float64), w32.astype(np.float64))
+    assert np.array_equal(as32.accel, as64.accel) and np.array_equal(as32.t, as64.t)
+    assert np.array_equal(pdrbench.run("15IEZ+ZARU", as32).position, pdrbench.run("15IEZ+ZARU", as64).position)
+
+
+def test_anything_asarray_reads_is_taken(walk_c33):
+    pandas = pytest.importorskip("pandas")
+    real = pdrbench.load(walk_c33, imu=2)
+    n = 400
+    t_ms = np.round(real.t[:n] * 1000).astype(np.int64)  # int64 t, in whole ms, converted by np.asarray
+    reference = pdrbench.Recording(t_ms.astype(float), real.accel[:n], real.gyro[:n])
+    as_lists = pdrbench.Recording(t_ms.tolist(), real.accel[:n].tolist(), real.gyro[:n].tolist())
+    columns = {"t": t_ms.astype(float), **{f"a{c}": real.accel[:n, i] for i, c in enumerate("xyz")},
+               **{f"g{c}": real.gyro[:n, i] for i, c in enumerate("xyz")}}
+    frame = pandas.DataFrame(columns)[["gz", "t", "ax", "gy", "az", "gx", "ay"]]  # any column order
+    one_frame = pdrbench.Recording(frame)
+    by_columns = pdrbench.Recording(frame["t"], frame, frame)  # accel and gyro picked by name
+    for rec in (as_lists, one_frame, by_columns):
+        for name in ("t", "accel", "gyro"):
+            assert np.array_equal(getattr(rec, name), getattr(reference, name)), name
+    without_t = pdrbench.Recording(frame.drop(columns="t"), rate_hz=100.0)
+    assert np.array_equal(without_t.t, np.arange(n) / 100.0)
 
 
 def test_any_memory_layout_reads_the_same_values(walk_c33):
@@ -91,15 +165,20 @@ GOOD = dict(t=np.arange(4) * 0.01, accel=np.zeros((4, 3)), gyro=np.zeros((4, 3))
 @pytest.mark.parametrize(
     "change,error,message",
     [
-        (dict(accel=np.zeros((4, 3), dtype=np.float32)), TypeError, "accel must have dtype float64, got float32"),
-        (dict(t=np.arange(4)), TypeError, "t must have dtype float64, got int64"),
-        (dict(gyro=[[0.0] * 3] * 4), TypeError, "gyro must be a numpy array, got list"),
+        (dict(accel=[["a", "b", "c"]] * 4), TypeError, "accel must be numbers that np.asarray"),
+        (dict(gyro=None), TypeError, r"Recording needs accel \(N, 3\) \[m/s\^2\] and gyro"),
         (dict(accel=np.zeros((4, 3)).T), ValueError, r"accel must have shape \(N, 3\), got \(3, 4\)"),
         (dict(t=np.zeros((4, 1))), ValueError, r"t must have shape \(N,\), got \(4, 1\)"),
         (dict(gyro=np.zeros((5, 3))), ValueError, "gyro has 5 rows, t has 4"),
         (dict(t=np.zeros(0), accel=np.zeros((0, 3)), gyro=np.zeros((0, 3))), ValueError, "t is empty"),
         (dict(gyro=np.where(np.arange(12).reshape(4, 3) == 7, np.nan, 0.0)), ValueError, r"gyro\[2, 1\] is not finite: nan"),
         (dict(t=np.array([0.0, 0.01, np.inf, 0.03])), ValueError, r"t\[2\] is not finite: inf"),
+        (dict(t=np.array([0.03, 0.02, 0.01, 0.0])), ValueError, r"t must increase: t\[1\] = 0.02 after t\[0\] = 0.03"),
+        (dict(t=np.array([0.0, 0.01, 0.01, 0.02])), ValueError, r"t must increase: t\[2\] = 0.01 after t\[1\] = 0.01"),
+        (dict(t=None), ValueError, "give t .* or rate_hz"),
+        (dict(rate_hz=-100.0), ValueError, "rate_hz must be a positive rate in Hz, got -100.0"),
+        (dict(t=None, accel=np.zeros((4, 3)), rate_hz=0.0), ValueError, "rate_hz must be a positive rate"),
+        (dict(t=np.zeros(1), accel=np.zeros((1, 3)), gyro=np.zeros((1, 3))), ValueError, "one sample has no time step"),
     ],
 )
 def test_bad_arrays_raise_before_anything_runs(change, error, message):
