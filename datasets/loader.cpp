@@ -173,7 +173,10 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   const std::string text = read_text_file(path);
   LoadOptions chosen = o;
   if (o.format == FileFormat::kAuto && !o.csv_format) {
-    const auto fits = formats_matching(text);
+    auto fits = formats_matching(text);
+    bool blank = true;
+    for_each_line(text, [&](std::size_t, std::string_view) { blank = false; });
+    if (blank) fits = {"iez"};  // no header to go by: its reader names the empty file
     if (fits.empty())
       throw InputError(path, 1, "no --format: the header fits none of the formats iez (numbers, no header), si, xio, "
                                 "gdin, gaitmap, fgo; name one, or a format description file");
@@ -196,7 +199,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   auto& rec = out.recording;
   if (o.true_length_m) rec.true_length_m = *o.true_length_m;
   if (!o.csv_format) {
-    attach_truth(rec, chosen.format, path, o.imu);
+    attach_truth(rec, chosen.format, path, chosen.imu);
     if (o.true_length_m) rec.true_length_m = *o.true_length_m;  // the user's D_T wins over the truth's
     if (auto* l = std::get_if<LengthTruth>(&rec.truth)) l->length_m = rec.true_length_m;
   }

@@ -43,6 +43,33 @@ TEST_CASE("Trajectory truth: a mirrored (left-handed) truth is compared after ne
   CHECK(figure(experiments::truth_figures(rec, run), "ate_2d_m") > 0.05);
 }
 
+TEST_CASE("The estimate in the truth's frame: the metrics' own alignment, the mirror applied", "[experiments][truth_report]") {
+  auto rec = recording(400, 100.0);  // beyond PyShoe's fallback index of 300 samples
+  engine::RunResult run;
+  datasets::TrajectoryTruth t;
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  for (std::size_t k = 0; k < 400; ++k) {
+    const double x = 0.01 * static_cast<double>(k), y = 0.3 * std::sin(0.02 * static_cast<double>(k));
+    run.n_pos.emplace_back(x, y, 0.0);
+    // truth = mirror(R_z(0.5) est + offset), PyShoe's VICON frame (pyshoe-vicon README)
+    t.pos_m.emplace_back(c * x - s * y + 1.0, -(s * x + c * y + 2.0), 0.1);
+    t.t_s.push_back(rec.samples[k].t_s);
+  }
+  t.per_imu_sample = true;
+  t.left_handed = true;
+  rec.truth = t;
+  const auto ate = experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kAte);
+  REQUIRE(ate.size() == 400);
+  for (std::size_t k = 0; k < 400; k += 57) CHECK((ate[k] - t.pos_m[k]).norm() == Approx(0.0).margin(1e-12));
+  // PyShoe's alignment fixes the heading at the first sample 0.8 m from the start (pyshoe.md s6): an
+  // exact rigid image is mapped onto the truth as well
+  const auto pyshoe = experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kPyshoe);
+  for (std::size_t k = 0; k < 400; k += 57) CHECK((pyshoe[k] - t.pos_m[k]).norm() == Approx(0.0).margin(1e-12));
+  rec.truth = datasets::ClosedLoopTruth{};
+  CHECK_THROWS_WITH(experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kAte),
+                    Catch::Contains("no trajectory truth"));
+}
+
 TEST_CASE("Truth at its own rate is interpolated to the estimate's times", "[experiments][truth_report]") {
   auto rec = recording(201, 200.0);  // 1 s at 200 Hz
   engine::RunResult run;

@@ -7,9 +7,10 @@ command line prints before exiting with status 2.
 from . import stats
 from ._core import (ClosedLoopTruth, FootstepTruth, LengthTruth, Recording, Result, TrajectoryTruth, __version__,
                     algorithms, load, run, simulate, sweep)
+from .algorithm import Algorithm
 
-__all__ = ["ClosedLoopTruth", "FootstepTruth", "LengthTruth", "Recording", "Result", "TrajectoryTruth", "algorithms",
-           "load", "run", "simulate", "stats", "sweep", "walks_frame"]
+__all__ = ["Algorithm", "ClosedLoopTruth", "FootstepTruth", "LengthTruth", "Recording", "Result", "TrajectoryTruth",
+           "algorithms", "load", "run", "simulate", "stats", "sweep", "walks_frame"]
 
 
 def walks_frame(results):
