@@ -15,7 +15,7 @@ set_target_properties(pdrbench_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPU
 target_link_libraries(pdrbench_python PRIVATE pdr::experiments pdr::options)
 target_compile_definitions(pdrbench_python PRIVATE PDR_VERSION="${PROJECT_VERSION}")
 
-set(pkg_files __init__.py __init__.pyi algorithm.py stats.py stats.pyi py.typed)
+set(pkg_files __init__.py __init__.pyi algorithm.py algorithm.pyi stats.py stats.pyi py.typed)
 foreach(f ${pkg_files})
   configure_file(pdrbench/${f} "${pkg_dir}/${f}" COPYONLY)
 endforeach()

@@ -1,20 +1,25 @@
 # Type hints of the pdrbench package (the bindings live in pdrbench/_core).
 from os import PathLike
-from typing import Any, TypedDict
+from typing import Any, Literal, NotRequired, TypedDict
 
 import numpy as np
 import numpy.typing as npt
+import pandas
 
 from . import stats as stats
+from .algorithm import Algorithm as Algorithm
 
 __version__: str
 
 Float64Array = npt.NDArray[np.float64]
+ParameterValue = str | bool | int | float  # choices and names are str, switches bool, counts int
 
 class ParameterInfo(TypedDict):
     unit: str  # field unit, as configs and --set write it
-    default: float  # in that unit
+    type: Literal["float", "int", "bool", "choice", "name"]
+    default: ParameterValue  # in that unit and of that type
     doc: str
+    choices: NotRequired[list[str]]  # type "choice" only
 
 class AlgorithmInfo(TypedDict):
     id: str
@@ -30,6 +35,7 @@ class TrajectoryTruth:
     def position(self) -> Float64Array: ...  # (K, 3) m, in `frame`
     per_imu_sample: bool  # position k belongs to IMU sample k
     z_up: bool
+    left_handed: bool  # mirror image of a right-handed frame (PyShoe's VICON); Result.aligned applies it
     frame: str
 
 class FootstepTruth:
@@ -56,10 +62,11 @@ class Recording:
     """One IMU's recording of one walk. t, accel, gyro are read-only views (no copy)."""
     def __init__(
         self,
-        t: Float64Array,
-        accel: Float64Array,
-        gyro: Float64Array,
+        t: npt.ArrayLike | pandas.DataFrame | None = None,  # (N,) s, increasing; or one DataFrame t, ax, ..., gz
+        accel: npt.ArrayLike | None = None,  # (N, 3) m/s^2; a DataFrame's ax, ay, az by name
+        gyro: npt.ArrayLike | None = None,  # (N, 3) rad/s; a DataFrame's gx, gy, gz by name
         *,
+        rate_hz: float | None = None,  # Hz: the step without t, the nominal step with it
         config: str | None = None,
         true_length_m: float = 22.1,
         id: str = "arrays",
@@ -80,6 +87,8 @@ class Recording:
     def config(self) -> str | None: ...  # "C33"
     @property
     def format(self) -> str | None: ...  # "iez", "xio", "si", a description file; None for arrays
+    @property
+    def rate_hz(self) -> float | None: ...  # nominal rate of the format or the arrays
     true_length_m: float
     @property
     def clipped(self) -> dict[str, int]: ...
@@ -94,7 +103,13 @@ class Recording:
 class Result:
     """One algorithm's reconstruction of one recording. Arrays are read-only views (no copy)."""
     @property
+    def t(self) -> Float64Array: ...  # (N,) s, the recording's
+    @property
     def position(self) -> Float64Array: ...  # (N, 3) m, navigation frame
+    @property
+    def velocity(self) -> Float64Array: ...  # (N, 3) m/s, navigation frame, or (0, 3)
+    @property
+    def recording(self) -> Recording: ...
     @property
     def stance(self) -> npt.NDArray[np.bool_]: ...  # (N,)
     @property
@@ -108,15 +123,18 @@ class Result:
     @property
     def metrics(self) -> dict[str, Any]: ...  # exactly what `pdrbench walk` prints
     @property
-    def parameters(self) -> dict[str, float | bool]: ...  # field units
+    def parameters(self) -> dict[str, ParameterValue]: ...  # field units
     @property
     def algorithm(self) -> str: ...
+    def frame(self) -> pandas.DataFrame: ...  # index t_s; pos_x_m .. pos_z_m, vel_x_mps .. vel_z_mps, stance
+    def aligned(self, method: Literal["ate", "pyshoe"] = "ate") -> pandas.DataFrame: ...  # truth's frame
+    def aligned_position(self, method: Literal["ate", "pyshoe"] = "ate") -> Float64Array: ...  # (N, 3) m
 
 def algorithms() -> list[AlgorithmInfo]: ...
 def load(
     path: str | PathLike[str],
-    format: str = "auto",
-    imu: int = 1,
+    format: str | None = None,  # None: the format whose columns fit the header
+    imu: int | Literal["left", "right"] = 1,
     *,
     config: str | None = None,
     true_length_m: float | None = None,
@@ -127,8 +145,8 @@ def run(
     recording: Recording,
     *,
     params_file: str | PathLike[str] | None = None,
-    params: dict[str, float | bool | str] | None = None,
-    **kwargs: float | bool | str,
+    params: dict[str, ParameterValue] | None = None,
+    **kwargs: ParameterValue,
 ) -> Result: ...
 def sweep(config_path: str | PathLike[str], out: str | PathLike[str] | None = None, threads: int = 0) -> dict[str, Any]: ...
 def simulate(
@@ -140,4 +158,4 @@ def simulate(
     regime: str = "seed",
     length_m: float = 22.1,
 ) -> list[Recording]: ...
-def walks_frame(results: dict[str, Any]) -> Any: ...  # pandas.DataFrame
+def walks_frame(results: dict[str, Any]) -> pandas.DataFrame: ...
