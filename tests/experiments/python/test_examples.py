@@ -27,7 +27,7 @@ def test_estimate_vs_truth_saves_the_plot_and_the_figures(tmp_path, relative, bo
                        text=True, env=env, timeout=300)
     assert p.returncode == 0, p.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
-    table = pandas.read_csv(png.with_suffix(".csv"), index_col="algorithm")
+    table = pandas.read_csv(png.with_suffix(".csv"), index_col="algorithm", float_precision="round_trip")
     rec = pdrbench.load(trial)
     for name in ("15IEZ+ZARU+RTS", "PYSHOE"):
         result = pdrbench.run(name, rec)
