@@ -1,5 +1,5 @@
 #pragma once
-// A run scored against its recording's trajectory truth with PyShoe's metric (pyshoe.md s6-s7),
+// A run scored against its recording's trajectory truth with PyShoe's metric (docs/methods/pyshoe.md s6-s7),
 // shared by `walk` and the sweep runner.
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@ namespace pdr::experiments {
 /// when the run is too short for PyShoe's fallback alignment index.
 std::optional<engine::PyshoeScore> pyshoe_truth_score(const datasets::Recording& rec, const engine::RunResult& run);
 
-/// PyShoe's alignment (pyshoe.md s6) behind that score, in the same comparison frame (a
+/// PyShoe's alignment (docs/methods/pyshoe.md s6) behind that score, in the same comparison frame (a
 /// left-handed truth: the estimate's y negated); nullopt when the score is.
 std::optional<engine::PyshoeAlignment> pyshoe_truth_alignment(const datasets::Recording& rec, const engine::RunResult& run);
 

@@ -47,7 +47,7 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
                  {"h_err_mean_m", ate.mean_2d_m},
                  {"max_dist_error_m", engine::max_distance_from_start_error(run.n_pos, p_truth)},
                  {"truth_samples", static_cast<double>(truth.pos_m.size())}};
-  // PyShoe's own alignment and ARMSE (pyshoe.md s6-s7) where the truth is per sample; its 2D
+  // PyShoe's own alignment and ARMSE (docs/methods/pyshoe.md s6-s7) where the truth is per sample; its 2D
   // figure divides the horizontal error by sqrt(2), so sqrt(2) ARMSE_2D is the mean horizontal
   // error after aligning the start and the heading at 0.8 m only.
   if (const auto s = pyshoe_truth_score(rec, run)) {
@@ -100,7 +100,7 @@ std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec
     throw std::invalid_argument(rec.source + ": PyShoe's alignment needs a truth per IMU sample and more than " +
                                 std::to_string(engine::kDefaultPyshoeAlign.fallback_index) + " samples");
   // x_al (already in the truth's frame, mirror included) is compared with gt_al = truth - truth[0]
-  // (pyshoe.md s6): x_al + truth[0] lies on the truth
+  // (docs/methods/pyshoe.md s6): x_al + truth[0] lies on the truth
   for (const auto& p : a->estimate) out.push_back(p + truth->pos_m[0]);
   return out;
 }

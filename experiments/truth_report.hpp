@@ -51,7 +51,7 @@ std::optional<std::string> gated_truth_figure(std::string_view truth_kind);
 
 /// The two alignments of an estimate onto a trajectory truth the figures use: kAte, the
 /// least-squares yaw and offset of ate_2d_m / ate_3d_m (truth interpolated to the estimate's
-/// times); kPyshoe, PyShoe's start and heading alignment of armse_2d_m (pyshoe.md s6, per-sample
+/// times); kPyshoe, PyShoe's start and heading alignment of armse_2d_m (docs/methods/pyshoe.md s6, per-sample
 /// truth only).
 enum class TruthAlignment { kAte, kPyshoe };
 

@@ -1,4 +1,4 @@
-// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python.
+// pdrbench._core: the engine, readers, sweep, simulator and statistics for Python (docs/usage/python.md).
 // Arrays out of the engine are numpy views of its own memory (no copy); arrays in are whatever
 // np.asarray(x, dtype=float64) reads (float64 arrays without a copy), checked for shape and
 // finite values, then copied once into the engine's sample layout. Every engine call runs

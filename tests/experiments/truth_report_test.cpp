@@ -61,7 +61,7 @@ TEST_CASE("The estimate in the truth's frame: the metrics' own alignment, the mi
   const auto ate = experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kAte);
   REQUIRE(ate.size() == 400);
   for (std::size_t k = 0; k < 400; k += 57) CHECK((ate[k] - t.pos_m[k]).norm() == Approx(0.0).margin(1e-12));
-  // PyShoe's alignment fixes the heading at the first sample 0.8 m from the start (pyshoe.md s6): an
+  // PyShoe's alignment fixes the heading at the first sample 0.8 m from the start (docs/methods/pyshoe.md s6): an
   // exact rigid image is mapped onto the truth as well
   const auto pyshoe = experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kPyshoe);
   for (std::size_t k = 0; k < 400; k += 57) CHECK((pyshoe[k] - t.pos_m[k]).norm() == Approx(0.0).margin(1e-12));

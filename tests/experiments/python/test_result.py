@@ -43,7 +43,7 @@ def test_aligned_pyshoe_trial_in_its_mirrored_frame_gives_back_ate_and_armse():
     ate = result.aligned_position("ate") - rec.truth.position
     assert np.sqrt((horizontal(ate) ** 2).mean()) == pytest.approx(result.metrics["ground_truth"]["ate_2d_m"], rel=1e-9)
     pyshoe = result.aligned_position("pyshoe") - rec.truth.position
-    # PyShoe's ARMSE 2D: the mean over samples of the RMS over x and y (pyshoe.md s7)
+    # PyShoe's ARMSE 2D: the mean over samples of the RMS over x and y (docs/methods/pyshoe.md s7)
     assert np.sqrt((pyshoe[:, :2] ** 2).mean(axis=1)).mean() == pytest.approx(result.metrics["armse_2d_m"], rel=1e-9)
     assert np.array_equal(result.aligned("pyshoe")[["pos_x_m", "pos_y_m", "pos_z_m"]].to_numpy(),
                           result.aligned_position("pyshoe"))
