@@ -55,3 +55,10 @@ def test_algorithms_lists_typed_defaults_as_the_cli_does():
                 assert float(text) == pytest.approx(info["default"], rel=1e-6), (a["id"], key)  # printed with %g's 6 digits
             compared += 1
     assert compared == len(printed)
+
+
+def test_a_value_naming_a_number_of_the_recording_takes_that_number():
+    rec = pdrbench.load(dataset("pyshoe-vicon/2017-11-22-11-22-03.mat"))
+    result = pdrbench.run("PYSHOE", rec, **{"stance.threshold": "G_shoe_opt"})
+    assert result.parameters["stance.threshold"] == rec.scalars["G_shoe_opt"]  # as --set stance.threshold=G_shoe_opt
+    assert pdrbench.Algorithm("PYSHOE", stance_threshold="G_shoe_opt").run(rec).metrics == result.metrics
