@@ -56,7 +56,7 @@ void add_walk_command(CLI::App& app, int& exit_code) {
   sub->add_option("--imu", o->input.imu, "IMU of a prototype file (1 or 2); gaitmap: 1 left, 2 right foot")->check(CLI::Range(1, 2));
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--config,-c", o->input.config, "Range configuration C<a><g>, overriding the file name");
-  sub->add_option("--format", o->input.format, "File format: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon; see `pdrbench datasets`), or a format description (YAML) file");
+  sub->add_option("--format", o->input.format, "File format: auto (the one whose columns fit the header; *.mat: pyshoe-vicon), iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon; see `pdrbench datasets`), or a format description (YAML) file");
   sub->add_option("--params", o->params, "Algorithm parameter file in field units (e.g. configs/algorithms.yaml)");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);
