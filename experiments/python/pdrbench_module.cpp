@@ -530,10 +530,19 @@ void bind_stats(py::module_& m) {
         "Holm's step-down adjusted p-values in input order (R's p.adjust(p, 'holm')).");
 }
 
+/// An __init__ for a class Python does not construct (help() then shows who makes it, not
+/// pybind's generic `*args, **kwargs`): calling it is a TypeError saying so.
+template <class C>
+void made_elsewhere(py::class_<C>& c, const char* maker) {
+  c.def(py::init([]() -> C { throw py::type_error("not constructed directly: see help() for what makes it"); }), maker);
+}
+
 /// The kinds of datasets::GroundTruth, arrays as views of the recording's memory.
 void bind_truth(py::module_& m) {
   using datasets::TrajectoryTruth, datasets::FootstepTruth;
-  py::class_<TrajectoryTruth>(m, "TrajectoryTruth", "True positions with their own timestamps (motion capture, simulation)")
+  py::class_<TrajectoryTruth> trajectory_class(m, "TrajectoryTruth", "True positions with their own timestamps (motion capture, simulation)");
+  made_elsewhere(trajectory_class, "Made by load() and simulate(): a Recording's truth.");
+  trajectory_class
       .def_property_readonly("kind", [](const TrajectoryTruth&) { return "trajectory"; })
       .def_property_readonly("t", [](py::object self) {
         const auto& t = self.cast<const TrajectoryTruth&>().t_s;
@@ -550,7 +559,9 @@ void bind_truth(py::module_& m) {
         return "<pdrbench.TrajectoryTruth " + std::to_string(t.pos_m.size()) + " positions" +
                (t.per_imu_sample ? " (per IMU sample)" : "") + ", " + t.frame + ">";
       });
-  py::class_<FootstepTruth>(m, "FootstepTruth", "Measured floor positions of the foot's footfalls, per stride number")
+  py::class_<FootstepTruth> footsteps_class(m, "FootstepTruth", "Measured floor positions of the foot's footfalls, per stride number");
+  made_elsewhere(footsteps_class, "Made by load(): a Recording's truth.");
+  footsteps_class
       .def_property_readonly("kind", [](const FootstepTruth&) { return "footsteps"; })
       .def_readonly("stride", &FootstepTruth::stride)
       .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const FootstepTruth&>().pos_m, self); },
@@ -559,10 +570,14 @@ void bind_truth(py::module_& m) {
       .def("__repr__", [](const FootstepTruth& t) {
         return "<pdrbench.FootstepTruth " + std::to_string(t.pos_m.size()) + " footfalls, " + t.frame + ">";
       });
-  py::class_<datasets::ClosedLoopTruth>(m, "ClosedLoopTruth", "The foot ends where it started")
+  py::class_<datasets::ClosedLoopTruth> closed_class(m, "ClosedLoopTruth", "The foot ends where it started");
+  made_elsewhere(closed_class, "Made by load(): a Recording's truth.");
+  closed_class
       .def_property_readonly("kind", [](const datasets::ClosedLoopTruth&) { return "closed_loop"; })
       .def("__repr__", [](const datasets::ClosedLoopTruth&) { return "<pdrbench.ClosedLoopTruth: ends where it started>"; });
-  py::class_<datasets::LengthTruth>(m, "LengthTruth", "Only the walk's length is known")
+  py::class_<datasets::LengthTruth> length_class(m, "LengthTruth", "Only the walk's length is known");
+  made_elsewhere(length_class, "Made by load(): a Recording's truth.");
+  length_class
       .def_property_readonly("kind", [](const datasets::LengthTruth&) { return "length"; })
       .def_readonly("length_m", &datasets::LengthTruth::length_m, "[m]")
       .def_readonly("closed_loop", &datasets::LengthTruth::closed_loop)
@@ -653,7 +668,9 @@ PYBIND11_MODULE(_core, m) {
         return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples" + format + ">";
       });
 
-  py::class_<Result>(m, "Result", "One algorithm's reconstruction of one recording (made by run or Algorithm.run)")
+  py::class_<Result> result_class(m, "Result", "One algorithm's reconstruction of one recording (made by run or Algorithm.run)");
+  made_elsewhere(result_class, "Made by run() and Algorithm.run().");
+  result_class
       .def_property_readonly("t", [](py::object self) {
         const auto& s = self.cast<const Result&>().recording->rec.samples;
         return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);

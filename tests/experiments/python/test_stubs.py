@@ -114,3 +114,12 @@ def test_the_stats_stub_matches_its_functions():
 def test_every_class_has_a_docstring_and_a_repr(name):
     cls = getattr(pdrbench, name)
     assert cls.__doc__ and "__repr__" in cls.__dict__
+    assert "*args" not in cls.__init__.__doc__  # help() shows a real __init__, not pybind's generic one
+
+
+@pytest.mark.parametrize("name", ["Result", "TrajectoryTruth", "FootstepTruth", "ClosedLoopTruth", "LengthTruth"])
+def test_classes_made_by_the_module_say_so(name):
+    cls = getattr(pdrbench, name)
+    assert "Made by" in cls.__init__.__doc__
+    with pytest.raises(TypeError, match="not constructed directly"):
+        cls()
