@@ -26,7 +26,8 @@ foreach(folder engine stats datasets reports experiments docs)
   if(folder STREQUAL "experiments")  # end-to-end tests run the built pdrbench
     add_dependencies(test_${folder} pdrbench)
   endif()
-  catch_discover_tests(test_${folder} TEST_PREFIX "${folder}: ")
+  # --warn NoTests: a name CTest cannot pass whole (a ";" splits it) must fail, not run nothing.
+  catch_discover_tests(test_${folder} TEST_PREFIX "${folder}: " EXTRA_ARGS --warn NoTests)
 endforeach()
 
 # The template of docs/adding-an-algorithm.md, compiled as a new algorithm file would be and put
@@ -36,4 +37,4 @@ add_executable(test_algorithm_template engine/registry_test.cpp "${PROJECT_SOURC
 target_include_directories(test_algorithm_template PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_algorithm_template PRIVATE pdr_test_main ${deps_engine} pdr::options)
 target_compile_definitions(test_algorithm_template PRIVATE PDR_BATTERY_FACTORY=make_my_filter)
-catch_discover_tests(test_algorithm_template TEST_SPEC "[battery]" TEST_PREFIX "template: ")
+catch_discover_tests(test_algorithm_template TEST_SPEC "[battery]" TEST_PREFIX "template: " EXTRA_ARGS --warn NoTests)

@@ -141,7 +141,7 @@ TEST_CASE("bad rows fail with file and line", "[datasets][csv_format]") {
   CHECK_THROWS_AS(read_csv("1,2,3,4,5,6,7,8,9,10,11,12,13\n", "f.csv", iez), InputError);  // counts need a configuration
 }
 
-TEST_CASE("stance label columns: 0/1 per row into Recording::labels; any other value or a missing field names file:line",
+TEST_CASE("stance label columns: 0/1 per row into Recording::labels, any other value or a missing field names file:line",
           "[datasets][csv_format]") {
   auto f = si_format();
   f.labels = {{"zv_foot", column_named("zv")}, {"by_number", Column{"", 1, 1.0}}};

@@ -109,7 +109,7 @@ namespace {
 double yaw(const Mat3& C) { return std::atan2(C(1, 0), C(0, 0)); }
 }  // namespace
 
-TEST_CASE("15IEZ+ZARU estimates an injected gyro and accelerometer bias; its heading drifts less than 9IEZ's",
+TEST_CASE("15IEZ+ZARU estimates an injected gyro and accelerometer bias, its heading drifts less than 9IEZ's",
           "[engine][iez][physics]") {
   pdr::test::WalkSpec spec;
   spec.strides = 12;

@@ -41,7 +41,7 @@ TEST_CASE("moving margins: pass 1 leads over i..i+M-1, pass 2 trails over i-M..i
   CHECK(moving_samples(xio_moving(acc_with_ones(30, {29}), 10)) == std::vector<std::size_t>{});
 }
 
-TEST_CASE("moving periods: last still sample to last moving sample; runs at either end are not periods (s10)",
+TEST_CASE("moving periods: last still sample to last moving sample, runs at either end are not periods (s10)",
           "[engine][xio]") {
   const std::vector<std::uint8_t> m{1, 1, 0, 0, 1, 1, 0, 0, 1, 1};
   CHECK(xio_moving_periods(m) == std::vector<MovingPeriod>{{3, 5}});

@@ -129,7 +129,7 @@ TEST_CASE("an unwritable --out is refused before any work starts", "[bad_input]"
   CHECK(r.out.empty());
 }
 
-TEST_CASE("walks the filter cannot use are recorded as failed with their reason; the sweep goes on",
+TEST_CASE("walks the filter cannot use are recorded as failed with their reason, the sweep goes on",
           "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);

@@ -99,7 +99,7 @@ TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulate
   CHECK_THAT(r.out, Catch::Contains(row.flagged) && Catch::Contains("same walks as the baseline: paired"));
 }
 
-TEST_CASE("check: the real walks match their baseline; a halved detector threshold fails them", "[shared]") {
+TEST_CASE("check: the real walks match their baseline, a halved detector threshold fails them", "[shared]") {
   // configs/real.yaml: 2 walks per cell (no test possible), 28 per algorithm over all
   // configurations, where the gate judges. On real walks the halved threshold triples abs(ED)
   // of 9IEZ (docs/results/gate-sensitivity.md).
@@ -138,7 +138,7 @@ TEST_CASE("check: a mean worse by more than the tolerance but not significantly 
                         Catch::Contains("1 moved by more than 10.0 %, 0 significantly worse"));
 }
 
-TEST_CASE("check: a significant change within the tolerance passes; --tolerance sets the bound") {
+TEST_CASE("check: a significant change within the tolerance passes, --tolerance sets the bound") {
   // Every walk x1.05: +5 %, all 30 differences positive (Wilcoxon exact p = 2 / 2^30).
   TempDir dir;
   const auto r = check_changed(dir, scale_ep(1.05));
@@ -149,14 +149,27 @@ TEST_CASE("check: a significant change within the tolerance passes; --tolerance 
   CHECK_THAT(tight.out, Catch::Contains(kWorseLine) && Catch::Contains("(+5.0 %)"));
 }
 
-TEST_CASE("check: worse beyond the tolerance and significant fails; a wider tolerance passes it") {
+TEST_CASE("check: worse beyond the tolerance and significant fails, a wider tolerance passes it") {
   TempDir dir;
   const auto r = check_changed(dir, scale_ep(1.2));
   CHECK(r.exit_code == 1);
-  // Differences proportional to the skewed EP values: Shapiro-Wilk rejects, Wilcoxon judges.
-  CHECK_THAT(r.out, Catch::Contains(kWorseLine) && Catch::Contains("(+20.0 %), Wilcoxon p = < 1e-4") &&
+  // Differences proportional to the EP values: on this baseline Shapiro-Wilk keeps normality
+  // (p 0.057), so the paired t-test judges.
+  CHECK_THAT(r.out, Catch::Contains(kWorseLine) && Catch::Contains("(+20.0 %), paired t p = < 1e-4") &&
                         Catch::Contains("1 significantly worse"));
   CHECK(check_changed(dir, scale_ep(1.2), {"--tolerance", "0.25"}).exit_code == 0);
+}
+
+TEST_CASE("check: differences far from normal are judged by Wilcoxon's signed-rank test") {
+  TempDir dir;
+  // Three walks four times worse, the other 27 by 5 %: the differences are heavily skewed, so
+  // Shapiro-Wilk rejects and the signed-rank test judges instead of the t-test.
+  const auto r = check_changed(dir, [](nlohmann::json& w, int i) {
+    w["EP"] = w["EP"].get<double>() * (i % 10 == 0 ? 4.0 : 1.05);
+  });
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains(kWorseLine) && Catch::Contains("Wilcoxon p = < 1e-4") &&
+                        Catch::Contains("1 significantly worse"));
 }
 
 TEST_CASE("check: an improvement passes and is reported as better") {

@@ -140,7 +140,7 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
   CHECK(k["displacement_3d_m"] == j["displacement_3d_m"]);
 }
 
-TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm; format keys XIO lacks are skipped, typos are not",
+TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm, format keys XIO lacks are skipped, typos are not",
           "[experiments][format_file][shared]") {
   pdr::test::TempDir d;
   const auto short_walk = pdr::test::run_pdrbench(
@@ -163,7 +163,7 @@ TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm; format 
   CHECK_THAT(typo.err, Catch::Contains("unknown parameter 'stance.windw_s'"));
 }
 
-TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detector=labels; bad labels exit 2 with file:line",
+TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detector=labels, bad labels exit 2 with file:line",
           "[experiments][format_file]") {
   pdr::test::TempDir d;
   const auto yaml = d.write("l.yaml", "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"

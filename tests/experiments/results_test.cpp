@@ -86,7 +86,7 @@ TEST_CASE("results: the 3-sigma rule removes a far walk and names it") {
   CHECK(s.kept.size() == 29);
 }
 
-TEST_CASE("results: merging shards restores the sweep; gaps and overlaps are errors") {
+TEST_CASE("results: merging shards restores the sweep, gaps and overlaps are errors") {
   const auto full = synthetic();
   std::vector<SweepResults> parts(3, full);
   parts[0].provenance.total_jobs = parts[1].provenance.total_jobs = parts[2].provenance.total_jobs = full.walks.size();

@@ -57,7 +57,7 @@ TEST_CASE("runner: a narrower gyro range clips what the wide one recorded", "[sh
   CHECK_THROWS_AS(emulate_narrower(file, 1, {3, 0}, {3, 3}), std::invalid_argument);
 }
 
-TEST_CASE("runner: real walks grouped by configuration; results do not depend on threads", "[shared]") {
+TEST_CASE("runner: real walks grouped by configuration, results do not depend on threads", "[shared]") {
   auto c = parse_sweep_config("datasets: [{kind: real, imus: [1, 2]}]\nalgorithms: [{id: 9IEZ}, {id: 15IEZ+ZARU}]\n"
                               "configurations: [C33, C03]\noutputs: {trajectory_stride: 7}\n",
                               std::string(PDR_SOURCE_DIR) + "/configs/t.yaml", pdr::test::shared_dir() + "/datasets/iez");
@@ -136,7 +136,7 @@ std::string fgo_root(const std::filesystem::path& root) {
 }
 }  // namespace
 
-TEST_CASE("runner: a catalog dataset forms its own column; a file that cannot be read fails its walks with the reason") {
+TEST_CASE("runner: a catalog dataset forms its own column, a file that cannot be read fails its walks with the reason") {
   const auto root = fgo_root(std::filesystem::temp_directory_path() / "pdr_runner_fgo");
   const std::string yaml = "name: t\ndatasets: [{name: fgo}]\nalgorithms: [{id: 9IEZ}]\n";
   const auto c = parse_sweep_config(yaml, "t.yaml", std::nullopt, root);

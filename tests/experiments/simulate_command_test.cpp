@@ -34,7 +34,7 @@ TEST_CASE("simulate: named prototype files with their truth, read back by walk")
   }
 }
 
-TEST_CASE("simulate: the same seed gives identical files; another seed another walk") {
+TEST_CASE("simulate: the same seed gives identical files, another seed another walk") {
   TempDir dir;
   for (const std::string s : {"a", "b"})
     REQUIRE(run_pdrbench(dir, {"simulate", "-c", "C33", "-n", "1", "--seed", "3", "-o", dir.file(s)}).exit_code == 0);

@@ -53,7 +53,7 @@ WalkRecord run(const std::string& base, const std::string& value, const std::str
 }
 }  // namespace
 
-TEST_CASE("armse table: mean and median per entry; a NaN ARMSE is counted as failed, not averaged", "[reports][armse]") {
+TEST_CASE("armse table: mean and median per entry, a NaN ARMSE is counted as failed, not averaged", "[reports][armse]") {
   SweepResults r;
   r.walks = {trial("P", "a", 0.010, 0.020), trial("P", "b", 0.030, 0.040), trial("P", "c", 0.050, 0.060),
              trial("P", "d", std::nan(""), 0.1)};

@@ -7,7 +7,7 @@
 
 #include "support/pdrbench_exe.hpp"
 
-TEST_CASE("atomic files: written whole, no temporary left; unwritable folders refused") {
+TEST_CASE("atomic files: written whole, no temporary left, unwritable folders refused") {
   pdr::test::TempDir dir;
   const auto path = dir.file("a.txt");
   pdr::reports::write_file_atomic(path, "first");

@@ -9,7 +9,7 @@
 
 using namespace pdr::datasets::sim;
 
-TEST_CASE("the same seed gives byte-identical files; walks do not depend on order", "[sim]") {
+TEST_CASE("the same seed gives byte-identical files, walks do not depend on order", "[sim]") {
   SimulationRequest r;
   r.config = {0, 3};
   r.seed = 7;
