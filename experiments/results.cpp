@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "experiments/runner.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/multiple_comparisons.hpp"
 #include "stats/outliers.hpp"
@@ -154,16 +155,55 @@ void compute_statistics(SweepResults& r) {
   }
 }
 
-SweepResults merge_results(std::vector<SweepResults> parts) {
-  if (parts.empty()) throw std::invalid_argument("merge needs at least one results folder");
-  SweepResults out = std::move(parts.front());
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    auto& p = parts[i];
-    if (p.provenance.config_hash != out.provenance.config_hash || p.provenance.total_jobs != out.provenance.total_jobs)
-      throw std::invalid_argument("results to merge come from different sweeps (config hash " +
-                                  out.provenance.config_hash + " vs " + p.provenance.config_hash + ")");
-    for (auto& w : p.walks) out.walks.push_back(std::move(w));
+namespace {
+/// The shard checks of merge_results: every part a distinct shard K of one N, holding exactly
+/// its slice of the jobs, and no shard missing.
+void check_shards(const std::vector<SweepResults>& parts, const std::vector<std::string>& names) {
+  const auto name = [&](std::size_t i) { return i < names.size() ? names[i] : "part " + std::to_string(i + 1); };
+  std::vector<Shard> shards;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].provenance.shard.empty())
+      throw std::invalid_argument(name(i) + ": not a shard's results (merge combines the outputs of `pdrbench run --shard K/N`)");
+    shards.push_back(parse_shard(parts[i].provenance.shard));
   }
+  const std::size_t n = shards.front().count;
+  std::vector<std::string> seen(n);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& s = shards[i];
+    if (s.count != n)
+      throw std::invalid_argument(name(i) + ": shard " + s.text() + " of another split than " + name(0) + " (" +
+                                  shards.front().text() + ")");
+    if (!seen[s.index].empty())
+      throw std::invalid_argument("shard " + s.text() + " given twice: " + seen[s.index] + " and " + name(i));
+    seen[s.index] = name(i);
+    const auto [begin, end] = shard_range(parts[i].provenance.total_jobs, s);
+    bool own = parts[i].walks.size() == end - begin;
+    for (const auto& w : parts[i].walks) own = own && w.job >= begin && w.job < end;
+    if (!own)
+      throw std::invalid_argument(name(i) + ": shard " + s.text() + " should hold jobs " + std::to_string(begin) + ".." +
+                                  std::to_string(end) + " (" + std::to_string(end - begin) + " walk runs), it holds " +
+                                  std::to_string(parts[i].walks.size()));
+  }
+  std::string missing;
+  for (std::size_t k = 0; k < n; ++k)
+    if (seen[k].empty()) missing += (missing.empty() ? "" : "; ") + Shard{k, n}.text();
+  if (!missing.empty())
+    throw std::invalid_argument("shard " + missing + ": no results.json among the folders given");
+}
+}  // namespace
+
+SweepResults merge_results(std::vector<SweepResults> parts, const std::vector<std::string>& names) {
+  if (parts.empty()) throw std::invalid_argument("merge needs at least one results folder");
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    if (parts[i].provenance.config_hash != parts[0].provenance.config_hash ||
+        parts[i].provenance.total_jobs != parts[0].provenance.total_jobs)
+      throw std::invalid_argument("results to merge come from different sweeps (config hash " +
+                                  parts[0].provenance.config_hash + " vs " + parts[i].provenance.config_hash + ")");
+  const bool sharded = std::any_of(parts.begin(), parts.end(), [](const auto& p) { return !p.provenance.shard.empty(); });
+  if (sharded) check_shards(parts, names);
+  SweepResults out = std::move(parts.front());
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    for (auto& w : parts[i].walks) out.walks.push_back(std::move(w));
   std::sort(out.walks.begin(), out.walks.end(), [](const auto& a, const auto& b) { return a.job < b.job; });
   for (std::size_t i = 0; i < out.walks.size(); ++i) {
     if (out.walks[i].job != i)

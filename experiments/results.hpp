@@ -15,7 +15,9 @@ void compute_statistics(reports::SweepResults& r);
 
 /// Merges shard results of the same sweep (same config hash and job count) into one, walks in
 /// job order; throws std::invalid_argument when they do not belong together, overlap, or leave
-/// jobs missing. Statistics are not computed.
-reports::SweepResults merge_results(std::vector<reports::SweepResults> parts);
+/// jobs missing. Parts that name their shard (provenance.shard "K/N") must be the N shards, each
+/// once and holding its own slice; the error names each missing one ("shard 2/4: no
+/// results.json"). `names[i]` (e.g. the folder) names part i in errors. Statistics are not computed.
+reports::SweepResults merge_results(std::vector<reports::SweepResults> parts, const std::vector<std::string>& names = {});
 
 }  // namespace pdr::experiments

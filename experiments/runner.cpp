@@ -293,6 +293,7 @@ reports::SweepResults results_skeleton(const SweepConfig& c) {
   }
   for (const auto rc : c.configurations) r.configurations.push_back(engine::config_code(rc));
   r.statistics = c.statistics;
+  r.figures = c.outputs.figures;
   auto& p = r.provenance;
   p.version = PDR_VERSION;
   p.git_revision = reports::build_git_revision();

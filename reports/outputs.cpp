@@ -1,6 +1,7 @@
 #include "reports/outputs.hpp"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "reports/atomic_file.hpp"
 #include "reports/figures.hpp"
@@ -48,7 +49,6 @@ void write_outputs(const std::string& dir, const SweepResults& r, const OutputOp
   write_file_atomic((d / "walks.csv").string(), walks_csv(r));
   if (const auto armse = armse_table_markdown(r) + grid_best_markdown(r); !armse.empty())
     write_file_atomic((d / "armse.md").string(), armse);  // trajectory-truth sweeps (PyShoe's VICON trials)
-  if (o.trajectories) write_file_atomic((d / "trajectories.json").string(), trajectories_to_json(r));
   std::vector<Figure> figures;
   if (o.figures) {
     figures = make_figures(r);
@@ -56,6 +56,14 @@ void write_outputs(const std::string& dir, const SweepResults& r, const OutputOp
     for (const auto& f : figures) write_file_atomic((d / "figures" / f.file).string(), f.svg);
   }
   write_file_atomic((d / "index.html").string(), index_html(r, figures));
+}
+
+void write_shard_outputs(const std::string& dir, const SweepResults& r) {
+  if (r.provenance.shard.empty()) throw std::logic_error("write_shard_outputs: the results are not a shard's");
+  const fs::path d(dir);
+  write_file_atomic((d / "walks.csv").string(), walks_csv(r));
+  if (r.figures) write_file_atomic((d / "trajectories.json").string(), trajectories_to_json(r));
+  write_file_atomic((d / "results.json").string(), results_to_json(r));
 }
 
 }  // namespace pdr::reports

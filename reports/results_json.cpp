@@ -145,22 +145,28 @@ std::string results_to_json(const SweepResults& r) {
                              {"comparison_sets", s.comparison_sets},
                              {"comparison_pairs", pairs},
                              {"all_pairs", s.all_pairs}};
+  if (!p.shard.empty())  // a shard's walks alone: no statistics of partial data
+    j["partial"] = {{"shard", p.shard},
+                    {"note", "the walks of one shard, no statistics: pdrbench merge combines all shards"},
+                    {"figures", r.figures}};
   j["failed_walks"] = r.failed();
   json walks = json::array();
   for (const auto& w : r.walks) walks.push_back(walk_json(w));
   j["walks"] = std::move(walks);
-  json cells = json::array();
-  for (const auto& c : r.cells) {
-    json cj = {{"algorithm", c.algorithm}, {"config", c.config}, {"n_walks", c.n_walks}, {"n_failed", c.n_failed}};
-    for (Metric m : kMetrics) cj[metric_key(m)] = metric_json(c.of(m));
-    cells.push_back(std::move(cj));
+  if (p.shard.empty()) {  // statistics only of the whole sweep
+    json cells = json::array();
+    for (const auto& c : r.cells) {
+      json cj = {{"algorithm", c.algorithm}, {"config", c.config}, {"n_walks", c.n_walks}, {"n_failed", c.n_failed}};
+      for (Metric m : kMetrics) cj[metric_key(m)] = metric_json(c.of(m));
+      cells.push_back(std::move(cj));
+    }
+    j["cells"] = std::move(cells);
+    json all = json::array(), named = json::array();
+    for (const auto& t : r.all_pairs) all.push_back(test_json(r, t));
+    for (const auto& t : r.comparisons) named.push_back(test_json(r, t));
+    j["welch_all_pairs"] = std::move(all);
+    j["comparisons"] = std::move(named);
   }
-  j["cells"] = std::move(cells);
-  json all = json::array(), named = json::array();
-  for (const auto& t : r.all_pairs) all.push_back(test_json(r, t));
-  for (const auto& t : r.comparisons) named.push_back(test_json(r, t));
-  j["welch_all_pairs"] = std::move(all);
-  j["comparisons"] = std::move(named);
   json field_ds = json::array();
   for (const auto& d : r.field_datasets) {
     json pub = json::array();
@@ -201,6 +207,7 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   pv.seeds = get<std::vector<std::uint64_t>>(p, "seeds", name);
   pv.shard = get<std::string>(p, "shard", name);
   pv.total_jobs = get<std::size_t>(p, "total_jobs", name);
+  if (j.contains("partial")) r.figures = get<bool>(field(j, "partial", name), "figures", name);
   for (const auto& a : field(j, "algorithms", name)) {
     AlgorithmEntry e{get<std::string>(a, "label", name), get<std::string>(a, "id", name), {}};
     for (const auto& [k, v] : field(a, "parameters", name).items()) e.parameters.emplace_back(k, v.get<std::string>());

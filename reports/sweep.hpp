@@ -153,6 +153,7 @@ struct SweepResults {
   /// Per grid entry (its label before the grid value): the metric its best-value table minimises
   /// (`best_by`, reports/armse_tables.hpp); an entry not listed uses kDefaultGridMetric.
   std::map<std::string, std::string> grid_best_by;
+  bool figures = true;  ///< outputs.figures of the config; a shard passes it on to merge
   std::size_t failed() const {
     std::size_t n = 0;
     for (const auto& w : walks)

@@ -156,7 +156,7 @@ void BM_paper_sweep(benchmark::State& state) {
     auto r = experiments::run_sweep(config, o);
     runs = r.walks.size();
     experiments::compute_statistics(r);
-    reports::write_outputs(out.string(), r, {config.outputs.figures, false});
+    reports::write_outputs(out.string(), r, {config.outputs.figures});
   }
   fs::remove_all(out);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(runs));  // walk runs/s

@@ -19,33 +19,55 @@ struct MergeCli {
 
 int merge(const MergeCli& o) {
   namespace fs = std::filesystem;
-  reports::ensure_writable_dir(o.out);
+  // Everything is read and checked before the output folder exists: a failed merge leaves none.
   std::vector<reports::SweepResults> parts;
-  bool trajectories = true;
+  std::vector<std::string> names, without;
   for (const auto& d : o.dirs) {
     const auto path = (fs::path(d) / "results.json").string();
-    std::string text;
-    try {
-      text = reports::read_file(path);
-    } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(std::string(e.what()) + " (each argument of merge is the --out folder of a shard)");
+    if (!fs::is_regular_file(path)) {  // a shard that failed or never ran; named below by its number
+      without.push_back(d);
+      continue;
     }
-    auto part = reports::results_from_json(text, path);
+    auto part = reports::results_from_json(reports::read_file(path), path);
     const auto tpath = (fs::path(d) / "trajectories.json").string();
-    if (fs::exists(tpath)) reports::trajectories_from_json(reports::read_file(tpath), tpath, part);
-    else trajectories = false;
+    if (part.figures) {
+      if (!fs::is_regular_file(tpath))
+        throw std::invalid_argument(d + ": no trajectories.json, which the figures (outputs.figures) are drawn from");
+      reports::trajectories_from_json(reports::read_file(tpath), tpath, part);
+    }
     parts.push_back(std::move(part));
+    names.push_back(d);
   }
-  auto merged = experiments::merge_results(std::move(parts));
+  std::string empty_dirs;
+  for (const auto& d : without) empty_dirs += (empty_dirs.empty() ? "" : ", ") + d;
+  const std::string no_results =
+      without.empty() ? "" : " (no results.json in " + empty_dirs + ": rerun the missing shards, then merge)";
+  if (parts.empty()) throw std::invalid_argument("no shard results to merge" + no_results);
+  reports::SweepResults merged;
+  try {
+    merged = experiments::merge_results(std::move(parts), names);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(e.what() + no_results);
+  }
+  if (!without.empty())  // every shard is there, yet a folder given holds nothing: said, not skipped
+    throw std::invalid_argument("every shard is present, but " + empty_dirs + " holds no results.json");
   merged.provenance.command_line = "pdrbench merge";
   for (const auto& d : o.dirs) merged.provenance.command_line += " " + d;
   merged.provenance.command_line += " --out " + o.out;
   experiments::compute_statistics(merged);
-  reports::write_outputs(o.out, merged, {trajectories, false});
-  std::cout << reports::main_tables_markdown(merged);
+  const bool existed = fs::exists(o.out);
+  reports::ensure_writable_dir(o.out);
+  try {
+    reports::write_outputs(o.out, merged, {merged.figures});
+  } catch (...) {
+    std::error_code ec;
+    if (!existed) fs::remove_all(o.out, ec);  // no half-written result
+    throw;
+  }
+  std::cout << reports::main_tables_markdown(merged) << reports::field_tables_markdown(merged);
   std::cerr << "pdrbench: merged " << o.dirs.size() << " shards, " << merged.walks.size() << " walk runs, "
             << merged.failed() << " failed (excluded from statistics)"
-            << (trajectories ? "" : "; no figures (a shard lacks trajectories.json)") << "; wrote " << o.out << "\n";
+            << (merged.figures ? "" : "; no figures (outputs.figures: false)") << "; wrote " << o.out << "\n";
   return 0;
 }
 }  // namespace

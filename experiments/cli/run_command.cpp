@@ -9,6 +9,7 @@
 #include "experiments/interrupt.hpp"
 #include "experiments/results.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/shipped_configs.hpp"
 #include "reports/atomic_file.hpp"
 #include "reports/outputs.hpp"
 #include "reports/tables.hpp"
@@ -28,7 +29,7 @@ struct RunCli {
 
 int run(const RunCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto config = experiments::load_sweep_config(o.config, o.data.empty() ? std::nullopt : std::optional(o.data),
+  auto config = experiments::load_sweep_config(experiments::resolve_config(o.config), o.data.empty() ? std::nullopt : std::optional(o.data),
                                                o.data_root.empty() ? std::nullopt : std::optional(o.data_root));
   for (auto& d : config.datasets) d.strict_timestamps = o.strict_time;
   experiments::RunOptions ro;
@@ -42,18 +43,23 @@ int run(const RunCli& o) {
                     (o.data.empty() ? "" : " --data " + o.data) + (o.data_root.empty() ? "" : " --data-root " + o.data_root) + (o.shard.empty() ? "" : " --shard " + o.shard) +
                     (o.strict_time ? " --strict-time" : "");
   auto results = experiments::run_sweep(config, ro);
-  const auto t1 = std::chrono::steady_clock::now();
-  experiments::compute_statistics(results);
-  results.provenance.seconds_stats = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  {
-    experiments::DeferInterrupts hold;  // Ctrl-C now waits until every output file is complete
-    reports::write_outputs(out, results, {config.outputs.figures, ro.shard.active()});
+  if (ro.shard.active()) {  // walks and provenance only: the statistics are merge's, over all shards
+    experiments::DeferInterrupts hold;
+    reports::write_shard_outputs(out, results);
+  } else {
+    const auto t1 = std::chrono::steady_clock::now();
+    experiments::compute_statistics(results);
+    results.provenance.seconds_stats = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    {
+      experiments::DeferInterrupts hold;  // Ctrl-C now waits until every output file is complete
+      reports::write_outputs(out, results, {config.outputs.figures});
+    }
+    std::cout << reports::main_tables_markdown(results) << reports::field_tables_markdown(results);
   }
-  std::cout << reports::main_tables_markdown(results) << reports::field_tables_markdown(results);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "pdrbench: " << results.walks.size() << " walk runs"
             << (ro.shard.active() ? " (shard " + ro.shard.text() + " of " + std::to_string(results.provenance.total_jobs) + " jobs)" : "")
-            << ", " << results.failed() << " failed (excluded from statistics); wrote " << out << " in "
+            << ", " << results.failed() << (ro.shard.active() ? " failed; wrote the shard's walks (no statistics) to " : " failed (excluded from statistics); wrote ") << out << " in "
             << reports::fixed(s, 2) << " s\n";
   return 0;
 }
@@ -62,12 +68,12 @@ int run(const RunCli& o) {
 void add_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunCli>();
   auto* sub = app.add_subcommand("run", "Run the sweep of a YAML config; write results.json, tables.md, walks.csv, figures, index.html");
-  sub->add_option("CONFIG", o->config, "Sweep config (YAML), e.g. configs/paper.yaml")->required();
+  sub->add_option("CONFIG", o->config, "Sweep config (YAML), e.g. configs/paper.yaml; a bare name such as paper.yaml not in the working folder is taken from the shipped configs")->required();
   sub->add_option("--out,-o", o->out, "Output folder (default: outputs.dir of the config)");
   sub->add_option("--threads,-j", o->threads, "Worker threads (default: all cores)");
   sub->add_option("--data", o->data, "Folder of real walks, replacing the path of every real and emulated dataset");
   sub->add_option("--data-root", o->data_root, "Folder of the catalog datasets (default $PDR_DATA_ROOT, else ../shared/datasets)");
-  sub->add_option("--shard", o->shard, "Run only slice K of N of the job list (K/N, 1-based); combine with `pdrbench merge`");
+  sub->add_option("--shard", o->shard, "Run only slice K of N of the job list (K/N, 1-based): writes its walks, no statistics; combine all N with `pdrbench merge`");
   sub->add_flag("--strict-time", o->strict_time, "Timestamps going back or jumping in a real walk are an error, not a warning");
   sub->callback([o, &exit_code] { exit_code = run(*o); });
 }

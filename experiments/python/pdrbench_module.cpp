@@ -254,7 +254,7 @@ py::object sweep(const std::filesystem::path& config_path, const std::optional<s
     ro.command_line = "pdrbench.sweep(" + config_path.string() + ")";
     auto results = experiments::run_sweep(config, ro);
     experiments::compute_statistics(results);
-    if (out) reports::write_outputs(out->string(), results, {config.outputs.figures, false});
+    if (out) reports::write_outputs(out->string(), results, {config.outputs.figures});
     json = reports::results_to_json(results);
   }
   return py::module_::import("json").attr("loads")(json);

@@ -1,5 +1,8 @@
 // End to end: shards merged give the outputs of one run.
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "support/pdrbench_exe.hpp"
@@ -24,7 +27,16 @@ void check_three_shards(const std::string& config, std::vector<std::string> data
     return r;
   };
   const auto full = run(dir.file("full"), {});
-  for (int k = 1; k <= 3; ++k) run(dir.file("shard" + std::to_string(k)), {"--shard", std::to_string(k) + "/3"});
+  for (int k = 1; k <= 3; ++k) {
+    // a shard holds its walks and what merge needs, no statistics of its partial data
+    const auto s = run(dir.file("shard" + std::to_string(k)), {"--shard", std::to_string(k) + "/3"});
+    CHECK(s.out.empty());
+    const auto j = nlohmann::json::parse(slurp(dir.file("shard" + std::to_string(k) + "/results.json")));
+    CHECK(j["partial"]["shard"] == std::to_string(k) + "/3");
+    CHECK_FALSE(j.contains("cells"));
+    CHECK_FALSE(std::filesystem::exists(dir.file("shard" + std::to_string(k) + "/tables.md")));
+    CHECK(std::filesystem::exists(dir.file("shard" + std::to_string(k) + "/trajectories.json")));
+  }
   const auto m = run_pdrbench(dir, {"merge", dir.file("shard3"), dir.file("shard1"), dir.file("shard2"), "--out",
                                     dir.file("merged")});
   INFO(m.err);
@@ -38,10 +50,21 @@ void check_three_shards(const std::string& config, std::vector<std::string> data
   CHECK(a["comparisons"] == b["comparisons"]);
   for (const char* f : {"tables.md", "walks.csv", "index.html", "figures/trajectories_C03.svg", "figures/box_EP_by_configuration.svg"})
     CHECK(slurp(dir.file(std::string("full/") + f)) == slurp(dir.file(std::string("merged/") + f)));
-  // a missing shard is an error
+  // a missing shard is an error naming it, and leaves no output folder
   const auto bad = run_pdrbench(dir, {"merge", dir.file("shard1"), dir.file("shard3"), "--out", dir.file("bad")});
   CHECK(bad.exit_code == 2);
-  CHECK_THAT(bad.err, Catch::Contains("missing"));
+  CHECK_THAT(bad.err, Catch::Contains("shard 2/3: no results.json"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
+  std::filesystem::remove(dir.file("shard2/results.json"));  // a shard that failed before its last write
+  const auto failed = run_pdrbench(dir, {"merge", dir.file("shard1"), dir.file("shard2"), dir.file("shard3"), "--out",
+                                         dir.file("bad")});
+  CHECK(failed.exit_code == 2);
+  CHECK_THAT(failed.err, Catch::Contains("shard 2/3: no results.json") && Catch::Contains(dir.file("shard2")));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
+  // the results of a whole run are not a shard
+  const auto whole = run_pdrbench(dir, {"merge", dir.file("full"), "--out", dir.file("bad")});
+  CHECK(whole.exit_code == 2);
+  CHECK_THAT(whole.err, Catch::Contains("not a shard's results"));
 }
 }  // namespace
 
@@ -63,6 +86,27 @@ TEST_CASE("merge: the paper sweep in 3 shards merged equals one run, statistics 
       removed += c[metric]["removed_outliers"].size();
     }
   CHECK(removed > 0);
+}
+
+TEST_CASE("merge: figures: false in the config, no figures in the merge, as in one run") {
+  TempDir dir;
+  std::ifstream in(std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto shrunk = std::regex_replace(std::regex_replace(text, std::regex("walks: 30 "), "walks: 4 "),
+                                         std::regex("figures: true"), "figures: false");
+  REQUIRE(shrunk != text);
+  const auto cfg = dir.write("small.yaml", shrunk);
+  REQUIRE(run_pdrbench(dir, {"run", cfg, "--out", dir.file("full")}).exit_code == 0);
+  for (const char* k : {"1", "2"})
+    REQUIRE(run_pdrbench(dir, {"run", cfg, "--shard", std::string(k) + "/2", "--out", dir.file(std::string("s") + k)}).exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(dir.file("s1/trajectories.json")));  // no figures to draw
+  const auto m = run_pdrbench(dir, {"merge", dir.file("s1"), dir.file("s2"), "--out", dir.file("merged")});
+  INFO(m.err);
+  REQUIRE(m.exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(dir.file("full/figures")));
+  CHECK_FALSE(std::filesystem::exists(dir.file("merged/figures")));
+  for (const char* f : {"tables.md", "walks.csv", "index.html"})
+    CHECK(slurp(dir.file(std::string("full/") + f)) == slurp(dir.file(std::string("merged/") + f)));
 }
 
 TEST_CASE("merge: the real walks in 3 shards merged equal one run", "[shared]") {
