@@ -77,7 +77,7 @@ if [[ -n $spec ]]; then
   array_id=${array_id%%;*}
   merge_id=$(sbatch --parsable --job-name=pdrbench-merge --dependency=afterok:"$array_id" --kill-on-invalid-dep=yes \
     --output="$out/logs/merge.log" ${SBATCH_ARGS:-} --wrap="$merge_cmd")
-  echo "submitted array $array_id (shards $spec of $shards, $cpus CPUs each) and merge job ${merge_id%%;*}"
+  echo "submitted array $array_id (shards $spec of $shards, $cpus CPUs each${SBATCH_ARGS:+ unless SBATCH_ARGS sets them}) and merge job ${merge_id%%;*}"
 else
   array_id=""
   merge_id=$(sbatch --parsable --job-name=pdrbench-merge --output="$out/logs/merge.log" ${SBATCH_ARGS:-} --wrap="$merge_cmd")
