@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PDR_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(PDR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PDR_BUILD_BENCHMARKS "Build the Google Benchmark programs (pdr_bench; needs libbenchmark-dev)" OFF)
 option(PDR_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(PDR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PDR_PYTHON "Build the pdrbench Python module when python3-dev and pybind11-dev are found" ON)
@@ -36,6 +36,14 @@ add_subdirectory(stats)
 add_subdirectory(datasets)
 add_subdirectory(reports)
 add_subdirectory(experiments)
+
+# cmake --install build --prefix P: P/bin/pdrbench, and the shipped configs (the sweeps and
+# configs/datasets/*.yaml, the dataset descriptions) in P/share/pdrbench/configs, the folder
+# pdrbench looks in relative to its own executable (experiments/shipped_configs.hpp).
+include(GNUInstallDirs)
+set(PDR_INSTALL_CONFIGS_DIR "${CMAKE_INSTALL_DATADIR}/pdrbench/configs")
+install(TARGETS pdrbench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT cli)
+install(DIRECTORY configs/ DESTINATION "${PDR_INSTALL_CONFIGS_DIR}" COMPONENT cli)
 
 if(PDR_BUILD_TESTS)
   enable_testing()

@@ -9,21 +9,56 @@ set(deps_stats pdr::stats pdr::datasets nlohmann_json::nlohmann_json)
 set(deps_datasets pdr::datasets nlohmann_json::nlohmann_json PkgConfig::MATIO)  # matio writes bad-input fixtures
 set(deps_reports pdr::reports nlohmann_json::nlohmann_json)
 set(deps_experiments pdr::experiments PkgConfig::MATIO)
+set(deps_cli pdr::experiments PkgConfig::MATIO)
+
+# Catch tests of `target` as CTest tests named "<prefix>: ...", the [shared] ones (they read the
+# real walks of PDR_SHARED_DIR) labelled `shared` beside `labels`.
+function(pdr_discover_tests target prefix labels)
+  catch_discover_tests(${target} TEST_SPEC "~[shared]" TEST_PREFIX "${prefix}: " PROPERTIES LABELS "${labels}")
+  catch_discover_tests(${target} TEST_SPEC "[shared]" TEST_PREFIX "${prefix}: " PROPERTIES LABELS "${labels};shared")
+endfunction()
+
+function(pdr_test_executable name srcs)
+  add_executable(test_${name} ${srcs})
+  target_include_directories(test_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(test_${name} PRIVATE pdr_test_main ${deps_${name}} pdr::options)
+  target_compile_definitions(test_${name} PRIVATE PDR_SHARED_DIR="${PDR_SHARED_DIR}" PDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
 
 # One test executable per source folder; tests/<folder>/<unit>_test.cpp mirrors <folder>/<unit>.
+# Files that run the pdrbench binary (run_pdrbench, spawn_pdrbench) go into test_cli instead, labelled `cli`.
+set(cli_srcs "")
 foreach(folder engine stats datasets reports experiments)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp")
-  if(NOT srcs)
+  set(unit_srcs "")
+  foreach(f ${srcs})
+    file(STRINGS "${f}" spawns REGEX "(run|spawn)_pdrbench\\(")
+    if(spawns)
+      list(APPEND cli_srcs "${f}")
+    else()
+      list(APPEND unit_srcs "${f}")
+    endif()
+  endforeach()
+  if(NOT unit_srcs)
     continue()
   endif()
-  add_executable(test_${folder} ${srcs})
-  target_include_directories(test_${folder} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(test_${folder} PRIVATE pdr_test_main ${deps_${folder}} pdr::options)
-  target_compile_definitions(test_${folder} PRIVATE
-    PDR_SHARED_DIR="${PDR_SHARED_DIR}" PDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PDRBENCH_EXE="$<TARGET_FILE:pdrbench>")
-  if(folder STREQUAL "experiments")  # end-to-end tests run the built pdrbench
-    add_dependencies(test_${folder} pdrbench)
-  endif()
-  catch_discover_tests(test_${folder} TEST_PREFIX "${folder}: ")
+  pdr_test_executable(${folder} "${unit_srcs}")
+  pdr_discover_tests(test_${folder} "${folder}" "${folder}")
 endforeach()
+
+pdr_test_executable(cli "${cli_srcs}")
+target_compile_definitions(test_cli PRIVATE PDRBENCH_EXE="$<TARGET_FILE:pdrbench>")
+add_dependencies(test_cli pdrbench)
+pdr_discover_tests(test_cli "cli" "cli")
+
+# The sweep scripts end to end (a stand-in sbatch; GNU parallel), and the install of the binary
+# and its configs run from another folder.
+foreach(script slurm_sweep parallel_sweep)
+  add_test(NAME "cli: experiments/scripts/${script}.sh"
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/experiments/scripts/${script}_test.sh"
+                   "$<TARGET_FILE:pdrbench>" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("cli: experiments/scripts/${script}.sh" PROPERTIES LABELS "cli;scripts" SKIP_RETURN_CODE 77)
+endforeach()
+add_test(NAME "cli: cmake --install, then the installed pdrbench from another folder"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_test.sh" "${PROJECT_BINARY_DIR}")
+set_tests_properties("cli: cmake --install, then the installed pdrbench from another folder" PROPERTIES LABELS "cli;install")

@@ -58,6 +58,7 @@ struct ExeRun {
   std::string out, err;
 };
 
+#ifdef PDRBENCH_EXE  // only test_cli, which runs the binary, declares it (tests/CMakeLists.txt)
 /// Starts `pdrbench args...` with stdout and stderr going to files in `dir`.
 inline pid_t spawn_pdrbench(const TempDir& dir, const std::vector<std::string>& args) {
   std::vector<std::string> argv_s{PDRBENCH_EXE};
@@ -92,5 +93,6 @@ inline ExeRun wait_pdrbench(const TempDir& dir, pid_t pid) {
 inline ExeRun run_pdrbench(const TempDir& dir, const std::vector<std::string>& args) {
   return wait_pdrbench(dir, spawn_pdrbench(dir, args));
 }
+#endif
 
 }  // namespace pdr::test
