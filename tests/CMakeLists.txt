@@ -10,6 +10,7 @@ set(deps_datasets pdr::datasets nlohmann_json::nlohmann_json PkgConfig::MATIO)  
 set(deps_reports pdr::reports nlohmann_json::nlohmann_json)
 set(deps_experiments pdr::experiments PkgConfig::MATIO)
 set(deps_cli pdr::experiments PkgConfig::MATIO)
+set(deps_docs "")  # README.md and docs/: files only
 
 # Catch tests of `target` as CTest tests named "<prefix>: ...", the [shared] ones (they read the
 # real walks of PDR_SHARED_DIR) labelled `shared` beside `labels`.
@@ -28,7 +29,7 @@ endfunction()
 # One test executable per source folder; tests/<folder>/<unit>_test.cpp mirrors <folder>/<unit>.
 # Files that run the pdrbench binary (run_pdrbench, spawn_pdrbench) go into test_cli instead, labelled `cli`.
 set(cli_srcs "")
-foreach(folder engine stats datasets reports experiments)
+foreach(folder engine stats datasets reports experiments docs)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp")
   set(unit_srcs "")
   foreach(f ${srcs})
