@@ -12,11 +12,17 @@ set(deps_experiments pdr::experiments PkgConfig::MATIO)
 set(deps_cli pdr::experiments PkgConfig::MATIO)
 set(deps_docs "")  # README.md and docs/: files only
 
-# Catch tests of `target` as CTest tests named "<prefix>: ...", the [shared] ones (they read the
-# real walks of PDR_SHARED_DIR) labelled `shared` beside `labels`.
-function(pdr_discover_tests target prefix labels)
-  catch_discover_tests(${target} TEST_SPEC "~[shared]" TEST_PREFIX "${prefix}: " PROPERTIES LABELS "${labels}")
-  catch_discover_tests(${target} TEST_SPEC "[shared]" TEST_PREFIX "${prefix}: " PROPERTIES LABELS "${labels};shared")
+# Catch tests of `target` as CTest tests named "<prefix>: ...", labelled `label`, and the [shared]
+# ones (they read the real walks of PDR_SHARED_DIR) also `shared`. The labels are set by a file
+# CTest reads after the discovered tests (catch_discover_tests' PROPERTIES cannot carry a list).
+function(pdr_discover_tests target prefix label)
+  catch_discover_tests(${target} TEST_SPEC "~[shared]" TEST_PREFIX "${prefix}: " TEST_LIST ${target}_local)
+  catch_discover_tests(${target} TEST_SPEC "[shared]" TEST_PREFIX "${prefix}: " TEST_LIST ${target}_shared)
+  set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+  file(WRITE "${labels_file}"
+    "foreach(t IN LISTS ${target}_local)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS ${label})\nendforeach()\n"
+    "foreach(t IN LISTS ${target}_shared)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${label};shared\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
 endfunction()
 
 function(pdr_test_executable name srcs)

@@ -1,4 +1,5 @@
-# Throughput benchmarks (docs/results/speed.md): `cmake --build build --target pdr_bench && ./build/pdr_bench`.
+# Throughput benchmarks (docs/results/speed.md), built with -DPDR_BUILD_BENCHMARKS=ON (off by default):
+# `cmake --build build --target pdr_bench && ./build/pdr_bench`.
 find_package(benchmark REQUIRED)
 file(GLOB bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(pdr_bench ${bench_srcs})
