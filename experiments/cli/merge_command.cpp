@@ -30,7 +30,7 @@ int merge(const MergeCli& o) {
     }
     auto part = reports::results_from_json(reports::read_file(path), path);
     const auto tpath = (fs::path(d) / "trajectories.json").string();
-    if (part.figures) {
+    if (part.figures && !part.provenance.shard.empty()) {  // not a shard: merge_results says so
       if (!fs::is_regular_file(tpath))
         throw std::invalid_argument(d + ": no trajectories.json, which the figures (outputs.figures) are drawn from");
       reports::trajectories_from_json(reports::read_file(tpath), tpath, part);
