@@ -1,6 +1,7 @@
 // pdrbench merge DIR... --out DIR: shards of one sweep -> the outputs of the unsharded run.
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/results.hpp"
@@ -30,7 +31,9 @@ int merge(const MergeCli& o) {
     }
     auto part = reports::results_from_json(reports::read_file(path), path);
     const auto tpath = (fs::path(d) / "trajectories.json").string();
-    if (part.figures && !part.provenance.shard.empty()) {  // not a shard: merge_results says so
+    if (part.provenance.shard.empty())
+      throw std::invalid_argument(d + ": not a shard's results (merge combines the outputs of `pdrbench run --shard K/N`)");
+    if (part.figures) {
       if (!fs::is_regular_file(tpath))
         throw std::invalid_argument(d + ": no trajectories.json, which the figures (outputs.figures) are drawn from");
       reports::trajectories_from_json(reports::read_file(tpath), tpath, part);
