@@ -16,7 +16,8 @@ namespace pdr::engine {
   X(make_9iez_rts)        \
   X(make_15iez_zaru_rts)  \
   X(make_pyshoe)          \
-  X(make_pyshoe_rts)
+  X(make_pyshoe_rts)      \
+  X(make_gaitmap)
 
 #define PDR_DECLARE(name) std::unique_ptr<Algorithm> name();
 PDR_ALGORITHMS(PDR_DECLARE)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "engine/time_step.hpp"
 #include "engine/zv_detectors.hpp"
@@ -69,6 +70,15 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       }
       out.stance = labels_below(vicon_statistic(*in.truth_pos, in.imu, W), G);
       break;
+    case StanceDetectorKind::kGaitmap: {
+      auto z = detect_gaitmap_zupts(in.imu, s.gaitmap, G, dt);
+      if (!z.failure.empty()) {
+        out.failure = z.failure;
+        return out;
+      }
+      out.stance = std::move(z.zupt);
+      break;
+    }
     case StanceDetectorKind::kLabels: {
       const std::string name(s.labels.view());
       std::string known;

@@ -1,7 +1,8 @@
 #pragma once
 // The stance (zero-velocity) detector as a component every algorithm shares: the paper's
 // detector (eqs. 27-28, engine/stance_detector.hpp), PyShoe's SHOE, ARED, AMVD, MBGTD and
-// VICON (engine/zv_detectors.hpp, pyshoe.md s5), or labels stored with the recording.
+// VICON (engine/zv_detectors.hpp, pyshoe.md s5), labels stored with the recording, or gaitmap's
+// ShoeZuptDetector (engine/gaitmap_zupt_detector.hpp).
 // Parameters: stance.detector, stance.threshold (the chosen detector's unit), stance.lrt_window
 // (PyShoe's W), stance.labels (a label variable of the recording), and the paper detector's own.
 #include <array>
@@ -10,19 +11,21 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/gaitmap_zupt_detector.hpp"
 #include "engine/parameter_info.hpp"
 #include "engine/run_input.hpp"
 #include "engine/stance_detector.hpp"
 
 namespace pdr::engine {
 
-enum class StanceDetectorKind { kPaper, kShoe, kAred, kAmvd, kMbgtd, kVicon, kLabels };
-inline constexpr std::array<const char*, 7> kStanceDetectorNames{"paper", "shoe", "ared", "amvd", "mbgtd", "vicon", "labels"};
+enum class StanceDetectorKind { kPaper, kShoe, kAred, kAmvd, kMbgtd, kVicon, kLabels, kGaitmap };
+inline constexpr std::array<const char*, 8> kStanceDetectorNames{"paper", "shoe", "ared", "amvd", "mbgtd", "vicon", "labels", "gaitmap"};
 /// Each detector's threshold unit, in kStanceDetectorNames order ("-": no single threshold).
-inline constexpr std::array<const char*, 7> kStanceThresholdUnits{"-", "1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s", "-"};
+inline constexpr std::array<const char*, 8> kStanceThresholdUnits{"-", "1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s", "-", "1"};
 /// Threshold when stance.threshold is 0: near the median of PyShoe's per-trial optima on its
-/// VICON trials (G_<d>_opt: SHOE 2.9e7, ARED 0.21, AMVD 0.038, MBGTD 0.42, VICON 0.094).
-inline constexpr std::array<double, 7> kDefaultStanceThresholds{0.0, 3e7, 0.2, 0.04, 0.4, 0.1, 0.0};
+/// VICON trials (G_<d>_opt: SHOE 2.9e7, ARED 0.21, AMVD 0.038, MBGTD 0.42, VICON 0.094);
+/// gaitmap's detector: its own default inactive_signal_threshold.
+inline constexpr std::array<double, 8> kDefaultStanceThresholds{0.0, 3e7, 0.2, 0.04, 0.4, 0.1, 0.0, kGaitmapDefaultThreshold};
 
 /// A short text held by value, so settings stay constexpr-constructible.
 struct ParameterText {
@@ -41,6 +44,7 @@ struct StanceSettings {
   double shoe_sigma_w = 8.7266463e-5;  ///< SHOE gyro noise [rad/s]
   double shoe_gravity = 9.8029;        ///< SHOE gravity [m/s^2]
   ParameterText labels{};       ///< label variable of the recording (detector "labels")
+  GaitmapZuptSettings gaitmap = kDefaultGaitmapZupt;  ///< detector "gaitmap"
 };
 inline constexpr StanceSettings kDefaultStance{};
 
@@ -48,7 +52,7 @@ inline constexpr StanceSettings kDefaultStance{};
 template <class F>
 void visit_parameters(StanceSettings& s, F&& f) {
   std::vector<std::string> names(kStanceDetectorNames.begin(), kStanceDetectorNames.end());
-  ParameterInfo det{"stance.detector", "", 1.0, "stance detector: paper (eqs. 27-28), PyShoe's shoe, ared, amvd, mbgtd, vicon (needs the truth), or labels (stored with the recording)"};
+  ParameterInfo det{"stance.detector", "", 1.0, "stance detector: paper (eqs. 27-28), PyShoe's shoe, ared, amvd, mbgtd, vicon (needs the truth), labels (stored with the recording), or gaitmap (gaitmap's ShoeZuptDetector)"};
   det.type = ParameterType::kChoice;
   det.choices = names;
   f(det, s.detector);
@@ -56,7 +60,7 @@ void visit_parameters(StanceSettings& s, F&& f) {
   f(ParameterInfo{"stance.window_s", "s", 1.0, "paper detector window when > 0 (replaces stance.window)"}, s.paper_window_s);
   f(ParameterInfo{"stance.lrt_window", "samples", 1.0, "window W of shoe, ared, amvd, mbgtd, vicon"}, s.lrt_window);
   ParameterInfo g{"stance.threshold", "detector unit", 1.0,
-                  "G of shoe [1], ared [rad^2/s^2], amvd [m^2/s^4], mbgtd [m/s^2], vicon [m/s]; stance if below; 0 = default; or a recording value (e.g. G_shoe_opt)"};
+                  "G of shoe [1], ared [rad^2/s^2], amvd [m^2/s^4], mbgtd [m/s^2], vicon [m/s], gaitmap [1] (its inactive_signal_threshold, default 2310129700); stance if below; 0 = default; or a recording value (e.g. G_shoe_opt)"};
   g.from_recording = true;
   g.other_units = {"1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s"};
   f(g, s.threshold);
@@ -66,6 +70,11 @@ void visit_parameters(StanceSettings& s, F&& f) {
   ParameterInfo lab{"stance.labels", "", 1.0, "label variable of the recording for detector labels (e.g. zv_vicon_opt)"};
   lab.type = ParameterType::kName;
   f(lab, s.labels);
+  f(ParameterInfo{"stance.gaitmap_window", "s", 1.0, "gaitmap detector window length"}, s.gaitmap.window_s);
+  f(ParameterInfo{"stance.gaitmap_overlap", "1", 1.0, "gaitmap detector window overlap, a fraction of the window (rounded half to even)"}, s.gaitmap.overlap);
+  f(ParameterInfo{"stance.gaitmap_acc_variance", "m^2/s^4", 1.0, "gaitmap detector accelerometer noise variance"}, s.gaitmap.acc_variance);
+  f(ParameterInfo{"stance.gaitmap_gyr_variance", "deg^2/s^2", kRadPerDeg * kRadPerDeg, "gaitmap detector gyro noise variance"}, s.gaitmap.gyr_variance);
+  f(ParameterInfo{"stance.gaitmap_gravity", "m/s^2", 1.0, "gaitmap detector gravity (gaitmap's GRAV)"}, s.gaitmap.gravity);
 }
 
 /// Enumerated and text fields as the visitor sees them (engine/algorithm.hpp AlgorithmWith).
