@@ -84,7 +84,7 @@ constexpr StanceSettings gaitmap_stance() {
 
 struct GaitmapRtsSettings {
   StanceSettings stance = gaitmap_stance();
-  double dt = 1.0 / 204.8;                   ///< fixed step 1/fs [s] (gaitmap ignores the timestamps)
+  double dt = 0.01;                          ///< fixed step 1/fs [s]: the prototype's 100 Hz (gaitmap has no default; formats set theirs)
   double gravity = 9.81;                     ///< gaitmap's GRAV [m/s^2]
   double zupt_variance = 1e-7;               ///< R of the velocity rows [(m/s)^2] (gaitmap: 10e-8)
   double velocity_error_variance = 1e6;      ///< Q velocity block per step [(m/s)^2] (gaitmap: 10e5)

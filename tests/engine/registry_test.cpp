@@ -2,6 +2,7 @@
 #include "engine/registry.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -65,10 +66,17 @@ TEST_CASE("battery: a foot at rest stays put", "[engine][battery]") {
     REQUIRE(r.ok());
     const std::size_t settle = settling_samples(a, r);
     CHECK(settle <= 20);  // XIO: 0.2 s at 100 Hz, 2 margins of int(0.1 fs)
-    CHECK(r.diag.stance_samples >= imu.size() - settle);  // all at rest after settling
+    // GAITMAP's detector uses full windows only: up to one window step (7 samples at 100 Hz)
+    // after the last full window is never at rest (gaitmap's behaviour).
+    const std::size_t tail = a.id() == "GAITMAP" ? 7 : 0;
+    CHECK(r.diag.stance_samples + tail >= imu.size() - settle);  // all at rest after settling
     double worst = 0.0;
     for (std::size_t k = settle; k < r.n_pos.size(); ++k) worst = std::max(worst, (r.n_pos[k] - r.n_pos[settle]).norm());
-    CHECK(worst < 1e-3);                     // m, over 20 s of noisy rest
+    // GAITMAP never aligns to gravity and its error model has no half-acceleration term, so a
+    // tilted foot at rest drifts by 0.5 g sin(tilt) / fs per second (docs/methods/gaitmap-rts.md
+    // "Inputs and frames"): 0.38 m over these 20 s at 0.4 rad; held to that rate, 5 % above.
+    const double drift = 0.5 * pdr::test::kG * std::sin(0.4) / 100.0 * 20.0 * 1.05;  // m
+    CHECK(worst < (a.id() == "GAITMAP" ? drift : 1e-3));  // m, over 20 s of noisy rest
     CHECK(r.n_pos[settle].norm() < 5e-3);    // m, XIO's start-up drift (9 mm on x-io's 400 Hz short walk, s13)
     // The fixture has no sensor bias: an estimated accelerometer bias stays near that truth.
     // 0.02 m/s^2 (2 mg) is 7x what the 15-state filters estimate here and a fifth of what a
@@ -147,14 +155,18 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
       stance += stance_fraction_of_walking(r.diag.stance) / 4.0;
       abs_ed += std::abs(compute_metrics(r.n_pos, w.true_length_m).ED) / 4.0;
     }
-    CHECK(stance > 0.29);
+    CHECK(stance > (a.id() == "GAITMAP" ? 0.12 : 0.29));
     CHECK(stance < 0.37);
     // simulator.md's acceptance is stated for the paper's filters. The peers' methods run with
     // their publishers' settings for other sensors and are held to bounds of their own, 0.05
     // above what they give here: XIO 0.385 (on the 20 unclipped real walks 0.037-0.092, a
     // simulator gap the README records; 0.25 before the heel-strike ring of issue 18), PYSHOE
     // 0.401 (PyShoe's MicroStrain noise and SHOE threshold on an MPU-6050; 0.31 before).
-    const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : 0.1;  // and PYSHOE+RTS
+    // GAITMAP at its detector's default (2310129700, set for gaitmap's own sensor) marks 0.13
+    // of the simulated walking as stance: its gravity direction is the recording's mean, which
+    // the simulated swing and stance roll pull off the stance direction; the filter itself,
+    // given the stance (threshold 1e10), gives abs(ED) 0.10 on walk 2. Held to 0.05 above.
+    const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : a.id() == "GAITMAP" ? 1.31 : 0.1;  // and PYSHOE+RTS
     CHECK(abs_ed < bound);
   });
 }
