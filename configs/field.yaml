@@ -20,6 +20,7 @@ algorithms:
   - {label: ZVR, id: ZVR}
   - {label: PYSHOE, id: PYSHOE}
   - {label: PYSHOE+RTS, id: PYSHOE+RTS}
+  - {label: GAITMAP, id: GAITMAP}
   - {label: XIO, id: XIO}
   - {label: 9IEZ+RTS, id: 9IEZ+RTS}
   - {label: 15IEZ+ZARU+RTS, id: 15IEZ+ZARU+RTS}
