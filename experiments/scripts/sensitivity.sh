@@ -123,14 +123,5 @@ alarms=$(awk -v f="$flagged" -v f0="$flagged0" -v raw="$raw" -v t="$tested" -v r
   'BEGIN {printf "False alarms, unchanged code on seeds 2-21 against seed 1 (Welch path, alpha 0.05): %d of %d tested means flagged (%.2f %%), %d of 20 runs with any flag; on significance alone (--tolerance 0) %d (%.2f %%); before Holm, Welch p < 0.05 in %d (%.1f %%, nominal 5 %%).", f, t, 100 * f / t, r, f0, 100 * f0 / t, raw, 100 * raw / t}')
 printf '%s\n\n%s\n' "$table" "$alarms"
 if $write_docs; then
-  /usr/bin/python3 - "$table" "$alarms" <<'EOF'
-import re, sys
-page = "docs/results/gate-sensitivity.md"
-text = open(page).read()
-block = "<!-- sensitivity:begin (experiments/scripts/sensitivity.sh --docs) -->\n" + sys.argv[1] + "\n\n" + sys.argv[2] + "\n<!-- sensitivity:end -->"
-new, n = re.subn(r"<!-- sensitivity:begin.*?<!-- sensitivity:end -->", lambda m: block, text, flags=re.S)
-if n != 1:
-    sys.exit(page + ": no sensitivity markers")
-open(page, "w").write(new)
-EOF
+  /usr/bin/python3 experiments/scripts/docs_block.py docs/results/gate-sensitivity.md sensitivity "experiments/scripts/sensitivity.sh --docs" "$table"$'\n\n'"$alarms"
 fi
