@@ -14,8 +14,9 @@
 //
 // Output frame: gaitmap's own, the sensor frame at sample 0 (no tilt is ever estimated), after
 // the input conversion gaitmap's callers apply: an IMU whose z reads gravity negative over the
-// first 20 samples is turned 180 degrees about x. n_pos[i] is gaitmap's position_ row i + 1,
-// the state after sample i; its row 0 is the origin before sample 0.
+// first 20 samples is turned 180 degrees about x. gaitmap has n + 1 rows (row 0 the origin before
+// sample 0, row i + 1 the state after sample i); n_pos[0] is its row 0 (the engine's p_0 = 0) and
+// n_pos[i] its row i + 1 for i >= 1, so the last is gaitmap's final row and row 1 is left out.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -291,9 +292,10 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
         const ErrorState& here = i == a ? checkpoints[c].posterior : steps[i - a - 1].posterior;
         const Vec9 d = next.prior.P.partialPivLu().solve(xs - next.prior.x);
         xs = here.x + here.P * (fwd.transition(next.f).transpose() * d);
-        if (i >= 1) {
-          out.n_pos[i - 1] = nominal_p[i] - xs.segment<3>(kPos);
-          out.diag.n_vel[i - 1] = nominal_v[i] - xs.segment<3>(kVel);
+        if (i != 1) {  // gaitmap's row 1 is left out: n_pos starts at its origin, ends at its last row
+          const std::size_t row = i == 0 ? 0 : i - 1;
+          out.n_pos[row] = nominal_p[i] - xs.segment<3>(kPos);
+          out.diag.n_vel[row] = nominal_v[i] - xs.segment<3>(kVel);
         }
       }
     }

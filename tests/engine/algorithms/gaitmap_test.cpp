@@ -42,8 +42,11 @@ RunResult run_gaitmap(const ImuSeries& imu, double threshold) {
   return r;
 }
 
-/// gaitmap's position_ row k (k = 0 .. N): row 0 is the origin, row k the state after sample k-1.
-Vec3 position_row(const RunResult& r, std::size_t k) { return k == 0 ? Vec3::Zero() : r.n_pos[k - 1]; }
+/// gaitmap's position_ row k (k = 0 .. N, except 1): n_pos[0] is row 0, n_pos[k - 1] row k >= 2.
+Vec3 position_row(const RunResult& r, std::size_t k) {
+  REQUIRE(k != 1);
+  return k == 0 ? r.n_pos[0] : r.n_pos[k - 1];
+}
 
 double max_row_error(const RunResult& r, const nlohmann::json& rows, const nlohmann::json& positions) {
   double worst = 0.0;
@@ -68,6 +71,7 @@ TEST_CASE("GAITMAP lands on the exact solution of gaitmap's equations on its exa
   REQUIRE(imu.size() == ref["N"].get<std::size_t>());
   const auto r = run_gaitmap(imu, kBestThreshold);
   REQUIRE(r.n_pos.size() == imu.size());
+  CHECK(r.n_pos[0] == Vec3::Zero());  // gaitmap's row 0: the position error of state 0 has no variance
   // The exact (80-bit) evaluation: S inverted by LU lands 6.8e-12 m from it; gaitmap's own SVD
   // pseudo-inverse of S (condition ~1e13) lands 1.0e-6 m away, which 1e-9 m tells apart.
   const auto& ext = ref["extended_precision"];
