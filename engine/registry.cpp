@@ -18,6 +18,7 @@ namespace pdr::engine {
   X(make_15iez_zaru_rts)  \
   X(make_pyshoe)          \
   X(make_pyshoe_rts)      \
+  X(make_gaitmap)         \
   /* end of the list */
 
 #define PDR_DECLARE(name) std::unique_ptr<Algorithm> name();
