@@ -82,18 +82,19 @@ append() {  # BLOCK (text on stdin)
   cat >>"$work/$block_name.md"
 }
 
-# The final displacement per walk and algorithm from a run's walks.csv, in mm (the program
-# writes metres; python3 only selects and scales the columns).
+# The final horizontal displacement per walk and algorithm from a run's walks.csv, in mm (the
+# program writes metres in `displacement_m`; python3 only selects and scales the columns).
 displacement_table() {  # WALKS_CSV
   /usr/bin/python3 - "$1" <<'EOF'
 import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-print("| walk | algorithm | 2D (mm) | 3D (mm) | path (m) |")
-print("|---|---|---:|---:|---:|")
-for r in rows:
-    print("| %s | %s | %.0f | %.0f | %.2f |" % (r["walk"].removesuffix(".csv"), r["algorithm"],
-          1000 * float(r["final_displacement_2d_m"]), 1000 * float(r["final_displacement_3d_m"]),
-          float(r["distance_m"])))
+print("| walk | algorithm | final displacement 2D (mm) | path (m) |")
+print("|---|---|---:|---:|")
+for r in csv.DictReader(open(sys.argv[1])):
+    if r["failure"]:
+        print("| %s | %s | failed: %s | |" % (r["walk"], r["algorithm"], r["failure"]))
+        continue
+    print("| %s | %s | %.0f | %.2f |" % (r["walk"].removesuffix(".csv"), r["algorithm"],
+          1000 * float(r["displacement_m"]), float(r["distance_m"])))
 EOF
 }
 
@@ -153,7 +154,8 @@ simulate_all() {
   for f in "$root"/iez/conf-*.csv; do
     cfg=$(basename "$f" | sed -E 's/^conf-([0-9])([0-9]).*/C\1\2/')
     [[ -d "$work/sim/$cfg" ]] && continue
-    nice "$pdrbench" simulate --config "$cfg" --walks 10 --seed 1 --out "$work/sim/$cfg" || return 1
+    # (it lists the files it wrote on stdout: not part of the block)
+    nice "$pdrbench" simulate --config "$cfg" --walks 10 --seed 1 --out "$work/sim/$cfg" >/dev/null || return 1
   done
   nice "$pdrbench" signature "$root"/iez/conf-*.csv --vs "$work"/sim/C*/*.csv --by-config
 }
