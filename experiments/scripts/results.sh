@@ -42,9 +42,10 @@ machine="$(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo
 $(. /etc/os-release && echo "$PRETTY_NAME")"
 
 # The sections of a Markdown file whose heading (levels 1-3) matches REGEX, each up to the next
-# heading that does not.
+# heading that does not; none is an error (the program renamed a heading), not an empty block.
 sections() {  # FILE REGEX
-  awk -v re="$2" '/^##?#? / {keep = ($0 ~ re)} keep' "$1"
+  awk -v re="$2" -v file="$1" '/^##?#? / {keep = ($0 ~ re); found += keep} keep
+    END {if (!found) {print "results.sh: " file ": no section headed /" re "/; no page was changed" > "/dev/stderr"; exit 1}}' "$1"
 }
 
 # Config files name the datasets below ../shared/datasets; with another DATA_ROOT they are run

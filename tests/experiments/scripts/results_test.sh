@@ -23,8 +23,10 @@ while [[ $# -gt 0 && $1 != --out ]]; do shift; done
 out=$2
 if [[ -n ${STANDIN_FAIL:-} && $config == configs/real.yaml ]]; then echo "standin: failing" >&2; exit 3; fi
 mkdir -p "$out"
-printf '%s\n' "# run: Tables III and IV" "" "### Table III: mean positioning error EP" "" \
-  "| 9IEZ | 0.01234 ($config) |" "" "### Table IV: mean accumulated distance error |ED|" "" \
+three=III four=IV
+[[ -n ${STANDIN_RENAMED:-} ]] && three=3 four=4
+printf '%s\n' "# run: Tables III and IV" "" "### Table $three: mean positioning error EP" "" \
+  "| 9IEZ | 0.01234 ($config) |" "" "### Table $four: mean accumulated distance error |ED|" "" \
   "| 9IEZ | 0.05678 |" "" "### Welch's t-tests on EP (named comparisons)" "" "| not selected |" >"$out/tables.md"
 STANDIN
 chmod +x "$work/standin"
@@ -68,6 +70,14 @@ cmp -s "$page" "$work/before.md" || fail "a failing run changed the page"
 left=("$work/pages"/*)
 [[ ${#left[@]} == 1 ]] || fail "a failing run left files: ${left[*]}"
 grep -q "block 'real' failed" "$work/fail.log" || fail "the failure does not name its block: $(cat "$work/fail.log")"
+
+# 2b. The program's tables renamed: no section to copy is an error, not an empty block.
+write_fixture
+if RESULTS_PAGES=$work/pages PDRBENCH=$work/standin STANDIN_RENAMED=1 "$script" paper-tables >"$work/renamed.log" 2>&1; then
+  fail "a tables.md without the selected sections exited 0"
+fi
+cmp -s "$page" "$work/before.md" || fail "a tables.md without the selected sections changed the page"
+grep -q 'no section headed' "$work/renamed.log" || fail "missing sections not named: $(cat "$work/renamed.log")"
 
 # 3. A page without one of its blocks' markers: exit 2, unchanged.
 write_fixture
