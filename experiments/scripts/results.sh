@@ -16,7 +16,8 @@
 #
 # Every run happens first, into a temporary folder; the pages are replaced only when all runs
 # and all marker replacements succeeded (exit 1 when a run fails, 2 on a page without its
-# markers or an unknown page), so a failed run leaves every page as it was.
+# markers, an unknown page or a page whose script is missing), so a failed run leaves every page
+# as it was. speed and sensitivity write their own pages, after the others.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 pdrbench=${PDRBENCH:-build/pdrbench}
@@ -29,7 +30,13 @@ pages=("$@")
 
 for p in "${pages[@]}"; do
   case $p in
-    paper-tables | xio | field | pyshoe | simulator | speed | sensitivity) ;;
+    paper-tables | xio | field | pyshoe | simulator) ;;
+    speed | sensitivity)
+      if [[ ! -x experiments/scripts/$p.sh ]]; then
+        echo "results.sh: experiments/scripts/$p.sh does not exist here; page '$p' cannot be regenerated" >&2
+        exit 2
+      fi
+      ;;
     *) echo "results.sh: unknown page '$p' (pages: ${all_pages[*]} speed sensitivity)" >&2; exit 2 ;;
   esac
 done
@@ -171,13 +178,7 @@ run_simulator() {
 
 for p in "${pages[@]}"; do
   case $p in
-    speed | sensitivity)
-      script=experiments/scripts/$p.sh
-      if [[ ! -x "$script" ]]; then
-        echo "results.sh: $script does not exist here; page '$p' not regenerated" >&2
-        exit 1
-      fi
-      ;;
+    speed | sensitivity) ;;
     *) "run_${p//-/_}" ;;
   esac
 done
@@ -215,7 +216,7 @@ fi
 # The pages with their own generator, last (they write their page themselves).
 for p in "${pages[@]}"; do
   case $p in
-    speed) PDRBENCH=$pdrbench experiments/scripts/speed.sh --docs ;;
+    speed) PDRBENCH=$pdrbench DATA_ROOT=$root experiments/scripts/speed.sh --docs ;;
     sensitivity) PDRBENCH=$pdrbench DATA_ROOT=$root experiments/scripts/sensitivity.sh --docs >/dev/null ;;
   esac
 done
