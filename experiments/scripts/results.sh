@@ -67,7 +67,8 @@ config() {  # NAME -> path of the config to run
 }
 
 # Runs COMMAND... (its output in $work/BLOCK.log) and starts BLOCK's text with the header.
-# SHOWN is the command as the header states it (the binary as `pdrbench`, the output as DIR).
+# SHOWN is the command as the header states it (the binary as `pdrbench`, the output as DIR, the
+# datasets folder as DATA_ROOT: a page names no local path).
 measure() {  # BLOCK SHOWN COMMAND...
   local block=$1 shown=$2 start end
   shift 2
@@ -115,7 +116,7 @@ run_paper_tables() {
   sections "$work/paper/tables.md" '^### Table (III|IV):' | append
   blocks+=(paper-tables:paper)
   block_name=real
-  measure real "pdrbench run configs/real.yaml --data $root/iez --out DIR --threads $threads" \
+  measure real "pdrbench run configs/real.yaml --data DATA_ROOT/iez --out DIR --threads $threads" \
     "$pdrbench" run configs/real.yaml --data "$root/iez" --out "$work/real" --threads "$threads"
   sections "$work/real/tables.md" '^### Table (III|IV):' | append
   blocks+=(paper-tables:real)
@@ -133,7 +134,7 @@ run_xio() {
 
 run_field() {
   block_name=field
-  measure field "pdrbench run configs/field.yaml --data-root $root --out DIR --threads $threads" \
+  measure field "pdrbench run configs/field.yaml --data-root DATA_ROOT --out DIR --threads $threads" \
     "$pdrbench" run configs/field.yaml --data-root "$root" --out "$work/field" --threads "$threads"
   sections "$work/field/tables.md" "the owners' published figures beside ours" | append
   blocks+=(field:field)
@@ -170,7 +171,7 @@ simulate_all() {
 
 run_simulator() {
   block_name=signature
-  measure signature "pdrbench simulate --config CAB --walks 10 --seed 1 --out sim/CAB (each real walk's configuration); pdrbench signature $root/iez/conf-*.csv --vs sim/C*/*.csv --by-config" \
+  measure signature "pdrbench simulate --config CAB --walks 10 --seed 1 --out sim/CAB (each real walk's configuration); pdrbench signature DATA_ROOT/iez/conf-*.csv --vs sim/C*/*.csv --by-config" \
     simulate_all
   { echo '```'; cat "$work/signature.log"; echo '```'; } | append
   blocks+=(simulator:signature)
