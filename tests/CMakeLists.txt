@@ -82,3 +82,7 @@ target_link_libraries(test_algorithm_template PRIVATE pdr_test_main ${deps_engin
 target_compile_definitions(test_algorithm_template PRIVATE PDR_BATTERY_FACTORY=make_my_filter)
 catch_discover_tests(test_algorithm_template TEST_SPEC "[battery]" TEST_PREFIX "template: " EXTRA_ARGS --warn NoTests
                      PROPERTIES LABELS engine)
+add_test(NAME "cli: experiments/scripts/results.sh replaces only the marked blocks of a page, a failed run none"
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiments/scripts/results_test.sh" "$<TARGET_FILE:pdrbench>")
+set_tests_properties("cli: experiments/scripts/results.sh replaces only the marked blocks of a page, a failed run none"
+                     PROPERTIES LABELS "cli;scripts")
