@@ -31,6 +31,10 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
   const auto kind = static_cast<std::size_t>(s.detector);
   const double G = s.threshold > 0.0 ? s.threshold : kDefaultStanceThresholds[kind];
   const int W = s.lrt_window;
+  if (s.detector == StanceDetectorKind::kAdaptive && s.threshold > 0.0) {
+    out.failure = "stance.threshold does not apply to stance.detector=adaptive (it sets its own; stance.adaptive_offset shifts it)";
+    return out;
+  }
   if (s.detector != StanceDetectorKind::kPaper && s.detector != StanceDetectorKind::kLabels && W < 1) {
     out.failure = "stance.lrt_window must be at least 1 sample";
     return out;
@@ -69,6 +73,14 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       }
       out.stance = labels_below(vicon_statistic(*in.truth_pos, in.imu, W), G);
       break;
+    case StanceDetectorKind::kAdaptive: {
+      const auto T = shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
+      const auto split = adaptive_split(T, 0.0);
+      // One state only (no gait in the statistic): a foot that never swings is at rest.
+      if (!split.two_classes || split.separation_dec < s.adaptive_min_separation_dec) out.stance.assign(T.size(), 1);
+      else out.stance = labels_below(T, stride_threshold(T, dt, s.adaptive_quantile, s.adaptive_offset_dec).threshold);
+      break;
+    }
     case StanceDetectorKind::kLabels: {
       const std::string name(s.labels.view());
       std::string known;

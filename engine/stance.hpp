@@ -1,7 +1,9 @@
 #pragma once
 // The stance (zero-velocity) detector as a component every algorithm shares: the paper's
 // detector (eqs. 27-28, engine/stance_detector.hpp), PyShoe's SHOE, ARED, AMVD, MBGTD and
-// VICON (engine/zv_detectors.hpp, pyshoe.md s5), or labels stored with the recording.
+// VICON (engine/zv_detectors.hpp, pyshoe.md s5), labels stored with the recording, or the
+// adaptive detector: SHOE's statistic split where the recording's own statistic splits
+// (docs/methods/adaptive-detector.md), no threshold to tune.
 // Parameters: stance.detector, stance.threshold (the chosen detector's unit), stance.lrt_window
 // (PyShoe's W), stance.labels (a label variable of the recording), and the paper detector's own.
 #include <array>
@@ -16,13 +18,13 @@
 
 namespace pdr::engine {
 
-enum class StanceDetectorKind { kPaper, kShoe, kAred, kAmvd, kMbgtd, kVicon, kLabels };
-inline constexpr std::array<const char*, 7> kStanceDetectorNames{"paper", "shoe", "ared", "amvd", "mbgtd", "vicon", "labels"};
+enum class StanceDetectorKind { kPaper, kShoe, kAred, kAmvd, kMbgtd, kVicon, kLabels, kAdaptive };
+inline constexpr std::array<const char*, 8> kStanceDetectorNames{"paper", "shoe", "ared", "amvd", "mbgtd", "vicon", "labels", "adaptive"};
 /// Each detector's threshold unit, in kStanceDetectorNames order ("-": no single threshold).
-inline constexpr std::array<const char*, 7> kStanceThresholdUnits{"-", "1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s", "-"};
+inline constexpr std::array<const char*, 8> kStanceThresholdUnits{"-", "1", "rad^2/s^2", "m^2/s^4", "m/s^2", "m/s", "-", "-"};
 /// Threshold when stance.threshold is 0: near the median of PyShoe's per-trial optima on its
 /// VICON trials (G_<d>_opt: SHOE 2.9e7, ARED 0.21, AMVD 0.038, MBGTD 0.42, VICON 0.094).
-inline constexpr std::array<double, 7> kDefaultStanceThresholds{0.0, 3e7, 0.2, 0.04, 0.4, 0.1, 0.0};
+inline constexpr std::array<double, 8> kDefaultStanceThresholds{0.0, 3e7, 0.2, 0.04, 0.4, 0.1, 0.0, 0.0};
 
 /// A short text held by value, so settings stay constexpr-constructible.
 struct ParameterText {
@@ -41,6 +43,14 @@ struct StanceSettings {
   double shoe_sigma_w = 8.7266463e-5;  ///< SHOE gyro noise [rad/s]
   double shoe_gravity = 9.8029;        ///< SHOE gravity [m/s^2]
   ParameterText labels{};       ///< label variable of the recording (detector "labels")
+  /// Adaptive detector (docs/methods/adaptive-detector.md): the threshold's offset above the
+  /// stride minima [decades of the SHOE statistic] and their quantile [1]; the least rest/swing
+  /// separation (Otsu's classes) that counts as a gait [decades]: below it the recording is one
+  /// state, taken as stance (a foot that never swings).
+  /// The threshold sits offset above the quantile of the per-stride minima of log10 SHOE.
+  double adaptive_offset_dec = 0.5;
+  double adaptive_quantile = 0.75;
+  double adaptive_min_separation_dec = 1.5;
 };
 inline constexpr StanceSettings kDefaultStance{};
 
@@ -48,7 +58,7 @@ inline constexpr StanceSettings kDefaultStance{};
 template <class F>
 void visit_parameters(StanceSettings& s, F&& f) {
   std::vector<std::string> names(kStanceDetectorNames.begin(), kStanceDetectorNames.end());
-  ParameterInfo det{"stance.detector", "", 1.0, "stance detector: paper (eqs. 27-28), PyShoe's shoe, ared, amvd, mbgtd, vicon (needs the truth), or labels (stored with the recording)"};
+  ParameterInfo det{"stance.detector", "", 1.0, "stance detector: paper (eqs. 27-28), PyShoe's shoe, ared, amvd, mbgtd, vicon (needs the truth), labels (stored with the recording), or adaptive (SHOE split from the recording itself, no threshold)"};
   det.type = ParameterType::kChoice;
   det.choices = names;
   f(det, s.detector);
@@ -63,6 +73,9 @@ void visit_parameters(StanceSettings& s, F&& f) {
   f(ParameterInfo{"stance.shoe_sigma_a", "m/s^2", 1.0, "SHOE accelerometer noise"}, s.shoe_sigma_a);
   f(ParameterInfo{"stance.shoe_sigma_w", "rad/s", 1.0, "SHOE gyro noise"}, s.shoe_sigma_w);
   f(ParameterInfo{"stance.shoe_gravity", "m/s^2", 1.0, "SHOE gravity"}, s.shoe_gravity);
+  f(ParameterInfo{"stance.adaptive_offset", "decades", 1.0, "adaptive detector: threshold above the per-stride minima of log10 SHOE"}, s.adaptive_offset_dec);
+  f(ParameterInfo{"stance.adaptive_quantile", "1", 1.0, "adaptive detector: quantile of the per-stride minima the offset is added to"}, s.adaptive_quantile);
+  f(ParameterInfo{"stance.adaptive_min_separation", "decades", 1.0, "adaptive detector: least rest/swing separation taken as a gait; below it all stance"}, s.adaptive_min_separation_dec);
   ParameterInfo lab{"stance.labels", "", 1.0, "label variable of the recording for detector labels (e.g. zv_vicon_opt)"};
   lab.type = ParameterType::kName;
   f(lab, s.labels);

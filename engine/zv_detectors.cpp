@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace pdr::engine {
 
@@ -117,6 +118,87 @@ std::vector<double> vicon_statistic(const std::vector<Vec3>& pos, const ImuSerie
   }
   T[N - 1] = T[N - 2];
   return T;
+}
+
+AdaptiveSplit adaptive_split(const std::vector<double>& statistic, double offset_dec) {
+  AdaptiveSplit out;
+  std::vector<double> L;
+  L.reserve(statistic.size());
+  for (const double T : statistic)
+    if (T > 0.0 && std::isfinite(T)) L.push_back(std::log10(T));
+  std::sort(L.begin(), L.end());
+  if (L.size() < 2 || L.front() == L.back()) return out;
+  // Otsu (1979): the split k maximising w0 w1 (m0 - m1)^2 over the sorted values; prefix sums
+  // make every candidate O(1). Splits only between distinct values.
+  const auto n = static_cast<double>(L.size());
+  double total = 0.0;
+  for (const double x : L) total += x;
+  double below = 0.0, best = -1.0;
+  std::size_t best_k = 0;
+  for (std::size_t k = 1; k < L.size(); ++k) {
+    below += L[k - 1];
+    if (L[k] == L[k - 1]) continue;
+    const double n0 = static_cast<double>(k), n1 = n - n0;
+    const double m0 = below / n0, m1 = (total - below) / n1;
+    const double between = n0 * n1 * (m0 - m1) * (m0 - m1);
+    if (between > best) {
+      best = between;
+      best_k = k;
+      out.separation_dec = m1 - m0;
+    }
+  }
+  out.two_classes = true;
+  const double split = 0.5 * (L[best_k - 1] + L[best_k]) + offset_dec;
+  out.threshold = std::pow(10.0, split);
+  std::size_t stance = 0;
+  for (const double T : statistic) stance += T < out.threshold;
+  out.stance_fraction = static_cast<double>(stance) / static_cast<double>(statistic.size());
+  return out;
+}
+
+StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt, double quantile, double offset_dec,
+                                 double min_period_s, double max_period_s) {
+  StrideThreshold out;
+  const std::size_t n = statistic.size();
+  double floor = std::numeric_limits<double>::infinity();
+  for (const double T : statistic)
+    if (T > 0.0 && std::isfinite(T)) floor = std::min(floor, T);
+  if (!std::isfinite(floor) || !(dt > 0.0)) return out;
+  std::vector<double> L(n);
+  double mean = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double T = statistic[k];
+    L[k] = std::log10(T > 0.0 && std::isfinite(T) ? T : floor);
+    mean += L[k] / static_cast<double>(n);
+  }
+  // Stride period: the autocorrelation's largest value over the plausible lags (cadence).
+  const auto lo = static_cast<std::size_t>(std::max(1.0, std::round(min_period_s / dt)));
+  const auto hi = std::min(static_cast<std::size_t>(std::round(max_period_s / dt)), n / 2);
+  std::size_t period = n;  // too short for two strides: one window, the whole recording
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t lag = lo; lag <= hi; ++lag) {
+    double c = 0.0;
+    for (std::size_t k = 0; k + lag < n; ++k) c += (L[k] - mean) * (L[k + lag] - mean);
+    c /= static_cast<double>(n - lag);
+    if (c > best) {
+      best = c;
+      period = lag;
+    }
+  }
+  std::vector<double> minima;
+  const std::size_t step = std::max<std::size_t>(period / 2, 1);
+  for (std::size_t b = 0; b + period <= n; b += step)
+    minima.push_back(*std::min_element(L.begin() + static_cast<std::ptrdiff_t>(b), L.begin() + static_cast<std::ptrdiff_t>(b + period)));
+  if (minima.empty()) minima.push_back(*std::min_element(L.begin(), L.end()));
+  std::sort(minima.begin(), minima.end());
+  // linear interpolation between order statistics (numpy.percentile's default)
+  const double q = std::clamp(quantile, 0.0, 1.0) * static_cast<double>(minima.size() - 1);
+  const auto i = static_cast<std::size_t>(q);
+  const double level = i + 1 < minima.size() ? minima[i] + (q - static_cast<double>(i)) * (minima[i + 1] - minima[i]) : minima[i];
+  out.threshold = std::pow(10.0, level + offset_dec);
+  out.period_s = static_cast<double>(period) * dt;
+  out.windows = minima.size();
+  return out;
 }
 
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold) {

@@ -25,6 +25,31 @@ std::vector<double> mbgtd_statistic(const ImuSeries& imu, int window);
 /// differentiated with the timestamps [m/s]. `pos` has one row per IMU sample; t from imu.
 std::vector<double> vicon_statistic(const std::vector<Vec3>& pos, const ImuSeries& imu, int window);
 
+/// The adaptive detector's split of a recording's own statistic (docs/methods/adaptive-detector.md
+/// "Threshold from the recording"): Otsu's two-class split of log10 T over the samples with
+/// T > 0, so a rescaled statistic (another unit, other noise sigmas) moves the split with it.
+struct AdaptiveSplit {
+  double threshold = 0.0;       ///< G in the statistic's unit: stance if T < G
+  double separation_dec = 0.0;  ///< mean log10 T of the upper class minus the lower [decades]
+  double stance_fraction = 0.0; ///< share of the samples below G [1]
+  bool two_classes = false;     ///< false: fewer than two distinct positive values
+};
+/// offset_dec shifts the split by that many decades (one value for every recording).
+AdaptiveSplit adaptive_split(const std::vector<double>& statistic, double offset_dec);
+
+/// The gait's own threshold (docs/methods/adaptive-detector.md "Threshold from the strides"):
+/// the stride period P is the lag in [min_period_s, max_period_s] where the autocorrelation of
+/// log10 T peaks; every window of P (stepped by P/2) holds one stance, so its minimum is that
+/// stance's level; G = 10^(quantile of those minima + offset_dec). T = 0 counts as the smallest
+/// positive value; `dt` is the sample step [s]. 0 when no value is positive.
+struct StrideThreshold {
+  double threshold = 0.0;  ///< G in the statistic's unit
+  double period_s = 0.0;   ///< the stride period found [s]
+  std::size_t windows = 0; ///< stride windows whose minima were taken
+};
+StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt, double quantile, double offset_dec,
+                                 double min_period_s = 0.4, double max_period_s = 2.5);
+
 /// zv[n] = T[n] < G (strict, pyshoe.md s5).
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold);
 

@@ -259,7 +259,14 @@ std::vector<AlgorithmSpec> read_algorithm(const Reader& r, const YAML::Node& n) 
   }
   const std::string best_by = n["best_by"] ? read_best_by(r, n["best_by"]) : reports::kDefaultGridMetric;
   const auto [key, values] = read_grid(r, n["grid"]);
-  std::vector<AlgorithmSpec> out;
+  // First the entry at its own setting, without the grid key: the figure fixed before the data
+  // (protocol (i) of reports/armse_tables.hpp grid_best_markdown).
+  AlgorithmSpec at_default = a;
+  at_default.label = a.label + "[" + reports::kGridDefaultValue + "]";
+  at_default.grid_base = a.label;
+  at_default.grid_value = reports::kGridDefaultValue;
+  at_default.best_by = best_by;
+  std::vector<AlgorithmSpec> out{at_default};
   for (const auto& value : values) {
     AlgorithmSpec g = a;
     try {

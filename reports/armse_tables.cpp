@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "reports/tables.hpp"
@@ -94,6 +95,25 @@ std::optional<double> grid_metric_value(const WalkRecord& w, const std::string& 
   return finite(v) ? v : std::nullopt;
 }
 
+int choose_grid_value(const std::vector<std::vector<double>>& figures, const std::vector<std::size_t>& on) {
+  int chosen = -1;
+  double chosen_sum = 0.0;
+  if (on.empty()) return chosen;
+  for (std::size_t v = 0; v < figures.size(); ++v) {
+    double sum = 0.0;
+    bool complete = true;
+    for (const std::size_t k : on) {
+      complete = complete && std::isfinite(figures[v][k]);
+      sum += figures[v][k];
+    }
+    if (complete && (chosen < 0 || sum <= chosen_sum)) {  // ties: the later value
+      chosen = static_cast<int>(v);
+      chosen_sum = sum;
+    }
+  }
+  return chosen;
+}
+
 std::string grid_best_markdown(const SweepResults& r) {
   const auto metric_of = [&](const std::string& base) {
     const auto it = r.grid_best_by.find(base);
@@ -114,19 +134,28 @@ std::string grid_best_markdown(const SweepResults& r) {
     std::string value;
     double figure = 0.0;
   };
-  struct Value {  // one grid value of one entry, over the recordings
+  struct Value {  // one grid value of one entry
     std::string value;
-    double sum = 0.0;
-    std::size_t ok = 0;
   };
   std::vector<std::pair<std::string, std::string>> order;  // (grid base, walk)
   std::map<std::pair<std::string, std::string>, Best> best;
   std::vector<std::string> entries, ids;             // in the order met
   std::map<std::string, std::string> id_of;          // grid base -> algorithm id
   std::map<std::string, std::vector<Value>> values;  // grid base -> its values, as listed
-  std::map<std::string, std::size_t> recordings;     // grid base -> recordings with a figure
+  struct Grid {  // one entry's figures: recordings in the order met, with their dataset
+    std::vector<std::string> recordings, dataset;
+    std::map<std::pair<std::string, std::string>, double> figure;  // (value, recording) -> figure
+    std::map<std::string, double> default_figure;                  // recording -> figure at the default
+  };
+  std::map<std::string, Grid> grids;
   for (const auto& w : r.walks) {  // job order: within a recording, grid values in the order listed
     if (w.grid_base.empty()) continue;
+    auto& g = grids[w.grid_base];
+    const std::string rec = w.walk_id.empty() ? w.walk : w.walk_id;
+    if (w.grid_value == kGridDefaultValue) {
+      if (const auto f = grid_metric_value(w, metric_of(w.grid_base))) g.default_figure[rec] = *f;
+      continue;
+    }
     if (!id_of.count(w.grid_base)) {
       entries.push_back(w.grid_base);
       id_of[w.grid_base] = w.algorithm_id;
@@ -137,13 +166,15 @@ std::string grid_best_markdown(const SweepResults& r) {
     if (v == vs.end()) v = vs.insert(vs.end(), Value{w.grid_value});
     const auto figure = grid_metric_value(w, metric_of(w.grid_base));
     if (!figure) continue;
-    v->sum += *figure;
-    ++v->ok;
+    g.figure[{w.grid_value, rec}] = *figure;
+    if (std::find(g.recordings.begin(), g.recordings.end(), rec) == g.recordings.end()) {  // recordings with a figure
+      g.recordings.push_back(rec);
+      g.dataset.push_back(w.dataset);
+    }
     const auto key = std::make_pair(w.grid_base, w.walk);
     auto [it, fresh] = best.try_emplace(key, Best{w.grid_value, *figure});
     if (fresh) {
       order.push_back(key);
-      ++recordings[w.grid_base];
     } else if (*figure <= it->second.figure) {
       it->second = {w.grid_value, *figure};  // ties: the later value
     }
@@ -159,21 +190,64 @@ std::string grid_best_markdown(const SweepResults& r) {
     const auto metric = metric_of(key.first);
     s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + metric + " | " + text(metric, b.figure) + " |\n";
   }
-  // Two ways to tune: one value for every recording (the value with the smallest mean figure among
-  // those that gave one on all of them; ties to the later value), or a value per recording (the
-  // mean of the per-recording bests, as PyShoe's stored best_error); per algorithm id and
-  // best_by, also the best entry per recording (over detectors, as best_error is).
-  s += "\n## Threshold search: one value for all recordings, or tuned per recording\n\n"
-       "| entry | best_by | recordings | best single value | its mean | tuned per recording: mean | median |\n"
-       "|---|---|---:|---:|---:|---:|---:|\n";
+  // The four protocols per entry; per algorithm id and best_by, also the oracle over its
+  // entries per recording (over detectors, as PyShoe's stored best_error is).
+  s += "\n## Protocols: the figure at the setting each way of choosing it gives\n\n"
+       "Every figure is a mean over the entry's recordings of its `best_by` figure (metres in mm). "
+       "(i) *default*: the entry's own setting, fixed before the data; (ii) *best single*: the one grid value "
+       "with the smallest mean on all recordings (chosen on the scored data); (iii) *leave one recording out*: "
+       "each recording scored at the value chosen as (ii) on the other recordings, and *leave one dataset out*: "
+       "each dataset's recordings scored at the value chosen on the other datasets (\"-\": one dataset); "
+       "(iv) *oracle*: the best value per recording (tuned on each scored recording). \"(k failed)\": recordings "
+       "without a figure at the chosen value, left out of that mean.\n\n"
+       "| entry | best_by | recordings | (i) default: mean | (ii) best single: value | (ii) mean | "
+       "(iii) leave one recording out: mean | (iii) leave one dataset out: mean | (iv) oracle: mean | (iv) median |\n"
+       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::map<std::pair<std::string, std::string>, std::map<std::string, double>> best_of_id;  // (id, metric) -> walk -> min
   std::vector<std::pair<std::string, std::string>> id_metrics;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& e : entries) {
     const auto metric = metric_of(e);
-    const std::size_t n = recordings[e];
-    const Value* single = nullptr;
-    for (const auto& v : values[e])
-      if (n > 0 && v.ok == n && (!single || v.sum <= single->sum)) single = &v;
+    const auto& g = grids[e];
+    const std::size_t n = g.recordings.size();
+    std::vector<std::vector<double>> figures;
+    for (const auto& v : values[e]) {
+      std::vector<double> row(n, nan);
+      for (std::size_t k = 0; k < n; ++k)
+        if (const auto it = g.figure.find({v.value, g.recordings[k]}); it != g.figure.end()) row[k] = it->second;
+      figures.push_back(std::move(row));
+    }
+    const auto scored = [&](const std::vector<double>& f) {  // "mean (k failed)" over the recordings
+      std::vector<double> kept;
+      for (const double x : f)
+        if (std::isfinite(x)) kept.push_back(x);
+      if (kept.empty()) return std::string("-");
+      std::string out = text(metric, stats::describe(kept).mean);
+      if (kept.size() < f.size()) out += " (" + std::to_string(f.size() - kept.size()) + " failed)";
+      return out;
+    };
+    std::vector<std::size_t> all(n);
+    for (std::size_t k = 0; k < n; ++k) all[k] = k;
+    std::vector<double> at_default(n, nan), loo(n, nan), lodo(n, nan);
+    for (std::size_t k = 0; k < n; ++k)
+      if (const auto it = g.default_figure.find(g.recordings[k]); it != g.default_figure.end()) at_default[k] = it->second;
+    const int single = choose_grid_value(figures, all);
+    for (std::size_t k = 0; k < n; ++k) {
+      std::vector<std::size_t> others;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != k) others.push_back(j);
+      if (const int v = choose_grid_value(figures, others); v >= 0) loo[k] = figures[static_cast<std::size_t>(v)][k];
+    }
+    std::vector<std::string> sets;
+    for (const auto& d : g.dataset) if (std::find(sets.begin(), sets.end(), d) == sets.end()) sets.push_back(d);
+    for (const auto& d : sets) {
+      std::vector<std::size_t> others;
+      for (std::size_t j = 0; j < n; ++j)
+        if (g.dataset[j] != d) others.push_back(j);
+      const int v = choose_grid_value(figures, others);
+      for (std::size_t k = 0; k < n; ++k)
+        if (g.dataset[k] == d && v >= 0) lodo[k] = figures[static_cast<std::size_t>(v)][k];
+    }
     const auto id_metric = std::make_pair(id_of[e], metric);
     if (std::find(id_metrics.begin(), id_metrics.end(), id_metric) == id_metrics.end()) id_metrics.push_back(id_metric);
     std::vector<double> per;
@@ -184,13 +258,15 @@ std::string grid_best_markdown(const SweepResults& r) {
         auto [it, fresh] = best_of_id[id_metric].try_emplace(key.second, f);
         if (!fresh) it->second = std::min(it->second, f);
       }
-    s += "| " + e + " | " + metric + " | " + std::to_string(n) + " | " + (single ? single->value : "-") + " | " +
-         (single ? text(metric, single->sum / static_cast<double>(n)) : "-") + " | " + mean_median_of(metric, per) + " |\n";
+    s += "| " + e + " | " + metric + " | " + std::to_string(n) + " | " + (g.default_figure.empty() ? "-" : scored(at_default)) +
+         " | " + (single >= 0 ? values[e][static_cast<std::size_t>(single)].value : "-") + " | " +
+         (single >= 0 ? scored(figures[static_cast<std::size_t>(single)]) : "-") + " | " + (n > 1 ? scored(loo) : "-") + " | " +
+         (sets.size() > 1 ? scored(lodo) : "-") + " | " + mean_median_of(metric, per) + " |\n";
   }
   for (const auto& [id, metric] : id_metrics) {
     std::vector<double> per;
     for (const auto& [walk, f] : best_of_id[{id, metric}]) per.push_back(f);
-    s += "| " + id + ", best entry per recording | " + metric + " | " + std::to_string(per.size()) + " | | | " +
+    s += "| " + id + ", best entry per recording | " + metric + " | " + std::to_string(per.size()) + " | | | | | | " +
          mean_median_of(metric, per) + " |\n";
   }
   return s;

@@ -24,13 +24,26 @@ std::vector<GridMetric> grid_metrics();
 /// not finite.
 std::optional<double> grid_metric_value(const WalkRecord& w, const std::string& metric);
 
+/// The grid value of the run a grid entry makes at its own setting, without the grid key (the
+/// setting fixed before the data: protocol (i) of grid_best_markdown).
+inline constexpr const char* kGridDefaultValue = "default";
+
 /// Markdown: one row per algorithm label, in the order the sweep lists them.
 std::string armse_table_markdown(const SweepResults& r);
 
 /// Markdown: per recording and grid entry, the grid value with the smallest unrounded value of
 /// the entry's best_by metric (SweepResults::grid_best_by, else kDefaultGridMetric); exact
 /// ties go to the later grid value, as in PyShoe's own search (pyshoe.md s5 end), which
-/// compares 2-D ARMSE rounded to mm instead.
+/// compares 2-D ARMSE rounded to mm instead. Then, per entry, the four protocols of choosing
+/// the setting (docs/results/protocols.md "The four protocols"): (i) the entry's default (its
+/// kGridDefaultValue run), (ii) the best single value on all recordings, (iii) chosen on the
+/// other recordings and scored on the one left out, and chosen on the other datasets and scored
+/// on the one left out, (iv) the best value per recording (oracle).
 std::string grid_best_markdown(const SweepResults& r);
+
+/// Protocol (ii)-(iii)'s choice: among the values with a figure on every recording of `on`,
+/// the one with the smallest sum there (ties: the later value); -1 when none has all.
+/// figures[v][k]: value v's figure on recording k (NaN: none).
+int choose_grid_value(const std::vector<std::vector<double>>& figures, const std::vector<std::size_t>& on);
 
 }  // namespace pdr::reports

@@ -6,6 +6,7 @@
 #include "datasets/input_error.hpp"
 #include "engine/registry.hpp"
 #include "experiments/dataset_catalog.hpp"
+#include "reports/armse_tables.hpp"
 #include "support/shared_data.hpp"
 
 using pdr::datasets::InputError;
@@ -137,7 +138,7 @@ TEST_CASE("config: a grid's best_by names the metric of the best-value table, ch
   const std::string head = "datasets:\n  - kind: simulated\n    walks: 3\nconfigurations: [C33]\nalgorithms:\n";
   const std::string grid = "  - label: A\n    id: PYSHOE\n    grid: {stance.threshold: [1e6, 1e7]}\n";
   const auto plain = parse_sweep_config(head + grid, "t.yaml");
-  REQUIRE(plain.algorithms.size() == 2);
+  REQUIRE(plain.algorithms.size() == 3);  // the entry's default run and two grid values
   CHECK(plain.algorithms[0].best_by == "armse_2d");  // the default
   const auto three = parse_sweep_config(head + grid + "    best_by: armse_3d  # m\n", "t.yaml");
   CHECK(three.algorithms[1].best_by == "armse_3d");
@@ -166,7 +167,7 @@ TEST_CASE("config: configs/pyshoe-single.yaml gives every ZUPT filter PyShoe's o
   const auto values = [](const pdr::experiments::SweepConfig& c, const std::string& base) {
     std::vector<std::string> v;
     for (const auto& a : c.algorithms)
-      if (a.grid_base == base) v.push_back(a.grid_value);
+      if (a.grid_base == base && a.grid_value != pdr::reports::kGridDefaultValue) v.push_back(a.grid_value);
     return v;
   };
   const auto shoe = values(grid, "PYSHOE/shoe");
@@ -177,7 +178,7 @@ TEST_CASE("config: configs/pyshoe-single.yaml gives every ZUPT filter PyShoe's o
                          "15IEZ+ZARU+RTS"})
     CHECK(values(single, std::string(id) + "/shoe") == shoe);
   for (const char* id : {"15IEZ+ZARU", "15IEZ+ZARU+RTS"}) CHECK(values(single, std::string(id) + "/ared") == ared);
-  CHECK(single.algorithms.size() == 8 * shoe.size() + 2 * ared.size());
+  CHECK(single.algorithms.size() == 8 * (shoe.size() + 1) + 2 * (ared.size() + 1));  // + each entry's default run
   for (const auto& a : single.algorithms) {
     const auto has = [&](const std::string& key, const std::string& value) {
       return std::find(a.parameters.begin(), a.parameters.end(), std::make_pair(key, value)) != a.parameters.end();

@@ -115,11 +115,14 @@ TEST_CASE("a grid expands into labelled runs", "[experiments][pyshoe][config]") 
                            "}\nalgorithms:\n  - label: P\n    id: PYSHOE\n    grid: {stance.threshold: {from: 1e6, to: 1e8, count: 3, scale: log}}\n"
                            "  - label: Q\n    id: PYSHOE\n    grid: {stance.threshold: [0.5, G_shoe_opt]}\nconfigurations: [C33]\n";
   const auto c = pdr::experiments::parse_sweep_config(text, dir.file("s.yaml"));
-  REQUIRE(c.algorithms.size() == 5);
-  CHECK(c.algorithms[0].label == "P[stance.threshold=1e+06]");
-  CHECK(c.algorithms[1].grid_value == "1e+07");
-  CHECK(c.algorithms[2].grid_base == "P");
-  CHECK(c.algorithms[4].label == "Q[stance.threshold=G_shoe_opt]");
+  REQUIRE(c.algorithms.size() == 7);  // each entry first at its own setting, then its grid
+  CHECK(c.algorithms[0].label == "P[default]");
+  CHECK(c.algorithms[0].grid_value == "default");
+  CHECK(c.algorithms[0].parameters.empty());
+  CHECK(c.algorithms[1].label == "P[stance.threshold=1e+06]");
+  CHECK(c.algorithms[2].grid_value == "1e+07");
+  CHECK(c.algorithms[3].grid_base == "P");
+  CHECK(c.algorithms[6].label == "Q[stance.threshold=G_shoe_opt]");
   const std::string bad = "datasets:\n  - kind: files\n    format: pyshoe-vicon\n    config: C33\n    files:\n      - {path: " + mat +
                           "}\nalgorithms:\n  - label: P\n    id: PYSHOE\n    grid: {stance.threshold: [1, -2]}\nconfigurations: [C33]\n";
   CHECK_THROWS_WITH(pdr::experiments::parse_sweep_config(bad, dir.file("b.yaml")), Contains("b.yaml:10") && Contains("must not be negative"));

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <tuple>
 
 using namespace pdr::reports;
 
@@ -126,8 +127,53 @@ TEST_CASE("threshold search: one value for all recordings, tuned per recording, 
   INFO(md);
   CHECK_THAT(md, Catch::Contains("| P/shoe | t1 | 1e6 | armse_2d | 30.000 mm |"));
   CHECK_THAT(md, Catch::Contains("| P/shoe | t2 | 1e8 | armse_2d | 50.000 mm |"));
-  CHECK_THAT(md, Catch::Contains("| P/shoe | armse_2d | 2 | 1e7 | 45.000 mm | 40.000 mm | 40.000 mm |"));
-  CHECK_THAT(md, Catch::Contains("| P/ared | armse_2d | 2 | 0.1 | 55.000 mm | 20.500 mm | 20.500 mm |"));  // per recording: 40 and 1 mm
+  // leave t1 out: chosen on t2, 1e8, scores 51 on t1; leave t2 out: 1e6, 75 on t2: mean 63.
+  // No default run: (i) "-"; one dataset: leave one dataset out "-".
+  CHECK_THAT(md, Catch::Contains("| P/shoe | armse_2d | 2 | - | 1e7 | 45.000 mm | 63.000 mm | - | 40.000 mm | 40.000 mm |"));
+  // ared: leave t1 out chooses 0.2 on t2, which failed on t1; leave t2 out chooses 0.1 (70 on t2)
+  CHECK_THAT(md, Catch::Contains("| P/ared | armse_2d | 2 | - | 0.1 | 55.000 mm | 70.000 mm (1 failed) | - | 20.500 mm | 20.500 mm |"));
   // over both entries: t1 min(30, 40) = 30, t2 min(50, 1) = 1
-  CHECK_THAT(md, Catch::Contains("| PYSHOE, best entry per recording | armse_2d | 2 | | | 15.500 mm | 15.500 mm |"));
+  CHECK_THAT(md, Catch::Contains("| PYSHOE, best entry per recording | armse_2d | 2 | | | | | | 15.500 mm | 15.500 mm |"));
+}
+
+TEST_CASE("protocols: default, best single, leave one recording / dataset out, oracle, worked by hand", "[reports][armse]") {
+  // ARMSE 2D [m]   a1 (A)  a2 (A)  b1 (B)
+  //   v1           0.020   0.010   0.100   sum 0.130: the best single value, mean 43.333 mm
+  //   v2           0.030   0.200   0.030   sum 0.260
+  //   default      0.050   0.050   0.050   (i) 50 mm
+  // leave a1 out: on a2, b1 v1 0.110 < v2 0.230 -> a1 at v1 0.020; leave a2 out: v1 0.120 >
+  // v2 0.060 -> a2 at v2 0.200; leave b1 out: v1 -> 0.100: mean 106.667 mm.
+  // leave A out: chosen on b1, v2 -> a1 0.030, a2 0.200; leave B out: v1 -> b1 0.100: 110 mm.
+  // oracle: 0.020, 0.010, 0.030: mean and median 20 mm.
+  SweepResults r;
+  const auto at = [](const std::string& value, const std::string& dataset, const std::string& walk, double a2) {
+    auto w = run("G", value, walk, a2);
+    w.dataset = dataset;
+    w.walk_id = dataset + "/" + walk;
+    return w;
+  };
+  for (const auto& [d, walk, f1, f2] : std::vector<std::tuple<std::string, std::string, double, double>>{
+           {"A", "a1", 0.020, 0.030}, {"A", "a2", 0.010, 0.200}, {"B", "b1", 0.100, 0.030}}) {
+    r.walks.push_back(at(kGridDefaultValue, d, walk, 0.050));
+    r.walks.push_back(at("v1", d, walk, f1));
+    r.walks.push_back(at("v2", d, walk, f2));
+  }
+  const auto md = grid_best_markdown(r);
+  INFO(md);
+  CHECK_THAT(md, Catch::Contains("| G | armse_2d | 3 | 50.000 mm | v1 | 43.333 mm | 106.667 mm | 110.000 mm | 20.000 mm | 20.000 mm |"));
+  CHECK_THAT(md, Catch::Contains("| G | a2 | v1 | armse_2d | 10.000 mm |"));  // the default run is no grid value
+  // a failed default run is counted, not averaged
+  r.walks[0].failure = "diverged";
+  CHECK_THAT(grid_best_markdown(r), Catch::Contains("| G | armse_2d | 3 | 50.000 mm (1 failed) | v1 |"));
+}
+
+TEST_CASE("choose_grid_value: smallest sum over the chosen recordings, complete values only, ties to the later", "[reports][armse]") {
+  const double nan = std::nan("");
+  const std::vector<std::vector<double>> f{{1.0, 2.0, nan}, {2.0, 1.0, 5.0}, {0.5, 2.5, 1.0}};
+  CHECK(choose_grid_value(f, {0, 1}) == 2);   // sums 3, 3, 3: the last
+  CHECK(choose_grid_value(f, {0}) == 2);
+  CHECK(choose_grid_value(f, {1}) == 1);
+  CHECK(choose_grid_value(f, {1, 2}) == 2);   // value 0 lacks recording 2
+  CHECK(choose_grid_value({{nan}}, {0}) == -1);
+  CHECK(choose_grid_value(f, {}) == -1);
 }
