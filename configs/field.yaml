@@ -24,6 +24,17 @@ algorithms:
   - {label: 9IEZ+RTS, id: 9IEZ+RTS}
   - {label: 15IEZ+ZARU+RTS, id: 15IEZ+ZARU+RTS}
   - {label: 15IEZ+ZARU+RTS+floor, id: 15IEZ+ZARU+RTS, parameters: {floor.level: true}}
+  # The adaptive detector on every ZUPT algorithm (XIO has its own detector), one setting for
+  # every dataset: docs/methods/adaptive-detector.md, docs/results/protocols.md.
+  - {label: 9IEZ/adaptive, id: 9IEZ, parameters: {stance.detector: adaptive}}
+  - {label: 9IEZ+MAD/adaptive, id: 9IEZ+MAD, parameters: {stance.detector: adaptive}}
+  - {label: 15IEZ+ZARU/adaptive, id: 15IEZ+ZARU, parameters: {stance.detector: adaptive}}
+  - {label: 15IEZ+ZARU+MAD/adaptive, id: 15IEZ+ZARU+MAD, parameters: {stance.detector: adaptive}}
+  - {label: ZVR/adaptive, id: ZVR, parameters: {stance.detector: adaptive}}
+  - {label: PYSHOE/adaptive, id: PYSHOE, parameters: {stance.detector: adaptive}}
+  - {label: PYSHOE+RTS/adaptive, id: PYSHOE+RTS, parameters: {stance.detector: adaptive}}
+  - {label: 9IEZ+RTS/adaptive, id: 9IEZ+RTS, parameters: {stance.detector: adaptive}}
+  - {label: 15IEZ+ZARU+RTS/adaptive, id: 15IEZ+ZARU+RTS, parameters: {stance.detector: adaptive}}
 statistics:
   outliers: {rule: none}
   alpha: 0.05
