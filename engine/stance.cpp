@@ -1,7 +1,6 @@
 #include "engine/stance.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 #include "engine/time_step.hpp"
@@ -79,11 +78,7 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       const auto split = adaptive_split(T, 0.0);
       // One state only (no gait in the statistic): a foot that never swings is at rest.
       if (!split.two_classes || split.separation_dec < s.adaptive_min_separation_dec) out.stance.assign(T.size(), 1);
-      else {
-        const auto stride = stride_threshold(T, dt, s.adaptive_quantile, s.adaptive_offset_dec);
-        out.stance = labels_below(T, stride.threshold);
-        fill_short_gaps(out.stance, static_cast<std::size_t>(std::max(0.0, std::round(s.adaptive_min_swing * stride.period_s / dt))));
-      }
+      else out.stance = labels_below(T, stride_threshold(T, dt, s.adaptive_quantile, s.adaptive_offset_dec).threshold);
       break;
     }
     case StanceDetectorKind::kLabels: {

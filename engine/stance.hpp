@@ -50,7 +50,6 @@ struct StanceSettings {
   /// The threshold sits offset above the quantile of the per-stride minima of log10 SHOE.
   double adaptive_offset_dec = 0.5;
   double adaptive_quantile = 0.75;
-  double adaptive_min_swing = 0.1;  ///< shorter non-stance runs are stance [stride periods]
   double adaptive_min_separation_dec = 1.5;
 };
 inline constexpr StanceSettings kDefaultStance{};
@@ -75,7 +74,6 @@ void visit_parameters(StanceSettings& s, F&& f) {
   f(ParameterInfo{"stance.shoe_sigma_w", "rad/s", 1.0, "SHOE gyro noise"}, s.shoe_sigma_w);
   f(ParameterInfo{"stance.shoe_gravity", "m/s^2", 1.0, "SHOE gravity"}, s.shoe_gravity);
   f(ParameterInfo{"stance.adaptive_offset", "decades", 1.0, "adaptive detector: threshold above the per-stride minima of log10 SHOE"}, s.adaptive_offset_dec);
-  f(ParameterInfo{"stance.adaptive_min_swing", "stride periods", 1.0, "adaptive detector: shorter non-stance runs between stances are stance"}, s.adaptive_min_swing);
   f(ParameterInfo{"stance.adaptive_quantile", "1", 1.0, "adaptive detector: quantile of the per-stride minima the offset is added to"}, s.adaptive_quantile);
   f(ParameterInfo{"stance.adaptive_min_separation", "decades", 1.0, "adaptive detector: least rest/swing separation taken as a gait; below it all stance"}, s.adaptive_min_separation_dec);
   ParameterInfo lab{"stance.labels", "", 1.0, "label variable of the recording for detector labels (e.g. zv_vicon_opt)"};

@@ -171,25 +171,19 @@ StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt
     L[k] = std::log10(T > 0.0 && std::isfinite(T) ? T : floor);
     mean += L[k] / static_cast<double>(n);
   }
-  // Stride period (cadence): from the autocorrelation over the plausible lags.
+  // Stride period: the autocorrelation's largest value over the plausible lags (cadence).
   const auto lo = static_cast<std::size_t>(std::max(1.0, std::round(min_period_s / dt)));
   const auto hi = std::min(static_cast<std::size_t>(std::round(max_period_s / dt)), n / 2);
-  // The autocorrelation peaks at every multiple of the period as well: the shortest lag within
-  // 10% of the largest value is the period itself.
-  std::vector<double> corr;
+  std::size_t period = n;  // too short for two strides: one window, the whole recording
+  double best = -std::numeric_limits<double>::infinity();
   for (std::size_t lag = lo; lag <= hi; ++lag) {
     double c = 0.0;
     for (std::size_t k = 0; k + lag < n; ++k) c += (L[k] - mean) * (L[k + lag] - mean);
-    corr.push_back(c / static_cast<double>(n - lag));
-  }
-  std::size_t period = n;  // too short for two strides: one window, the whole recording
-  if (!corr.empty()) {
-    const double top = *std::max_element(corr.begin(), corr.end());
-    for (std::size_t i = 0; i < corr.size(); ++i)
-      if (corr[i] >= 0.9 * top && (i + 1 == corr.size() || corr[i] >= corr[i + 1])) {  // a peak near the top
-        period = lo + i;
-        break;
-      }
+    c /= static_cast<double>(n - lag);
+    if (c > best) {
+      best = c;
+      period = lag;
+    }
   }
   std::vector<double> minima;
   const std::size_t step = std::max<std::size_t>(period / 2, 1);
@@ -205,20 +199,6 @@ StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt
   out.period_s = static_cast<double>(period) * dt;
   out.windows = minima.size();
   return out;
-}
-
-void fill_short_gaps(std::vector<std::uint8_t>& stance, std::size_t max_gap) {
-  const std::size_t n = stance.size();
-  for (std::size_t k = 0; k < n;) {
-    if (stance[k]) {
-      ++k;
-      continue;
-    }
-    std::size_t j = k;
-    while (j < n && !stance[j]) ++j;
-    if (k > 0 && j < n && j - k < max_gap) std::fill(stance.begin() + static_cast<std::ptrdiff_t>(k), stance.begin() + static_cast<std::ptrdiff_t>(j), 1);
-    k = j;
-  }
 }
 
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold) {

@@ -38,8 +38,8 @@ struct AdaptiveSplit {
 AdaptiveSplit adaptive_split(const std::vector<double>& statistic, double offset_dec);
 
 /// The gait's own threshold (docs/methods/adaptive-detector.md "Threshold from the strides"):
-/// the stride period P is the shortest lag in [min_period_s, max_period_s] where the
-/// autocorrelation of log10 T peaks within 10% of its largest value there; every window of P (stepped by P/2) holds one stance, so its minimum is that
+/// the stride period P is the lag in [min_period_s, max_period_s] where the autocorrelation of
+/// log10 T peaks; every window of P (stepped by P/2) holds one stance, so its minimum is that
 /// stance's level; G = 10^(quantile of those minima + offset_dec). T = 0 counts as the smallest
 /// positive value; `dt` is the sample step [s]. 0 when no value is positive.
 struct StrideThreshold {
@@ -49,11 +49,6 @@ struct StrideThreshold {
 };
 StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt, double quantile, double offset_dec,
                                  double min_period_s = 0.4, double max_period_s = 2.5);
-
-/// Runs of non-stance shorter than `max_gap` samples between two stance samples become stance:
-/// the statistic chattering about the threshold within one stance, not a swing
-/// (docs/methods/adaptive-detector.md "Short gaps"). The ends stay as they are.
-void fill_short_gaps(std::vector<std::uint8_t>& stance, std::size_t max_gap);
 
 /// zv[n] = T[n] < G (strict, pyshoe.md s5).
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold);

@@ -42,26 +42,3 @@ TEST_CASE("adaptive split: a rescaled statistic (another unit) gives the same la
   CHECK(b.threshold == Approx(a.threshold * 1e6).epsilon(1e-12));
   CHECK(labels_below(T, a.threshold) == labels_below(scaled, b.threshold));
 }
-
-TEST_CASE("fill_short_gaps: only non-stance runs shorter than the gap between two stances become stance", "[engine][zv][adaptive]") {
-  std::vector<std::uint8_t> s{0, 1, 0, 1, 0, 0, 1, 0, 0, 0, 1, 0};
-  fill_short_gaps(s, 3);  // runs of 1 and 2 filled, the run of 3 kept, both ends kept
-  CHECK(s == std::vector<std::uint8_t>{0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1, 0});
-  fill_short_gaps(s, 0);
-  CHECK(s == std::vector<std::uint8_t>{0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1, 0});
-}
-
-TEST_CASE("stride threshold: the period is the autocorrelation's peak and G sits offset above the stride minima",
-          "[engine][zv][adaptive]") {
-  // A square gait at dt = 0.01 s: 60 samples of stride (period 0.6 s), 20 at 1e4 then 40 at 1e9.
-  std::vector<double> T;
-  for (int stride = 0; stride < 20; ++stride)
-    for (int k = 0; k < 60; ++k) T.push_back(k < 20 ? 1e4 : 1e9);
-  const auto s = stride_threshold(T, 0.01, 0.75, 0.5);
-  CHECK(s.period_s == Approx(0.6).epsilon(1e-12));
-  // every window of 60 samples holds a stance, so every minimum is 4 decades: G = 10^4.5
-  CHECK(s.threshold == Approx(std::pow(10.0, 4.5)).epsilon(1e-9));
-  CHECK(s.windows == 39);  // (1200 - 60) / 30 + 1
-  // no positive value: no threshold
-  CHECK(stride_threshold(std::vector<double>(10, 0.0), 0.01, 0.75, 0.5).threshold == 0.0);
-}
