@@ -42,3 +42,19 @@ TEST_CASE("adaptive split: a rescaled statistic (another unit) gives the same la
   CHECK(b.threshold == Approx(a.threshold * 1e6).epsilon(1e-12));
   CHECK(labels_below(T, a.threshold) == labels_below(scaled, b.threshold));
 }
+
+TEST_CASE("stride threshold: the period is the autocorrelation's peak and G sits offset above the stride minima",
+          "[engine][zv][adaptive]") {
+  // A square gait at dt = 0.01 s: 60 samples of stride (period 0.6 s), 20 at 1e4 then 40 at 1e9.
+  std::vector<double> T;
+  for (int stride = 0; stride < 20; ++stride)
+    for (int k = 0; k < 60; ++k) T.push_back(k < 20 ? 1e4 : 1e9);
+  // lags 0.4 .. 1.0 s: a perfectly periodic signal correlates as well at 1.2 s, 1.8 s, ...
+  const auto s = stride_threshold(T, 0.01, 0.75, 0.5, 0.4, 1.0);
+  CHECK(s.period_s == Approx(0.6).epsilon(1e-12));
+  // every window of 60 samples holds a stance, so every minimum is 4 decades: G = 10^4.5
+  CHECK(s.threshold == Approx(std::pow(10.0, 4.5)).epsilon(1e-9));
+  CHECK(s.windows == 39);  // (1200 - 60) / 30 + 1
+  // no positive value: no threshold
+  CHECK(stride_threshold(std::vector<double>(10, 0.0), 0.01, 0.75, 0.5).threshold == 0.0);
+}
