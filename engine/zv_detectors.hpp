@@ -1,6 +1,6 @@
 #pragma once
 // PyShoe's zero-velocity detectors (Wagstaff, Peretroukhin and Kelly, utiasSTARS/pyshoe EKF.py
-// compute_zv_lrt), as the code runs: pyshoe.md s5. Each returns the statistic T[n] per sample;
+// compute_zv_lrt), as the code runs: docs/methods/pyshoe.md s5. Each returns the statistic T[n] per sample;
 // the label is T[n] < G (labels_below). Block detectors use non-overlapping blocks of W from
 // sample 0 and leave the last N mod W samples at T = 0 (stance for any G > 0: keep); MBGTD
 // slides start-indexed windows and leaves the last W-1 samples at T = 1.
@@ -50,7 +50,7 @@ struct StrideThreshold {
 StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt, double quantile, double offset_dec,
                                  double min_period_s = 0.4, double max_period_s = 2.5);
 
-/// zv[n] = T[n] < G (strict, pyshoe.md s5).
+/// zv[n] = T[n] < G (strict, docs/methods/pyshoe.md s5).
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold);
 
 }  // namespace pdr::engine
