@@ -5,7 +5,7 @@
 # per-trial bests, and per algorithm the best detector per trial (as PyShoe's stored best_error).
 # The best value is the smallest unrounded figure named by an entry's best_by (default armse_2d;
 # any ground-truth figure: armse_3d, ate_2d, ...; PyShoe compares 2-D ARMSE rounded to mm).
-# 65,856 runs: `pdrbench run configs/pyshoe-grid.yaml --threads 2`.
+# 66,416 runs (each entry also once at its default, for the protocol table): `pdrbench run configs/pyshoe-grid.yaml --threads 2`.
 name: pyshoe-grid
 description: PyShoe's threshold grids, every detector, PYSHOE and PYSHOE+RTS, all 56 VICON trials
 datasets:

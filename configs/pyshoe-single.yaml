@@ -9,7 +9,7 @@
 # own initialisation window (its init.samples) and is at rest in every trial. Not used: the level
 # floor (the catalog declares no flat floor: stairs and crawling), the truth-based VICON detector
 # and the stored labels.
-# 77,056 runs: `pdrbench run configs/pyshoe-single.yaml --threads 2`.
+# 77,616 runs (each entry also once at its default, for the protocol table): `pdrbench run configs/pyshoe-single.yaml --threads 2`.
 name: pyshoe-single
 description: one detector threshold for all 56 VICON trials, every ZUPT filter on PyShoe's SHOE and ARED grids
 datasets:
