@@ -91,7 +91,7 @@ TEST_CASE("bad detector settings and recordings exit 2 naming the variable", "[e
     return run_pdrbench(dir, args);
   };
   require_exit2(walk(good, {"stance.detector=shooe"}),
-                "parameter stance.detector is one of paper, shoe, ared, amvd, mbgtd, vicon, labels, got 'shooe'");
+                "parameter stance.detector is one of paper, shoe, ared, amvd, mbgtd, vicon, labels, adaptive, got 'shooe'");
   require_exit2(walk(good, {"stance.threshold=-2.75e6"}), "parameter stance.threshold must not be negative");
   require_exit2(walk(good, {"stance.threshold=G_nope_opt"}),
                 "trial.mat: parameter stance.threshold names the recording value 'G_nope_opt', which the recording does not have");
