@@ -1,3 +1,4 @@
+#include <limits>
 #include "engine/stance.hpp"
 
 #include <algorithm>
@@ -32,6 +33,11 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
   const auto kind = static_cast<std::size_t>(s.detector);
   const double G = s.threshold > 0.0 ? s.threshold : kDefaultStanceThresholds[kind];
   const int W = s.lrt_window;
+  double threshold = G;  // the adaptive detector sets its own from the recording
+  if (s.detector == StanceDetectorKind::kAdaptive && s.threshold > 0.0) {
+    out.failure = "stance.threshold does not apply to stance.detector=adaptive (it sets its own; stance.adaptive_offset shifts it)";
+    return out;
+  }
   if (s.detector != StanceDetectorKind::kPaper && s.detector != StanceDetectorKind::kLabels && W < 1) {
     out.failure = "stance.lrt_window must be at least 1 sample";
     return out;
@@ -79,6 +85,18 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       out.stance = std::move(z.zupt);
       break;
     }
+    case StanceDetectorKind::kAdaptive: {
+      out.statistic = shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
+      const auto split = adaptive_split(out.statistic, 0.0);
+      // One state only (no gait in the statistic): a foot that never swings is at rest.
+      if (!split.two_classes || split.separation_dec < s.adaptive_min_separation_dec) {
+        out.threshold = std::numeric_limits<double>::infinity();
+        out.stance.assign(out.statistic.size(), 1);
+        return out;
+      }
+      threshold = stride_threshold(out.statistic, dt, s.adaptive_quantile, s.adaptive_offset_dec).threshold;
+      break;
+    }
     case StanceDetectorKind::kLabels: {
       const std::string name(s.labels.view());
       std::string known;
@@ -101,8 +119,8 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
   }
   // One threshold test for every detector with a statistic (zv[n] = T[n] < G).
   if (!out.statistic.empty()) {
-    out.threshold = G;
-    out.stance = labels_below(out.statistic, G);
+    out.threshold = threshold;
+    out.stance = labels_below(out.statistic, threshold);
   }
   return out;
 }
