@@ -10,8 +10,8 @@ datasets:
     format: xio                    # iez, xio, si or a format description file
     config: C33                    # the table column these walks appear in
     files:
-      - {path: ../shared/datasets/xio/short_walk.csv, true_length: 25}   # m (publisher: about 25 m)
-      - {path: ../shared/datasets/xio/long_walk.csv, true_length: 60}    # m (publisher: about 60 m)
+      - {path: ../shared/datasets/xio/short_walk.csv, truth: {length_m: 25}}   # m (publisher: about 25 m)
+      - {path: ../shared/datasets/xio/long_walk.csv, truth: {length_m: 60}}    # m (publisher: about 60 m)
 # The xio format's defaults (0.0025 s step, timestamped integration, 2 s alignment, 0.1 s
 # detector window) apply first; parameters given here would go over them.
 algorithms:

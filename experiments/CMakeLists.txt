@@ -29,15 +29,7 @@ if(PDR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The dataset catalog (configs/datasets/*.yaml) is compiled in, so `pdrbench datasets` and sweep
-# configs naming a dataset work from any folder; each file is parsed (and checked) at first use.
-file(GLOB catalog_yaml CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/configs/datasets/*.yaml")
-set(PDR_CATALOG_ENTRIES "")
-foreach(f ${catalog_yaml})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${f}")
-  get_filename_component(fname "${f}" NAME)
-  file(READ "${f}" ftext)
-  string(APPEND PDR_CATALOG_ENTRIES "    {\"${fname}\", R\"PDRYAML(${ftext})PDRYAML\"},\n")
-endforeach()
-configure_file(dataset_catalog_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/dataset_catalog_data.cpp" @ONLY)
-target_sources(pdr_experiments PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/dataset_catalog_data.cpp")
+# The dataset descriptions (configs/datasets/*.yaml) are read at run time; the source tree's folder
+# is the last place searched (experiments/dataset_catalog.hpp), after an installed copy.
+set_property(SOURCE dataset_catalog.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  PDR_SOURCE_CATALOG="${PROJECT_SOURCE_DIR}/configs/datasets")

@@ -67,35 +67,74 @@ fs::path project_root(const fs::path& config_file) {
   return dir;
 }
 
-/// {name: gdin}: a catalog dataset, its files found below the data root.
-DatasetSpec read_catalog_dataset(const Reader& r, const YAML::Node& n, const std::string& data_root) {
-  r.keys(n, "a catalog dataset", {"name"});
+/// A described dataset's files, or the first problem of its patterns (at the description's line).
+void add_described_files(DatasetSpec& d, const DatasetEntry& e, const std::string& data_root) {
+  const auto found = find_dataset_files(e, data_root);
+  if (!found.problems.empty()) {
+    const auto& p = found.problems.front();
+    throw datasets::InputError(e.file, p.line, p.text +
+                                                   (e.folder.empty() ? "" : " (the data root is " + data_root +
+                                                       ": set it with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)"));
+  }
+  for (const auto& f : found.files) d.files.push_back({f.path, f.truth});
+}
+
+DatasetSpec described_dataset(const YAML::Node& n, std::shared_ptr<const DatasetEntry> e) {
   DatasetSpec d;
   d.line = Reader::line_of(n);
   d.kind = DatasetKind::kCatalog;
-  d.catalog = r.as<std::string>(n["name"], "name");
-  const auto* e = find_dataset(d.catalog);
+  d.catalog = e->name;
+  d.format = e->format;
+  d.imus = e->imus;
+  d.align_stride = e->truth.align_stride;
+  d.entry = std::move(e);
+  return d;
+}
+
+/// {name: gdin}: a catalog dataset, its files found below the data root.
+DatasetSpec read_catalog_dataset(const Reader& r, const YAML::Node& n, const std::string& data_root) {
+  r.keys(n, "a catalog dataset", {"name"});
+  const auto name = r.as<std::string>(n["name"], "name");
+  const auto* e = find_dataset(name);
   if (!e) {
     std::string names;
     for (const auto& x : dataset_catalog()) names += (names.empty() ? "" : ", ") + x.name;
-    r.fail(n["name"], "unknown dataset '" + d.catalog + "' (the catalog has " + names + ")");
+    std::string dirs;
+    for (const auto& x : catalog_dirs()) dirs += (dirs.empty() ? "" : ", ") + x;
+    r.fail(n["name"], "unknown dataset '" + name + "' (the catalog has " + (names.empty() ? "none" : names) +
+                          "; searched " + (dirs.empty() ? "no folder" : dirs) +
+                          "; add a folder with --catalog DIR or PDR_CATALOG, or name a file with {description: FILE})");
   }
-  d.format = e->format;
-  d.imus = e->imus;
-  d.align_stride = e->align_stride;
-  for (const auto& f : find_dataset_files(*e, data_root)) d.files.push_back({f.path, f.true_length_m});
-  if (d.files.empty())
-    r.fail(n["name"], "no files of dataset " + d.catalog + " in " + data_root + "/" + e->folder +
+  auto d = described_dataset(n, std::make_shared<const DatasetEntry>(*e));
+  const auto found = find_dataset_files(*e, data_root);
+  if (found.files.empty())
+    r.fail(n["name"], "no files of dataset " + name + " in " + found.dir +
                           " (set the data root with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)");
+  add_described_files(d, *e, data_root);
+  return d;
+}
+
+/// {description: my-walks.yaml}: a description file, relative to the sweep's folder.
+DatasetSpec read_description_dataset(const Reader& r, const YAML::Node& n, const std::string& data_root) {
+  r.keys(n, "a described dataset", {"description"});
+  auto path = r.as<std::string>(n["description"], "description");
+  if (!fs::path(path).is_absolute()) path = (fs::path(r.file()).parent_path() / path).lexically_normal().string();
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) r.fail(n["description"], path + " is a folder; description names a dataset description (YAML) file");
+  if (!fs::is_regular_file(path, ec)) r.fail(n["description"], "dataset description " + path + " does not exist");
+  auto e = std::make_shared<const DatasetEntry>(read_dataset_description(path));
+  auto d = described_dataset(n, e);
+  add_described_files(d, *e, data_root);
   return d;
 }
 
 DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& root,
                          const std::optional<std::string>& data_dir, const std::string& data_root) {
   if (n.IsMap() && n["name"] && !n["kind"]) return read_catalog_dataset(r, n, data_root);
+  if (n.IsMap() && n["description"] && !n["kind"]) return read_description_dataset(r, n, data_root);
   DatasetSpec d;
   d.line = Reader::line_of(n);
-  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind (simulated, real, emulated, files) or the name of a catalog dataset");
+  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind (simulated, real, emulated, files), the name of a catalog dataset or a description file ({description: FILE})");
   const auto kind = r.as<std::string>(n["kind"], "kind");
   if (kind == "simulated") {
     d.kind = DatasetKind::kSimulated;
@@ -127,37 +166,24 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
                                             (data_dir ? " (from --data)" : " (use --data DIR to point elsewhere)"));
     if (n["true_length"]) d.true_length_m = r.positive(n["true_length"], "true_length [m]");
   } else if (kind == "files") {
-    d.kind = DatasetKind::kFiles;
-    r.keys(n, "a files dataset", {"kind", "format", "config", "files", "imus"});
-    const auto resolve = [&](const std::string& p) {
-      return fs::path(p).is_absolute() ? p : (root / p).lexically_normal().string();
-    };
-    if (n["format"]) {
-      d.format = r.as<std::string>(n["format"], "format");
-      if (!datasets::parse_file_format(d.format)) d.format = resolve(d.format);  // a description file
-      try {
-        datasets::LoadOptions probe;
-        select_format(d.format, probe);
-      } catch (const std::invalid_argument& e) {
-        r.fail(n["format"], e.what());
-      }
+    // The keys of a dataset description (dataset_catalog.hpp), relative to the project root, plus
+    // `config`: the configuration column its walks appear in; without, a column of its own.
+    auto e = read_description_node(r, n, root.string(), {"kind", "config"});
+    if (!n["config"] && e.name.empty())
+      r.fail(n, "a files dataset without config forms a column of its own: give it a name");
+    if (e.name.empty()) e.name = "files";
+    if (data_dir)  // --data: the listed files' names, in that folder
+      for (auto& f : e.files) f.pattern = (fs::path(*data_dir) / fs::path(f.pattern).filename()).string();
+    auto entry = std::make_shared<const DatasetEntry>(std::move(e));
+    d = described_dataset(n, entry);
+    add_described_files(d, *entry, data_root);
+    if (n["config"]) {
+      d.kind = DatasetKind::kFiles;
+      const auto code = engine::parse_config_code(r.as<std::string>(n["config"], "config"));
+      if (!code) r.fail(n["config"], "config is C<a><g> with range indices 0..3, got " + n["config"].Scalar());
+      d.config = *code;
     }
-    if (!n["config"]) r.fail(n, "a files dataset needs config: the configuration column its walks appear in (e.g. C33)");
-    const auto code = engine::parse_config_code(r.as<std::string>(n["config"], "config"));
-    if (!code) r.fail(n["config"], "config is C<a><g> with range indices 0..3, got " + n["config"].Scalar());
-    d.config = *code;
-    const auto& files = n["files"];
-    if (!files || !files.IsSequence() || files.size() == 0) r.fail(files ? files : n, "files must be a non-empty list of {path, true_length}");
-    for (const auto& f : files) {
-      r.keys(f, "a file entry", {"path", "true_length"});
-      if (!f["path"]) r.fail(f, "a file entry needs a path");
-      DatasetSpec::File e{resolve(r.as<std::string>(f["path"], "path")), std::nullopt};
-      if (data_dir) e.path = (fs::path(*data_dir) / fs::path(e.path).filename()).string();
-      std::error_code ec;
-      if (!fs::is_regular_file(e.path, ec)) r.fail(f["path"], "file " + e.path + " does not exist");
-      if (f["true_length"]) e.true_length_m = r.positive(f["true_length"], "true_length [m]");
-      d.files.push_back(std::move(e));
-    }
+    return d;
   } else {
     r.fail(n["kind"], "unknown dataset kind '" + kind + "' (simulated, real, emulated, files)");
   }
@@ -349,11 +375,11 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   const auto& confs = root["configurations"];
   const auto& ds = root["datasets"];
   const bool catalog_only = ds && ds.IsSequence() && std::all_of(ds.begin(), ds.end(), [](const YAML::Node& d) {
-    return d.IsMap() && d["name"] && !d["kind"];
+    return d.IsMap() && (((d["name"] || d["description"]) && !d["kind"]) || (d["kind"] && !d["config"] && d["kind"].IsScalar() && d["kind"].Scalar() == "files"));
   });
   if (!confs && !catalog_only) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
   if (!confs) {
-    // catalog datasets only: each forms its own column
+    // described datasets only: each forms its own column
   } else if (confs.IsScalar() && confs.Scalar() == "all") {
     for (int a = 0; a < 4; ++a)
       for (int g = 0; g < 4; ++g) c.configurations.push_back({a, g});

@@ -14,6 +14,7 @@
 #include "datasets/csv_format.hpp"
 #include "engine/algorithm.hpp"
 #include "engine/mpu6050.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "reports/sweep.hpp"
 
 namespace pdr::experiments {
@@ -34,17 +35,18 @@ struct DatasetSpec {
   std::string path;               ///< resolved (absolute or relative to the working folder)
   std::optional<double> true_length_m;  ///< D_T override; 22.1 m otherwise
   bool strict_timestamps = false;       ///< time going back or jumping is an error (run --strict-time)
-  // files: listed recordings in any --format layout (e.g. the x-io walks), analysed as `config`
+  // files: listed recordings in any --format layout (e.g. the x-io walks), in the column
+  // `config`; catalog: a described dataset ({name: gdin}, {description: FILE}, or a `files`
+  // dataset without config), its walks in a column of their own, named after it
   struct File {
-    std::string path;                     ///< resolved like `path`
-    std::optional<double> true_length_m;  ///< D_T of this walk [m]
+    std::string path;     ///< resolved like `path`
+    DeclaredTruth truth;  ///< what its description says of its truth (dataset_catalog.hpp)
   };
   std::vector<File> files;
   std::string format = "auto";            ///< iez, xio, si, auto or a resolved description file
-  engine::RangeConfig config;             ///< the configuration column these walks appear in
-  // catalog: a dataset of configs/datasets/ by name ({name: gdin}); its files are found below
-  // the data root and its walks form a column of their own, named after it
-  std::string catalog;
+  engine::RangeConfig config;             ///< files: the configuration column these walks appear in
+  std::string catalog;                    ///< catalog: the dataset's name (its column)
+  std::shared_ptr<const DatasetEntry> entry;  ///< files and catalog: the description
   int align_stride = 3;                   ///< footstep truth: heading aligned on this stride
 };
 

@@ -1,32 +1,44 @@
 #pragma once
-// The dataset catalog (configs/datasets/*.yaml, compiled into the binary): one entry per public
-// dataset with ground truth. Every key of an entry:
+// Dataset descriptions (YAML, read at run time): the six shipped ones in configs/datasets/ and a
+// user's anywhere. Every key (docs/usage/datasets.md):
 //
-//   name: gdin                      # also the --format name of its files
+//   name: gdin                      # the dataset's column in the tables
 //   title: ...                      # one line
 //   origin: "GitHub repository owner/name, folder ..."   # where a user gets it (public)
 //   licence: MIT
 //   citation: ...
-//   folder: gdin                    # below the data root
-//   files: ["SensorConnectData_*.csv"]          # globs (* ? [..]) or {path, true_length}
-//   format: gdin                    # iez, xio, gdin, gaitmap, fgo, pyshoe-vicon
-//   imus: [1]                       # which IMU (gaitmap: 1 left, 2 right foot)
-//   rate: 200 # Hz
-//   ground_truth: {kind: footsteps, source: ..., align_stride: 3}  # trajectory | footsteps | closed_loop | length
-//   true_length: 22.1 # m         # optional; else from the ground truth
-//   closed_loop: false
-//   flat_floor: true                # the floor is level (for a level-floor constraint)
+//   folder: gdin                    # files below the data root; without it, beside the description
+//   files: ["SensorConnectData_*.csv"]   # one glob or a list: globs (* ? [..]), paths, or
+//                                        # {path: ..., truth: {length_m: 25}} with a truth of its own
+//   format: gdin                    # a built-in name, or a format file relative to the description
+//   imus: [1]                       # which IMU of a file holding several (gaitmap: 1 left, 2 right foot)
+//   rate: 200 # Hz                  # optional
+//   floor: flat                     # flat | uneven: the floor is level (for a level-floor constraint)
+//   truth:                          # what is known of the true motion; none: no truth figure
+//     kind: footsteps               # trajectory | footsteps (loaded by the format), closed_loop, length;
+//                                   # optional: closed_loop and length_m imply it
+//     closed_loop: true             # the walker ends where the walk started
+//     length_m: 22.1 # m            # the walk's length (EP and ED, paper eqs. 30-31)
+//     source: ...                   # where the truth comes from, in words
+//     align_stride: 3               # footsteps: heading aligned on stride 0 -> this stride
 //   published:                      # the owners' figures, each with where it comes from
 //     - {metric: footstep_error_mean_m, value: 0.31 | per_file: {FILE: value}, method: ..., source: ...}
 //
 // Unknown keys are errors naming file:line. The data root is --data-root, else $PDR_DATA_ROOT,
-// else ../shared/datasets relative to the working folder.
+// else ../shared/datasets relative to the working folder. The catalog is every description
+// found in the catalog folders (catalog_dirs), the first of a name winning.
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
+#include "datasets/recording.hpp"
+
 namespace pdr::experiments {
+
+class YamlReader;
 
 struct PublishedFigure {
   std::string metric;  ///< a key of walk's ground_truth object (e.g. ate_2d_m) or EP / abs_ED
@@ -36,29 +48,54 @@ struct PublishedFigure {
   std::string source;
 };
 
+/// What a description says of the true motion (`truth:`), for the dataset or one file.
+struct DeclaredTruth {
+  std::string kind;      ///< trajectory, footsteps, closed_loop, length; empty: none
+  std::string source;    ///< in words
+  int align_stride = 3;  ///< footsteps: heading aligned on stride 0 -> this stride
+  std::optional<double> length_m;
+  bool closed_loop = false;
+  std::string from;      ///< "FILE:LINE" of the description key that said it (walk's output)
+};
+
 struct CatalogFile {
-  std::string pattern;                  ///< glob relative to the dataset folder
-  std::optional<double> true_length_m;  ///< D_T of the files it matches [m]
+  std::string pattern;                  ///< glob or path relative to the dataset's folder
+  std::size_t line = 0;                 ///< in the description (messages)
+  std::optional<DeclaredTruth> truth;   ///< this file's own truth, over the dataset's
 };
 
 struct DatasetEntry {
-  std::string file;  ///< the catalog file it came from (messages)
-  std::string name, title, origin, licence, citation, folder, format;
+  std::string file;    ///< the description it came from (messages)
+  std::string name, title, origin, licence, citation;
+  std::string folder;  ///< below the data root; empty: `base_dir`
+  std::string base_dir;  ///< where files without `folder` are found (the description's folder)
+  std::string format;  ///< a built-in name or the resolved path of a format file
   std::vector<CatalogFile> files;
   std::vector<int> imus{1};
-  double rate_hz = 0.0;
-  std::string truth_kind;   ///< trajectory, footsteps, closed_loop, length
-  std::string truth_source;
-  int align_stride = 3;     ///< footsteps: heading aligned on stride 0 -> this stride
-  std::optional<double> true_length_m;
-  bool closed_loop = false;
+  std::optional<double> rate_hz;
+  DeclaredTruth truth;
   bool flat_floor = false;
   std::vector<PublishedFigure> published;
 };
 
-/// Parses one catalog file; throws datasets::InputError naming file:line.
-DatasetEntry parse_catalog_entry(const std::string& text, const std::string& file);
-/// The compiled-in catalog, in name order.
+/// Parses one description; relative paths (format file, files) resolve against `base_dir`
+/// (default: the folder of `file`). Throws datasets::InputError naming file:line.
+DatasetEntry parse_catalog_entry(const std::string& text, const std::string& file, const std::string& base_dir = {});
+/// Reads and parses a description file.
+DatasetEntry read_dataset_description(const std::string& path);
+/// The keys of a description, read from a YAML map (a sweep's inline `files` dataset takes
+/// them too, plus the `extra` keys its reader handles itself).
+DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& n, const std::string& base_dir,
+                                   std::initializer_list<const char*> extra = {});
+
+/// Folders searched for descriptions, in order: those set with set_catalog_dirs (--catalog),
+/// $PDR_CATALOG (':'-separated), the installed share/pdrbench/configs/datasets beside the
+/// executable's bin/, then the source tree's configs/datasets. The first two must exist.
+std::vector<std::string> catalog_dirs();
+/// The --catalog folders (replacing any set before).
+void set_catalog_dirs(const std::vector<std::string>& dirs);
+/// Every description of the catalog folders, in name order (first of a name wins). Throws
+/// datasets::InputError for a bad description or a missing --catalog / PDR_CATALOG folder.
 const std::vector<DatasetEntry>& dataset_catalog();
 /// The entry of that name, or nullptr.
 const DatasetEntry* find_dataset(const std::string& name);
@@ -66,11 +103,29 @@ const DatasetEntry* find_dataset(const std::string& name);
 /// --data-root, else $PDR_DATA_ROOT, else ../shared/datasets (relative to the working folder).
 std::string resolve_data_root(const std::optional<std::string>& cli);
 
-/// The files of `e` below `root`, sorted, with the true length that applies to each.
+/// One file of a dataset, with the truth that applies to it (its own, else the dataset's).
 struct FoundFile {
   std::string path;
-  std::optional<double> true_length_m;
+  DeclaredTruth truth;
 };
-std::vector<FoundFile> find_dataset_files(const DatasetEntry& e, const std::string& root);
+struct FileProblem {
+  std::size_t line = 0;  ///< of the pattern in the description
+  std::string text;      ///< "glob '*.txt' matches no file in DIR", "DIR/x.csv is a folder, not a file", ...
+};
+struct FoundFiles {
+  std::vector<FoundFile> files;        ///< in the order of the patterns, a glob's in name order
+  std::string dir;                     ///< the folder searched
+  std::vector<FileProblem> problems;   ///< a pattern that found nothing, a folder, a missing file
+};
+/// The files of `e`: below `root`/folder, or below its base_dir without a folder.
+FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root);
+
+/// The truth of the file of `e` whose pattern matches `path`'s file name (its own, else the
+/// dataset's); nullopt when no pattern matches.
+std::optional<DeclaredTruth> truth_for_file(const DatasetEntry& e, const std::string& path);
+
+/// Gives `rec` the declared truth when its format loaded none (a user's format): a length, or
+/// a closed loop; also sets its walk length from `truth.length_m`.
+void apply_declared_truth(datasets::Recording& rec, const DeclaredTruth& truth);
 
 }  // namespace pdr::experiments

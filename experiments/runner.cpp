@@ -251,10 +251,12 @@ Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
       datasets::LoadOptions o;
       select_format(ds.format, o);
       o.imu = ref.imu;
-      o.true_length_m = ds.files[ref.walk_index].true_length_m;
+      const auto& truth = ds.files[ref.walk_index].truth;
+      o.true_length_m = truth.length_m;
       o.strict_timestamps = ds.strict_timestamps;
       auto loaded = datasets::load_with_format(ref.path, o);
       rec = std::move(loaded.recording);
+      apply_declared_truth(rec, truth);
       m.format = std::move(loaded.format);
       break;
     }
@@ -311,11 +313,12 @@ reports::SweepResults results_skeleton(const SweepConfig& c) {
       for (const auto& f : d.files) s += " " + f.path;
       p.datasets.push_back(s);
     } else if (d.kind == DatasetKind::kCatalog) {
-      const auto* e = find_dataset(d.catalog);
-      p.datasets.push_back("catalog " + d.catalog + ": " + std::to_string(d.files.size()) + " files (" + e->origin + ")");
+      const auto& e = d.entry;
+      p.datasets.push_back("catalog " + d.catalog + ": " + std::to_string(d.files.size()) + " files (" +
+                           (e->origin.empty() ? "described in " + e->file : e->origin) + ")");
       if (std::find(r.configurations.begin(), r.configurations.end(), d.catalog) == r.configurations.end())
         r.configurations.push_back(d.catalog);
-      reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth_kind, {}};
+      reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind, {}};
       for (const auto& f : e->published) {
         reports::PublishedFigure pf{f.metric, f.value, {}, f.method, f.source};
         for (const auto& [file, v] : f.per_file) pf.per_file.emplace_back(file, v);

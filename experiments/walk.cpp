@@ -4,7 +4,10 @@
 #include <stdexcept>
 
 #include "datasets/input_error.hpp"
+#include <filesystem>
+
 #include "engine/metrics.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "engine/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/algorithm_params.hpp"
@@ -69,17 +72,55 @@ nlohmann::json time_report(const std::string& file, const datasets::Recording& r
 
 }  // namespace
 
-datasets::LoadedRecording load_walk(const WalkInput& in) {
+namespace {
+/// --dataset: a description file, else a catalog name.
+DatasetEntry walk_dataset(const std::string& name_or_path) {
+  std::error_code ec;
+  if (std::filesystem::exists(name_or_path, ec)) return read_dataset_description(name_or_path);
+  if (const auto* e = find_dataset(name_or_path)) return *e;
+  std::string names;
+  for (const auto& x : dataset_catalog()) names += (names.empty() ? "" : ", ") + x.name;
+  throw std::invalid_argument("--dataset '" + name_or_path + "' is neither a description file nor a catalog dataset (" +
+                              (names.empty() ? "the catalog is empty" : names) + ")");
+}
+}  // namespace
+
+datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from) {
   datasets::LoadOptions load;
   load.imu = in.imu;
   load.true_length_m = in.true_length_m;
   load.strict_timestamps = in.strict_time;
-  select_format(in.format, load);
+  std::optional<DeclaredTruth> declared;
+  std::string format = in.format;
+  if (!in.dataset.empty()) {
+    const auto e = walk_dataset(in.dataset);
+    if (in.format != "auto")
+      throw std::invalid_argument("--dataset " + in.dataset + " brings its format (" + e.format + "); leave out --format");
+    format = e.format;
+    declared = truth_for_file(e, in.file);
+    if (!declared) {
+      std::string patterns;
+      for (const auto& p : e.files) patterns += (patterns.empty() ? "" : ", ") + p.pattern;
+      throw std::invalid_argument(in.file + " matches none of the files of dataset " + e.name + " (" + patterns +
+                                  ", described in " + e.file + ")");
+    }
+    if (!load.true_length_m) load.true_length_m = declared->length_m;
+  }
+  select_format(format, load);
   if (!in.config.empty()) {
     load.config = engine::parse_config_code(in.config);
     if (!load.config) throw std::invalid_argument("unknown configuration '" + in.config + "' (C00 .. C33)");
   }
-  return datasets::load_with_format(in.file, load);
+  auto loaded = datasets::load_with_format(in.file, load);
+  if (declared) apply_declared_truth(loaded.recording, *declared);
+  if (truth_from) {
+    const bool own = !std::holds_alternative<std::monostate>(loaded.recording.truth);
+    *truth_from = in.true_length_m ? "--true-length" : declared && !declared->from.empty() ? "dataset description " + declared->from
+                  : own && !in.dataset.empty()                               ? "dataset " + in.dataset + ", read by its format"
+                  : own                                                      ? "the format " + loaded.format.name
+                                                                             : "none";
+  }
+  return loaded;
 }
 
 void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
@@ -110,7 +151,7 @@ void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const 
 }  // namespace
 
 WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
-                     const std::string& format_name) {
+                     const std::string& format_name, const std::string& truth_from) {
   WalkOutcome out;
   const auto time_steps = time_report(file, rec, a, out.warnings);
   out.result = a.run(datasets::run_input(rec));
@@ -141,6 +182,7 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["time_steps"] = time_steps;
   add_pyshoe_metric(j, rec, result);
   j["ground_truth"] = truth_report(rec, result);
+  if (!truth_from.empty()) j["ground_truth"]["from"] = truth_from;
   return out;
 }
 

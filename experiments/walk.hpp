@@ -20,10 +20,14 @@ struct WalkInput {
   std::string config;           ///< C<a><g> overriding the file name; empty = from the file
   std::optional<double> true_length_m;  ///< D_T; 22.1 m otherwise
   bool strict_time = false;
+  /// A dataset description file or a catalog name: its format, and the truth of the file of it
+  /// whose pattern FILE's name matches (dataset_catalog.hpp). Empty: none.
+  std::string dataset;
 };
 
 /// Reads the recording; throws datasets::InputError / std::invalid_argument on bad input.
-datasets::LoadedRecording load_walk(const WalkInput& in);
+/// `truth_from`, when given, receives where the recording's truth was taken from, in words.
+datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from = nullptr);
 
 /// Sets `a` (from make_algorithm_or_throw) in walk's order: the parameter file's values
 /// (configs/algorithms.yaml layout; empty = none), then the format's settings (when `format` is
@@ -46,7 +50,8 @@ struct WalkOutcome {
 
 /// Runs `a` on `rec`. `file` names the recording in the record and the messages; `format_name`
 /// is the format it was read in (null in the record when empty, e.g. a Python user's arrays).
+/// `truth_from` (load_walk's) goes into the record's ground_truth object as "from".
 WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
-                     const std::string& format_name);
+                     const std::string& format_name, const std::string& truth_from = {});
 
 }  // namespace pdr::experiments

@@ -8,11 +8,10 @@ files: [imuMeasLeft.csv, imuMeasRight.csv]
 format: fgo
 imus: [1]
 rate: 60 # Hz
-ground_truth:
+truth:
   kind: trajectory
   source: positionGt.csv, both feet per IMU sample (m, z down; read as z up)
-closed_loop: false
-flat_floor: true
+floor: flat
 published:
   - metric: h_err_start_aligned_m
     per_file: {imuMeasRight.csv: 0.446, imuMeasLeft.csv: 1.788}  # m

@@ -8,11 +8,10 @@ files: [imu_sample.csv]
 format: gaitmap
 imus: [1, 2]  # 1 = left_sensor, 2 = right_sensor
 rate: 204.8 # Hz
-ground_truth:
+truth:
   kind: trajectory
   source: mocap_sample.csv, the toe marker of each foot at 100 Hz (mm, z up), the marker the owners score
-closed_loop: false
-flat_floor: true
+floor: flat
 published:
   - metric: max_dist_error_m
     value: 0.102

@@ -8,12 +8,11 @@ files: ["SensorConnectData_[0-9][0-9].csv"]
 format: gdin
 imus: [1]
 rate: 200 # Hz (walks 31-40; walks 42-45 are 250 Hz filter output)
-ground_truth:
+truth:
   kind: footsteps
   source: "<walk>.gcp.csv, the floor position of every footfall of the instrumented foot, measured on a tiled floor"
   align_stride: 3
-closed_loop: false
-flat_floor: true
+floor: flat
 published:
   - metric: footstep_error_mean_m
     per_file: {SensorConnectData_31.csv: 0.3122, SensorConnectData_32.csv: 0.5368, SensorConnectData_33.csv: 1.1683,

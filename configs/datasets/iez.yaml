@@ -1,6 +1,6 @@
 # The paper's prototype walks: 14 public walks of the 22.1 m closed rectangle, two MPU-6050 in one
-# box on a foot (raw counts, ranges from the file name). Keys of every catalog file: see
-# experiments/dataset_catalog.hpp.
+# box on a foot (raw counts, ranges from the file name). Every key of a dataset
+# description: docs/usage/datasets.md.
 name: iez
 title: Real walks of the paper's prototype (two MPU-6050 on one foot)
 origin: "GitHub repository pajaraca/IEZ, folder dataset/"
@@ -11,12 +11,12 @@ files: ["conf-*.csv"]
 format: iez
 imus: [1, 2]
 rate: 100 # Hz, nominal (jittered integer-ms timestamps)
-ground_truth:
+truth:
   kind: length
   source: the course's known length; the walk starts and ends at the same point
-true_length: 22.1 # m
-closed_loop: true
-flat_floor: true
+  closed_loop: true
+  length_m: 22.1 # m
+floor: flat
 published:
   - metric: EP
     value: 0.00982

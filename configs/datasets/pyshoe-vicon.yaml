@@ -8,11 +8,10 @@ files: ["*.mat"]
 format: pyshoe-vicon
 imus: [1]
 rate: 200 # Hz
-ground_truth:
+truth:
   kind: trajectory
   source: VICON foot position per IMU sample (variable gt, m, z up)
-closed_loop: false
-flat_floor: false  # walking, running, stairs and crawling in one motion-capture area
+floor: uneven  # walking, running, stairs and crawling in one motion-capture area
 published:
   - metric: armse_2d_m
     value: 0.054

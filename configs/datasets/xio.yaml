@@ -5,16 +5,16 @@ licence: MIT
 citation: x-io Technologies, Gait-Tracking (GitHub repository xioTechnologies/Gait-Tracking)
 folder: xio
 files:
-  - {path: short_walk.csv, true_length: 25}  # m, the publisher's "about 25 m"
-  - {path: long_walk.csv, true_length: 60}   # m, "about 60 m"
+  - {path: long_walk.csv, truth: {length_m: 60}}   # m (the publisher's "about 60 m")
+  - {path: short_walk.csv, truth: {length_m: 25}}  # m ("about 25 m")
 format: xio
 imus: [1]
 rate: 400 # Hz, nominal (uneven steps: integrated with the timestamps)
-ground_truth:
+truth:
   kind: closed_loop
   source: the walker returns to the starting point (publisher's README)
-closed_loop: true
-flat_floor: true
+  closed_loop: true
+floor: flat
 published:
   - metric: final_displacement_3d_m
     per_file: {short_walk.csv: 0.082, long_walk.csv: 0.421}  # m

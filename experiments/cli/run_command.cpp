@@ -6,6 +6,7 @@
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/config.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "experiments/interrupt.hpp"
 #include "experiments/results.hpp"
 #include "experiments/runner.hpp"
@@ -23,11 +24,13 @@ struct RunCli {
   std::string data;
   std::string data_root;
   std::string shard;
+  std::vector<std::string> catalogs;
   bool strict_time = false;
 };
 
 int run(const RunCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  experiments::set_catalog_dirs(o.catalogs);
   auto config = experiments::load_sweep_config(o.config, o.data.empty() ? std::nullopt : std::optional(o.data),
                                                o.data_root.empty() ? std::nullopt : std::optional(o.data_root));
   for (auto& d : config.datasets) d.strict_timestamps = o.strict_time;
@@ -40,6 +43,7 @@ int run(const RunCli& o) {
   ro.command_line = "pdrbench run " + o.config + (o.out.empty() ? "" : " --out " + o.out) +
                     (o.threads ? " --threads " + std::to_string(o.threads) : "") +
                     (o.data.empty() ? "" : " --data " + o.data) + (o.data_root.empty() ? "" : " --data-root " + o.data_root) + (o.shard.empty() ? "" : " --shard " + o.shard) +
+                    [&] { std::string c; for (const auto& d : o.catalogs) c += " --catalog " + d; return c; }() +
                     (o.strict_time ? " --strict-time" : "");
   auto results = experiments::run_sweep(config, ro);
   const auto t1 = std::chrono::steady_clock::now();
@@ -67,6 +71,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--threads,-j", o->threads, "Worker threads (default: all cores)");
   sub->add_option("--data", o->data, "Folder of real walks, replacing the path of every real and emulated dataset");
   sub->add_option("--data-root", o->data_root, "Folder of the catalog datasets (default $PDR_DATA_ROOT, else ../shared/datasets)");
+  sub->add_option("--catalog", o->catalogs, "Also read the dataset descriptions (*.yaml) of this folder, before the shipped ones (repeatable; also PDR_CATALOG)");
   sub->add_option("--shard", o->shard, "Run only slice K of N of the job list (K/N, 1-based); combine with `pdrbench merge`");
   sub->add_flag("--strict-time", o->strict_time, "Timestamps going back or jumping in a real walk are an error, not a warning");
   sub->callback([o, &exit_code] { exit_code = run(*o); });

@@ -4,6 +4,7 @@
 
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "experiments/walk.hpp"
 
 namespace pdr::cli {
@@ -16,6 +17,7 @@ struct WalkOptions {
   std::vector<std::string> settings;
   std::string params;  ///< parameter file (configs/algorithms.yaml layout)
   std::optional<double> true_length;  ///< D_T; else the format's truth, else the circuit's 22.1 m
+  std::vector<std::string> catalogs;  ///< --catalog folders, for --dataset NAME
 };
 
 void write_trajectory(const std::string& path, const datasets::Recording& rec, const engine::RunResult& result) {
@@ -34,10 +36,12 @@ void write_trajectory(const std::string& path, const datasets::Recording& rec, c
 
 int run_walk(WalkOptions o) {
   o.input.true_length_m = o.true_length;
+  experiments::set_catalog_dirs(o.catalogs);
   auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);  // an unknown id before any reading
-  const auto loaded = experiments::load_walk(o.input);
+  std::string truth_from;
+  const auto loaded = experiments::load_walk(o.input, &truth_from);
   experiments::configure_walk_algorithm(*algorithm, &loaded.format, o.params, o.settings, &loaded.recording);
-  const auto walk = experiments::run_walk(*algorithm, loaded.recording, o.input.file, loaded.format.name);
+  const auto walk = experiments::run_walk(*algorithm, loaded.recording, o.input.file, loaded.format.name, truth_from);
   for (const auto& w : walk.warnings) std::cerr << "pdrbench: warning: " << w << "\n";
   if (!walk.failure.empty()) {
     std::cerr << "pdrbench: " << walk.failure << "\n";
@@ -57,6 +61,8 @@ void add_walk_command(CLI::App& app, int& exit_code) {
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
   sub->add_option("--config,-c", o->input.config, "Range configuration C<a><g>, overriding the file name");
   sub->add_option("--format", o->input.format, "File format: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon; see `pdrbench datasets`), or a format description (YAML) file");
+  sub->add_option("--dataset", o->input.dataset, "A dataset description (YAML) file or catalog name: its format, and the truth of the file of it FILE matches");
+  sub->add_option("--catalog", o->catalogs, "Also read the dataset descriptions (*.yaml) of this folder (repeatable; also PDR_CATALOG)");
   sub->add_option("--params", o->params, "Algorithm parameter file in field units (e.g. configs/algorithms.yaml)");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);

@@ -100,7 +100,7 @@ TEST_CASE("runner: a file format's algorithm defaults apply first, the sweep's p
   // detector window; listing them again must change nothing, overriding one must.
   const std::string file = pdr::test::shared_file("datasets/xio/short_walk.csv");
   const std::string head = "datasets: [{kind: files, format: xio, config: C33, files: [{path: " + file +
-                           ", true_length: 25}]}]\nconfigurations: [C33]\nalgorithms:\n";
+                           ", truth: {length_m: 25}}]}]\nconfigurations: [C33]\nalgorithms:\n";
   const auto run = [&](const std::string& algorithms) {
     const auto c = parse_sweep_config(head + algorithms, std::string(PDR_SOURCE_DIR) + "/configs/t.yaml");
     return run_sweep(c, RunOptions{}).walks.at(0);
