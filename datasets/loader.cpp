@@ -43,7 +43,9 @@ std::string sibling(const std::string& path, const std::string& name) {
 void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) {
   const double end_s = r.samples.back().t_s;
   switch (f) {
-    case FileFormat::kIez: r.truth = LengthTruth{r.true_length_m, true}; return;
+    case FileFormat::kIez:  // the course's length comes from the dataset (configs/datasets/iez.yaml)
+      if (r.true_length_m) r.truth = LengthTruth{*r.true_length_m, true};
+      return;
     case FileFormat::kXio: r.truth = ClosedLoopTruth{}; return;
     case FileFormat::kGdin: {
       const auto stem = fs::path(path).stem().string();
@@ -113,7 +115,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
     const auto kind = o.format != FileFormat::kAuto ? o.format : parse_file_format(format.name).value_or(FileFormat::kAuto);
     attach_truth(rec, kind, path, o.imu);
     if (o.true_length_m) rec.true_length_m = *o.true_length_m;  // the user's D_T wins over the truth's
-    if (auto* l = std::get_if<LengthTruth>(&rec.truth)) l->length_m = rec.true_length_m;
+    if (auto* l = std::get_if<LengthTruth>(&rec.truth); l && rec.true_length_m) l->length_m = *rec.true_length_m;
   }
   return out;
 }

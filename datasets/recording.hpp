@@ -30,7 +30,7 @@ struct Recording {
   std::optional<engine::RangeConfig> config;  ///< known for the prototype's files
   engine::ImuSeries samples;                  ///< SI, timestamps kept [s]
   ClipCounts clipped;
-  double true_length_m = 22.1;  ///< D_T of eq. (30)-(31)
+  std::optional<double> true_length_m;  ///< D_T of eq. (30)-(31), when the truth gives one
   GroundTruth truth;            ///< what the dataset knows of the true motion (monostate: nothing)
   /// Per-sample stance labels stored with the recording, by variable name (e.g. PyShoe's
   /// `zv_shoe_opt`, a CSV column), 1 = at rest; each as long as `samples`.

@@ -206,7 +206,7 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
 
   out.push_back(static_cast<double>(n));
   out.push_back(heading * engine::kDegPerRad);
-  out.push_back(rec.true_length_m / walking);
+  out.push_back(rec.true_length_m.value_or(std::numeric_limits<double>::quiet_NaN()) / walking);  // NaN: no length
   out.push_back(t_med);
   out.push_back(tsd);
   out.push_back(120.0 / t_med);
@@ -286,7 +286,7 @@ std::vector<double> measure_signature(const Recording& rec, const engine::Algori
   out.push_back(median(collect([](const S& s) { return s.speed; }, inner)));
   out.push_back(median(collect([](const S& s) { return s.rise; }, inner)));
   out.push_back(median(collect([](const S& s) { return s.hook; }, inner)));
-  out.push_back(engine::compute_metrics(p, rec.true_length_m).ED);
+  out.push_back(engine::compute_metrics(p, rec.true_length_m).ED.value_or(std::numeric_limits<double>::quiet_NaN()));
   return out;
 }
 

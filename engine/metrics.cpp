@@ -4,7 +4,7 @@
 
 namespace pdr::engine {
 
-WalkMetrics compute_metrics(const std::vector<Vec3>& n_pos, double true_length_m) {
+WalkMetrics compute_metrics(const std::vector<Vec3>& n_pos, std::optional<double> true_length_m) {
   WalkMetrics m;
   if (n_pos.empty()) return m;
   for (std::size_t k = 1; k < n_pos.size(); ++k)
@@ -12,8 +12,9 @@ WalkMetrics compute_metrics(const std::vector<Vec3>& n_pos, double true_length_m
   m.final_position = n_pos.back() - n_pos.front();
   m.D_if = std::hypot(m.final_position.x(), m.final_position.y());
   m.displacement_3d = m.final_position.norm();
-  m.EP = m.D_if / true_length_m;
-  m.ED = (true_length_m - m.D_E) / true_length_m;
+  if (!true_length_m) return m;
+  m.EP = m.D_if / *true_length_m;
+  m.ED = (*true_length_m - m.D_E) / *true_length_m;
   return m;
 }
 

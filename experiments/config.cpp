@@ -165,6 +165,8 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
       r.fail(n["path"] ? n["path"] : n, "data folder " + d.path + " does not exist" +
                                             (data_dir ? " (from --data)" : " (use --data DIR to point elsewhere)"));
     if (n["true_length"]) d.true_length_m = r.positive(n["true_length"], "true_length [m]");
+    // The prototype's walks: the course of the paper's own description (configs/datasets/iez.yaml).
+    else if (const auto* iez = find_dataset("iez")) d.true_length_m = iez->truth.length_m;
   } else if (kind == "files") {
     // The keys of a dataset description (dataset_catalog.hpp), relative to the project root, plus
     // `config`: the configuration column its walks appear in; without, a column of its own.

@@ -33,7 +33,7 @@ struct DatasetSpec {
   double length_m = 22.1;         ///< true circuit length D_T [m]
   // real and emulated: a folder of prototype files conf-<a1><g1><a2><g2>-*.csv
   std::string path;               ///< resolved (absolute or relative to the working folder)
-  std::optional<double> true_length_m;  ///< D_T override; 22.1 m otherwise
+  std::optional<double> true_length_m;  ///< D_T; else the iez description's course
   bool strict_timestamps = false;       ///< time going back or jumping is an error (run --strict-time)
   // files: listed recordings in any --format layout (e.g. the x-io walks), in the column
   // `config`; catalog: a described dataset ({name: gdin}, {description: FILE}, or a `files`

@@ -316,10 +316,16 @@ std::optional<DeclaredTruth> truth_for_file(const DatasetEntry& e, const std::st
   return std::nullopt;
 }
 
+const DatasetEntry* catalog_entry_for(const std::string& path, const std::string& format_name) {
+  for (const auto& e : dataset_catalog())
+    if (e.format == format_name && truth_for_file(e, path)) return &e;
+  return nullptr;
+}
+
 void apply_declared_truth(datasets::Recording& rec, const DeclaredTruth& truth) {
   if (truth.length_m) rec.true_length_m = *truth.length_m;
   if (!std::holds_alternative<std::monostate>(rec.truth)) {
-    if (auto* l = std::get_if<datasets::LengthTruth>(&rec.truth)) l->length_m = rec.true_length_m;
+    if (auto* l = std::get_if<datasets::LengthTruth>(&rec.truth); l && rec.true_length_m) l->length_m = *rec.true_length_m;
     return;
   }
   if (truth.length_m) rec.truth = datasets::LengthTruth{*truth.length_m, truth.closed_loop};

@@ -124,6 +124,10 @@ FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root);
 /// dataset's); nullopt when no pattern matches.
 std::optional<DeclaredTruth> truth_for_file(const DatasetEntry& e, const std::string& path);
 
+/// The catalog dataset read in format `format_name` with a file pattern matching `path`'s name
+/// (a prototype file conf-*.csv: iez, the paper's course), or nullptr.
+const DatasetEntry* catalog_entry_for(const std::string& path, const std::string& format_name);
+
 /// Gives `rec` the declared truth when its format loaded none (a user's format): a length, or
 /// a closed loop; also sets its walk length from `truth.length_m`.
 void apply_declared_truth(datasets::Recording& rec, const DeclaredTruth& truth);

@@ -21,8 +21,6 @@ using reports::SweepResults;
 
 namespace {
 
-double metric_value(const reports::WalkRecord& w, Metric m) { return m == Metric::kEP ? w.EP : std::abs(w.ED); }
-
 stats::OutlierSettings outlier_settings(const reports::StatisticsOptions& o) {
   stats::OutlierSettings s;
   s.k = o.outlier_k;
@@ -38,8 +36,8 @@ MetricStats metric_stats(const std::vector<const reports::WalkRecord*>& walks, M
   std::vector<double> x;
   std::vector<const reports::WalkRecord*> ok;
   for (const auto* w : walks)
-    if (w->ok()) {
-      x.push_back(metric_value(*w, m));
+    if (const auto v = metric_of(*w, m); v && w->ok()) {  // a walk without a length has no EP/ED
+      x.push_back(*v);
       ok.push_back(w);
     }
   s.n_valid = x.size();

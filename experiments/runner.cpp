@@ -241,6 +241,7 @@ Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
       o.format = datasets::FileFormat::kIez;
       o.imu = ref.imu;
       o.config = ref.config;
+      o.true_length_m = ds.true_length_m;
       o.strict_timestamps = ds.strict_timestamps;
       rec = datasets::load_recording(ref.path, o);
       break;
@@ -414,7 +415,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         w.failure = run.diag.failure;
       } else {
         const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
-        w.EP = m.EP;
+        w.EP = m.EP;  // none without a walk length (walks.csv leaves them empty)
         w.ED = m.ED;
         w.distance_m = m.D_E;
         w.displacement_m = m.D_if;

@@ -67,7 +67,8 @@ TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResu
   }
   if (std::holds_alternative<datasets::ClosedLoopTruth>(rec.truth))
     return {{"final_displacement_2d_m", m.D_if}, {"final_displacement_3d_m", m.displacement_3d}};
-  if (std::holds_alternative<datasets::LengthTruth>(rec.truth)) return {{"EP", m.EP}, {"abs_ED", std::abs(m.ED)}};
+  if (std::holds_alternative<datasets::LengthTruth>(rec.truth) && m.EP && m.ED)
+    return {{"EP", *m.EP}, {"abs_ED", std::abs(*m.ED)}};
   return {};
 }
 

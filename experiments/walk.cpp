@@ -112,6 +112,8 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
     if (!load.config) throw std::invalid_argument("unknown configuration '" + in.config + "' (C00 .. C33)");
   }
   auto loaded = datasets::load_with_format(in.file, load);
+  if (!declared && !in.true_length_m)  // a file of a catalog dataset takes its truth (iez: the course)
+    if (const auto* e = catalog_entry_for(in.file, loaded.format.name)) declared = truth_for_file(*e, in.file);
   if (declared) apply_declared_truth(loaded.recording, *declared);
   if (truth_from) {
     const bool own = !std::holds_alternative<std::monostate>(loaded.recording.truth);
@@ -173,11 +175,14 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["updates"] = result.diag.updates;
   j["final_position"] = {m.final_position.x(), m.final_position.y(), m.final_position.z()};
   j["distance_m"] = m.D_E;
-  j["EP"] = m.EP;
-  j["ED"] = m.ED;
+  j["EP"] = m.EP ? nlohmann::json(*m.EP) : nlohmann::json(nullptr);
+  j["ED"] = m.ED ? nlohmann::json(*m.ED) : nlohmann::json(nullptr);
+  if (!m.EP)  // never a default course: say why
+    j["EP_ED_missing"] = std::string("no walk length: the truth is ") + datasets::truth_kind(rec.truth) +
+                         "; give --true-length M, or truth.length_m in a dataset description (--dataset)";
   j["displacement_2d_m"] = m.D_if;
   j["displacement_3d_m"] = m.displacement_3d;
-  j["true_length_m"] = rec.true_length_m;
+  j["true_length_m"] = rec.true_length_m ? nlohmann::json(*rec.true_length_m) : nlohmann::json(nullptr);
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
   j["time_steps"] = time_steps;
   add_pyshoe_metric(j, rec, result);

@@ -88,8 +88,8 @@ std::optional<double> grid_metric_value(const WalkRecord& w, const std::string& 
   std::optional<double> v;
   if (metric == "armse_2d") v = w.armse_2d_m;  // also without a catalog truth (listed files)
   else if (metric == "armse_3d") v = w.armse_3d_m;
-  else if (metric == "EP") v = w.EP;
-  else if (metric == "abs_ED") v = std::abs(w.ED);
+  else if (metric == "EP") v = metric_of(w, Metric::kEP);
+  else if (metric == "abs_ED") v = metric_of(w, Metric::kAbsED);
   else v = w.truth_value(metric + "_m");
   return finite(v) ? v : std::nullopt;
 }

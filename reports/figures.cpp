@@ -294,9 +294,9 @@ std::vector<double> values(const SweepResults& r, Metric m, const std::string* a
                            const std::vector<std::string>& columns) {
   std::vector<double> v;
   for (const auto& w : r.walks)
-    if (w.ok() && (!alg || w.algorithm == *alg) && (!conf || w.config == *conf) &&
+    if (const auto x = metric_of(w, m); x && w.ok() && (!alg || w.algorithm == *alg) && (!conf || w.config == *conf) &&
         std::find(columns.begin(), columns.end(), w.config) != columns.end())
-      v.push_back(m == Metric::kEP ? w.EP : std::abs(w.ED));
+      v.push_back(*x);
   return v;
 }
 

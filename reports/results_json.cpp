@@ -31,9 +31,9 @@ json walk_json(const WalkRecord& w) {
           {"dataset", w.dataset},
           {"imu", w.imu},
           {"samples", w.samples},
-          {"true_length_m", number(w.true_length_m)},
-          {"EP", number(w.EP)},
-          {"ED", number(w.ED)},
+          {"true_length_m", opt_number(w.true_length_m)},
+          {"EP", opt_number(w.EP)},
+          {"ED", opt_number(w.ED)},
           {"distance_m", number(w.distance_m)},
           {"displacement_m", number(w.displacement_m)},
           {"stationary_fraction", number(w.stationary_fraction)},
@@ -228,9 +228,10 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
     x.dataset = get<std::string>(w, "dataset", name);
     x.imu = get<int>(w, "imu", name);
     x.samples = get<std::size_t>(w, "samples", name);
-    x.true_length_m = get_number(w, "true_length_m", name);
-    x.EP = get_number(w, "EP", name);
-    x.ED = get_number(w, "ED", name);
+    const auto known = [](double v) { return std::isnan(v) ? std::nullopt : std::optional(v); };  // null: no length
+    x.true_length_m = known(get_number(w, "true_length_m", name));
+    x.EP = known(get_number(w, "EP", name));
+    x.ED = known(get_number(w, "ED", name));
     x.distance_m = get_number(w, "distance_m", name);
     x.displacement_m = get_number(w, "displacement_m", name);
     x.stationary_fraction = get_number(w, "stationary_fraction", name);

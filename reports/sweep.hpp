@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -39,9 +40,9 @@ struct WalkRecord {
   std::string walk_id;        ///< "<dataset>/<walk>": the same walk in another run (paired check)
   int imu = 1;
   std::size_t samples = 0;
-  double true_length_m = 0.0;
-  double EP = 0.0;            ///< eq. (30)
-  double ED = 0.0;            ///< eq. (31), signed
+  std::optional<double> true_length_m;  ///< D_T, when the dataset's truth gives one
+  std::optional<double> EP;   ///< eq. (30); none without a walk length
+  std::optional<double> ED;   ///< eq. (31), signed; none without a walk length
   double distance_m = 0.0;    ///< D_E
   double displacement_m = 0.0;  ///< D_if
   double stationary_fraction = 0.0;
@@ -83,6 +84,11 @@ inline constexpr std::array<Metric, 2> kMetrics{Metric::kEP, Metric::kAbsED};
 inline constexpr std::size_t metric_index(Metric m) { return m == Metric::kEP ? 0 : 1; }
 inline const char* metric_key(Metric m) { return m == Metric::kEP ? "EP" : "abs_ED"; }
 inline const char* metric_title(Metric m) { return m == Metric::kEP ? "EP" : "|ED|"; }
+/// EP or |ED| of a walk; none without a walk length.
+inline std::optional<double> metric_of(const WalkRecord& w, Metric m) {
+  if (m == Metric::kEP) return w.EP;
+  return w.ED ? std::optional(std::abs(*w.ED)) : std::nullopt;
+}
 
 struct Cell {
   std::string algorithm;  ///< label

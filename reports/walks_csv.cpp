@@ -52,8 +52,8 @@ std::string walks_csv(const SweepResults& r) {
     const bool ok = w.ok();
     s += std::to_string(w.job) + ',' + quoted(w.algorithm) + ',' + quoted(w.algorithm_id) + ',' + w.config + ',' +
          quoted(w.walk) + ',' + w.dataset + ',' + std::to_string(w.imu) + ',' + std::to_string(w.samples) + ',' +
-         num(w.true_length_m) + ',' + (ok ? num(w.EP) : "") + ',' + (ok ? num(w.ED) : "") + ',' +
-         (ok ? num(std::abs(w.ED)) : "") + ',' + (ok ? num(w.distance_m) : "") + ',' +
+         opt(w.true_length_m) + ',' + (ok ? opt(w.EP) : "") + ',' + (ok ? opt(w.ED) : "") + ',' +
+         (ok && w.ED ? num(std::abs(*w.ED)) : "") + ',' + (ok ? num(w.distance_m) : "") + ',' +
          (ok ? num(w.displacement_m) : "") + ',' + (ok ? num(w.stationary_fraction) : "") + ',' +
          std::to_string(w.clipped_accel) + ',' + std::to_string(w.clipped_gyro) + ',' + quoted(w.detector) + ',' +
          quoted(w.grid_base) + ',' + quoted(w.grid_value) + ',' + w.truth_kind + ',' + (ok ? opt(w.armse_2d_m) : "") + ',' +

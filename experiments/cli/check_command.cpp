@@ -119,7 +119,7 @@ CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c, con
       if (const auto m = qs[i].metric) {
         const auto& removed = c.of(*m).removed_walks;
         if (std::find(removed.begin(), removed.end(), x.walk) != removed.end()) continue;
-        w.kept[i][id] = *m == reports::Metric::kEP ? x.EP : std::abs(x.ED);
+        if (const auto v = reports::metric_of(x, *m)) w.kept[i][id] = *v;
       } else if (const auto v = x.truth_value(qs[i].key); v && std::isfinite(*v)) {
         w.kept[i][id] = *v;  // the owners score every walk: no outlier removal
       }

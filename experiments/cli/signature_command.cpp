@@ -10,6 +10,7 @@
 #include "datasets/signature.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/dataset_catalog.hpp"
 #include "experiments/format_file.hpp"
 
 namespace pdr::cli {
@@ -42,7 +43,9 @@ std::vector<Measured> measure_set(const std::vector<std::string>& files, const S
       datasets::LoadOptions load;
       load.imu = i;
       experiments::select_format(o.format, load);
-      const auto loaded = datasets::load_with_format(f, load);
+      auto loaded = datasets::load_with_format(f, load);
+      if (const auto* e = experiments::catalog_entry_for(f, loaded.format.name))  // the walk's length (iez: the course)
+        experiments::apply_declared_truth(loaded.recording, *experiments::truth_for_file(*e, f));
       auto zupt = experiments::make_algorithm_or_throw("9IEZ");
       experiments::apply_format_settings(*zupt, loaded.format);
       const auto& c = loaded.recording.config;

@@ -202,7 +202,7 @@ py::list algorithms() {
 std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::string& format, int imu,
                                 const std::optional<std::string>& config, std::optional<double> true_length_m,
                                 bool strict_time) {
-  experiments::WalkInput in{path.string(), imu, format, config.value_or(""), true_length_m, strict_time};
+  experiments::WalkInput in{path.string(), imu, format, config.value_or(""), true_length_m, strict_time, {}};
   auto out = std::make_shared<Recording>();
   {
     py::gil_scoped_release free;

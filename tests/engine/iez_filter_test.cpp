@@ -65,8 +65,8 @@ TEST_CASE("9IEZ reproduces the authors' implementation on the three reference re
     CHECK(out.diag.stance_samples == r["stationary_count"].get<std::size_t>());
     CHECK(worst_against_reference(out, r) < kReferenceTolerance);
     const auto m = compute_metrics(out.n_pos, 22.1);
-    CHECK(std::abs(m.EP - r["EP"].get<double>()) < kReferenceTolerance / 22.1);  // EP = |end| / D_T
-    CHECK(std::abs(m.ED - r["ED"].get<double>()) < kReferenceTolerance / 22.1);  // ED = (D_T - D_E) / D_T
+    CHECK(std::abs((*m.EP) - r["EP"].get<double>()) < kReferenceTolerance / 22.1);  // EP = |end| / D_T
+    CHECK(std::abs((*m.ED) - r["ED"].get<double>()) < kReferenceTolerance / 22.1);  // ED = (D_T - D_E) / D_T
     CHECK(std::abs(m.D_E - r["dist_2d"].get<double>()) < kReferenceTolerance);
     for (int c = 0; c < 3; ++c)
       CHECK(std::abs(m.final_position[c] - r["final_pos"][static_cast<std::size_t>(c)].get<double>()) <

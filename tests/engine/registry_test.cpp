@@ -108,7 +108,7 @@ TEST_CASE("battery: a short straight walk comes out straight and of the right le
     CHECK(std::abs(end.y()) < 0.02 * length);
     CHECK(std::abs(end.z()) < 0.05);
     const auto m = compute_metrics(r.n_pos, length);
-    CHECK(std::abs(m.ED) < 0.03);
+    CHECK(std::abs(*m.ED) < 0.03);
   });
 }
 
@@ -145,7 +145,7 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
       const auto r = a.run(w.samples);
       REQUIRE(r.ok());
       stance += stance_fraction_of_walking(r.diag.stance) / 4.0;
-      abs_ed += std::abs(compute_metrics(r.n_pos, w.true_length_m).ED) / 4.0;
+      abs_ed += std::abs(*compute_metrics(r.n_pos, w.true_length_m).ED) / 4.0;
     }
     CHECK(stance > 0.29);
     CHECK(stance < 0.37);

@@ -114,7 +114,7 @@ TEST_CASE("A glob matching nothing says so; a folder where a file is expected sa
   CHECK_THROWS_WITH(read_dataset_description(dir.file("walks")), Catch::Contains("is a folder"));
 }
 
-TEST_CASE("--catalog folders come first and must exist", "[experiments][catalog]") {
+TEST_CASE("Catalog folders given with --catalog come first and must exist", "[experiments][catalog]") {
   const pdr::test::TempDir dir;
   dir.write("w.csv", "x");
   dir.write("cat/mine.yaml", "name: mine\nfiles: ../w.csv\ntruth: {length_m: 20}  # m\n");

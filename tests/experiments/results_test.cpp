@@ -26,7 +26,7 @@ SweepResults synthetic() {
         x.walk = conf + "-" + std::to_string(w);
         const double base = (a.label == "A" ? 0.02 : 0.1) + (conf == "C00" ? 0.01 : 0.0);
         x.EP = base + static_cast<double>(w) / 1000.0;
-        x.ED = -x.EP;
+        x.ED = -*x.EP;
         r.walks.push_back(x);
       }
   return r;

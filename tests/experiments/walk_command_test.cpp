@@ -59,7 +59,7 @@ TEST_CASE("walk --format gdin prints the footstep figures, a missing footstep fi
   CHECK_THAT(bad.err, Catch::Contains("SensorConnectData_31.gcp.csv does not exist"));
 }
 
-TEST_CASE("walk: D_T is --true-length, else the recording's own track, else the circuit's 22.1 m", "[pyshoe]") {
+TEST_CASE("walk: D_T is --true-length, else the recording's own track, else none: EP and ED null with the reason", "[pyshoe]") {
   TempDir d;
   // A PyShoe trial whose VICON track runs 3 m along x, then 4 m along y: a 7 m horizontal path.
   const std::size_t n = 401;
@@ -85,5 +85,25 @@ TEST_CASE("walk: D_T is --true-length, else the recording's own track, else the 
   // Nothing known: a plain SI file has no truth.
   std::string csv = "t,ax,ay,az,gx,gy,gz\n";
   for (int k = 0; k < 100; ++k) csv += std::to_string(0.005 * k) + ",0,0,-9.8029,0,0,0\n";
-  CHECK(length({"walk", d.write("rest.csv", csv), "--format", "si", "--algorithm", "PYSHOE"}) == 22.1);
+  const auto r = run_pdrbench(d, {"walk", d.write("rest.csv", csv), "--format", "si", "--algorithm", "PYSHOE"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("true_length_m").is_null());  // never a default course
+  CHECK(j.at("EP").is_null());
+  CHECK(j.at("ED").is_null());
+  CHECK_THAT(j.at("EP_ED_missing").get<std::string>(), Catch::Contains("no walk length"));
+  CHECK(j.at("ground_truth").at("from") == "none");
+  // A description says the file's length: walk takes it, and says where it came from.
+  const auto desc = d.write("mine.yaml", "name: mine\nformat: si\nfiles: rest*.csv\ntruth: {closed_loop: true, length_m: 20}  # m\n");
+  const auto with = run_pdrbench(d, {"walk", d.file("rest.csv"), "--dataset", desc, "--algorithm", "PYSHOE"});
+  INFO("stderr: " << with.err);
+  REQUIRE(with.exit_code == 0);
+  const auto k = nlohmann::json::parse(with.out);
+  CHECK(k.at("true_length_m") == 20.0);
+  CHECK(k.at("ground_truth").at("kind") == "length");
+  CHECK(k.at("ground_truth").at("from") == "dataset description " + desc + ":4");
+  CHECK(k.at("EP").get<double>() == Approx(k.at("displacement_2d_m").get<double>() / 20.0).epsilon(1e-12));
+  const auto other = run_pdrbench(d, {"walk", d.write("other.csv", csv), "--dataset", desc});
+  CHECK(other.exit_code == 2);
+  CHECK_THAT(other.err, Catch::Contains("matches none of the files of dataset mine"));
 }

@@ -63,7 +63,11 @@ TEST_CASE("walk record: the metrics walk prints, format null for arrays", "[expe
   CHECK(j["config"].is_null());
   CHECK(j["samples"] == 600);
   CHECK(j["stationary_samples"] == 600);  // at rest throughout
-  CHECK(j["EP"].get<double>() == j["displacement_2d_m"].get<double>() / 22.1);  // eq. (30)
+  CHECK(j["EP"].is_null());  // no walk length: none assumed
+  auto known = rec;
+  known.true_length_m = 22.1;
+  const auto k = experiments::run_walk(*a, known, "rest.csv", "").record;
+  CHECK(k["EP"].get<double>() == k["displacement_2d_m"].get<double>() / 22.1);  // eq. (30)
   CHECK(j["time_steps"]["steps"] == 599);
   CHECK(experiments::run_walk(*a, rec, "rest.csv", "si").record["format"] == "si");
 }

@@ -29,7 +29,7 @@ SweepResults cell(double mean) {
   c.n_walks = 10;
   for (Metric m : kMetrics) {
     auto& s = c.metric[metric_index(m)];
-    for (const auto& w : r.walks) s.kept.push_back(m == Metric::kEP ? w.EP : std::abs(w.ED));
+    for (const auto& w : r.walks) s.kept.push_back(*metric_of(w, m));
     s.n_valid = s.kept.size();
     s.summary = pdr::stats::describe(s.kept);
   }

@@ -53,9 +53,9 @@ TEST_CASE("9IEZ on simulated C33 walks closes the loop like on the real ones", "
       INFO("walk " << i << " imu " << imu);
       // simulator.md's acceptance: abs(ED) below about 0.1 on unclipped configurations (the real
       // unclipped walks: signed ED -0.095 to -0.002). Measured here 0.014-0.092.
-      CHECK(std::abs(m.ED) < 0.1);
-      ep.push_back(m.EP);
-      ed.push_back(m.ED);
+      CHECK(std::abs(*m.ED) < 0.1);
+      ep.push_back(*m.EP);
+      ed.push_back(*m.ED);
     }
   }
   std::sort(ep.begin(), ep.end());
