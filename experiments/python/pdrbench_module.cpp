@@ -44,6 +44,7 @@ namespace {
 struct Recording {
   datasets::Recording rec;
   std::optional<datasets::CsvFormat> format;  ///< the file format (its algorithm defaults); none for arrays
+  std::string truth_from;  ///< where its truth came from (walk's ground_truth.from); empty for arrays
 };
 
 struct Result {
@@ -104,17 +105,18 @@ py::array checked_array(const py::handle& obj, const char* name, std::size_t col
 }
 
 std::shared_ptr<Recording> recording_from_arrays(const py::object& t, const py::object& accel, const py::object& gyro,
-                                                 const std::optional<std::string>& config, double true_length_m,
+                                                 const std::optional<std::string>& config, std::optional<double> true_length_m,
                                                  const std::string& id) {
   const auto ta = checked_array(t, "t", 0, std::nullopt);
   const auto fa = checked_array(accel, "accel", 3, ta.shape(0));
   const auto wa = checked_array(gyro, "gyro", 3, ta.shape(0));
-  if (!(true_length_m > 0.0) || !std::isfinite(true_length_m))
-    throw py::value_error("true_length_m must be a positive length in m, got " + std::to_string(true_length_m));
+  if (true_length_m && (!(*true_length_m > 0.0) || !std::isfinite(*true_length_m)))  // None: no length, no EP/ED
+    throw py::value_error("true_length_m must be a positive length in m, got " + std::to_string(*true_length_m));
   auto out = std::make_shared<Recording>();
   auto& rec = out->rec;
   rec.id = rec.source = id;
   rec.true_length_m = true_length_m;
+  out->truth_from = true_length_m ? "true_length_m" : "none";
   if (config) {
     rec.config = engine::parse_config_code(*config);
     if (!rec.config) throw py::value_error("unknown configuration '" + *config + "' (C00 .. C33)");
@@ -206,7 +208,7 @@ std::shared_ptr<Recording> load(const std::filesystem::path& path, const std::st
   auto out = std::make_shared<Recording>();
   {
     py::gil_scoped_release free;
-    auto loaded = experiments::load_walk(in);
+    auto loaded = experiments::load_walk(in, &out->truth_from);
     out->rec = std::move(loaded.recording);
     out->format = std::move(loaded.format);
   }
@@ -232,7 +234,7 @@ Result run(const std::string& algorithm, const Recording& recording, const std::
     a = experiments::make_algorithm_or_throw(algorithm);
     const auto* format = recording.format ? &*recording.format : nullptr;
     experiments::configure_walk_algorithm(*a, format, params_file ? params_file->string() : "", assignments);
-    walk = experiments::run_walk(*a, recording.rec, recording.rec.source, format ? format->name : "");
+    walk = experiments::run_walk(*a, recording.rec, recording.rec.source, format ? format->name : "", recording.truth_from);
   }
   warn_all(walk.warnings);
   if (!walk.failure.empty()) throw py::value_error(walk.failure);
@@ -380,7 +382,7 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<Recording, std::shared_ptr<Recording>>(m, "Recording", "One IMU's recording of one walk, SI units")
       .def(py::init(&recording_from_arrays), "t"_a, "accel"_a, "gyro"_a, py::kw_only(), "config"_a = py::none(),
-           "true_length_m"_a = 22.1, "id"_a = "arrays",
+           "true_length_m"_a = py::none(), "id"_a = "arrays",
            "From float64 arrays t (N,) [s], accel (N, 3) [m/s^2], gyro (N, 3) [rad/s] in the body frame.")
       .def_property_readonly("t", [](py::object self) {
         const auto& s = self.cast<const Recording&>().rec.samples;
