@@ -247,7 +247,14 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
       a.field = c.number - 1;
     } else {
       const auto it = std::find(header->begin(), header->end(), c.name);
-      if (it == header->end()) throw InputError(name, line, "header lacks " + label(c));
+      if (it == header->end()) {
+        // A header split into one field was most likely written with another delimiter: say which was tried.
+        const std::string tried = f.delimiter == '\t' ? "\"\\t\" (tab)" : "'" + std::string(1, f.delimiter) + "'";
+        throw InputError(name, line, "header lacks " + label(c) +
+                                         (header->size() == 1 ? "; the header is one field when split at " + tried +
+                                                                    ": is the file delimited by another character? (delimiter: in the format)"
+                                                              : ""));
+      }
       a.field = static_cast<std::size_t>(it - header->begin());
     }
     need = std::max(need, a.field + 1);

@@ -107,3 +107,13 @@ TEST_CASE("run: a user folder (format file, description with a closed-loop truth
   }
   CHECK(rows == 4);  // 2 walks x 2 algorithms; notes_lf.txt is not a walk
 }
+
+TEST_CASE("run: a tab-separated file read with the default delimiter names the delimiter it tried") {
+  const pdr::test::TempDir d;
+  d.write("w.txt", "PacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n0\t0\t0\t1\t0\t0\t0\n");
+  const auto fmt = d.write("f.yaml", "header: true\ntime: {column: PacketCounter, unit: samples}\nnominal_rate: 100  # Hz\n"
+                                     "accel: {columns: [Acc_X, Acc_Y, Acc_Z], unit: g}\ngyro: {columns: [Gyr_X, Gyr_Y, Gyr_Z], unit: deg/s}\n");
+  const auto r = run_pdrbench(d, {"walk", d.file("w.txt"), "--format", fmt});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("header lacks column 'PacketCounter'") && Catch::Contains("one field when split at ','"));
+}
