@@ -241,6 +241,7 @@ Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
       o.format = datasets::FileFormat::kIez;
       o.imu = ref.imu;
       o.config = ref.config;
+      o.true_length_m = ds.true_length_m;
       o.strict_timestamps = ds.strict_timestamps;
       rec = datasets::load_recording(ref.path, o);
       break;
@@ -251,10 +252,12 @@ Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
       datasets::LoadOptions o;
       select_format(ds.format, o);
       o.imu = ref.imu;
-      o.true_length_m = ds.files[ref.walk_index].true_length_m;
+      const auto& truth = ds.files[ref.walk_index].truth;
+      o.true_length_m = truth.length_m;
       o.strict_timestamps = ds.strict_timestamps;
       auto loaded = datasets::load_with_format(ref.path, o);
       rec = std::move(loaded.recording);
+      apply_declared_truth(rec, truth);
       m.format = std::move(loaded.format);
       break;
     }
@@ -312,11 +315,12 @@ reports::SweepResults results_skeleton(const SweepConfig& c) {
       for (const auto& f : d.files) s += " " + f.path;
       p.datasets.push_back(s);
     } else if (d.kind == DatasetKind::kCatalog) {
-      const auto* e = find_dataset(d.catalog);
-      p.datasets.push_back("catalog " + d.catalog + ": " + std::to_string(d.files.size()) + " files (" + e->origin + ")");
+      const auto& e = d.entry;
+      p.datasets.push_back("catalog " + d.catalog + ": " + std::to_string(d.files.size()) + " files (" +
+                           (e->origin.empty() ? "described in " + e->file : e->origin) + ")");
       if (std::find(r.configurations.begin(), r.configurations.end(), d.catalog) == r.configurations.end())
         r.configurations.push_back(d.catalog);
-      reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth_kind, {}};
+      reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind, {}};
       for (const auto& f : e->published) {
         reports::PublishedFigure pf{f.metric, f.value, {}, f.method, f.source};
         for (const auto& [file, v] : f.per_file) pf.per_file.emplace_back(file, v);
@@ -412,7 +416,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         w.failure = run.diag.failure;
       } else {
         const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
-        w.EP = m.EP;
+        w.EP = m.EP;  // none without a walk length (walks.csv leaves them empty)
         w.ED = m.ED;
         w.distance_m = m.D_E;
         w.displacement_m = m.D_if;

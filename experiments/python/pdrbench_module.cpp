@@ -81,6 +81,7 @@ struct Recording {
   /// The file format (its algorithm defaults); for arrays an unnamed one holding the step and
   /// time policy of their t / rate_hz.
   std::optional<datasets::CsvFormat> format;
+  std::string truth_from;  ///< where its truth came from (walk's ground_truth.from); empty for arrays
 };
 
 struct Result {
@@ -166,7 +167,7 @@ std::string exact_text(double v) {
 
 std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, std::optional<ArrayLike> accel_in,
                                                  std::optional<ArrayLike> gyro_in, std::optional<double> rate_hz,
-                                                 const std::optional<std::string>& config, double true_length_m,
+                                                 const std::optional<std::string>& config, std::optional<double> true_length_m,
                                                  const std::string& id) {
   std::optional<py::object> t, accel, gyro;
   if (t_in) t = t_in->obj;
@@ -189,8 +190,8 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
   if (rate_hz && !(*rate_hz > 0.0 && std::isfinite(*rate_hz)))
     throw py::value_error("rate_hz must be a positive rate in Hz, got " + std::string(py::repr(py::float_(*rate_hz))));
   if (!t && !rate_hz) throw py::value_error("give t (N,) [s] or rate_hz: without either the time step is unknown");
-  if (!(true_length_m > 0.0) || !std::isfinite(true_length_m))
-    throw py::value_error("true_length_m must be a positive length in m, got " + std::to_string(true_length_m));
+  if (true_length_m && (!(*true_length_m > 0.0) || !std::isfinite(*true_length_m)))  // None: no length, no EP/ED
+    throw py::value_error("true_length_m must be a positive length in m, got " + std::to_string(*true_length_m));
   std::optional<py::array> ta;
   if (t) ta = as_float64(*t, "t", 0, std::nullopt, "");
   const auto fa = as_float64(*accel, "accel", 3, ta ? std::optional(ta->shape(0)) : std::nullopt, "t");
@@ -199,6 +200,7 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
   auto& rec = out->rec;
   rec.id = rec.source = id;
   rec.true_length_m = true_length_m;
+  out->truth_from = true_length_m ? "true_length_m" : "none";
   if (config) {
     rec.config = engine::parse_config_code(*config);
     if (!rec.config) throw py::value_error("unknown configuration '" + *config + "' (C00 .. C33)");
@@ -357,12 +359,12 @@ std::shared_ptr<Recording> load(const Any<PathTag>& path, const std::optional<st
                                 const std::optional<std::string>& config, std::optional<double> true_length_m,
                                 bool strict_time) {
   experiments::WalkInput in{path_argument(path.obj, "path"), 1, format.value_or("auto"), config.value_or(""),
-                            true_length_m, strict_time, ""};
+                            true_length_m, strict_time, "", {}};
   imu_argument(imu.obj, in);
   auto out = std::make_shared<Recording>();
   {
     py::gil_scoped_release free;
-    auto loaded = experiments::load_walk(in);
+    auto loaded = experiments::load_walk(in, &out->truth_from);
     out->rec = std::move(loaded.recording);
     out->format = std::move(loaded.format);
   }
@@ -384,7 +386,7 @@ Result run(const std::string& algorithm, const std::shared_ptr<Recording>& recor
     a = experiments::make_algorithm_or_throw(algorithm);
     const auto* format = recording->format ? &*recording->format : nullptr;
     experiments::configure_walk_algorithm(*a, format, file, assignments, &recording->rec);
-    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "");
+    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "", recording->truth_from);
   }
   warn_all(walk.warnings);
   if (!walk.failure.empty()) throw py::value_error(walk.failure);
@@ -609,7 +611,7 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<Recording, std::shared_ptr<Recording>>(m, "Recording", "One IMU's recording of one walk, SI units")
       .def(py::init(&recording_from_arrays), "t"_a = py::none(), "accel"_a = py::none(), "gyro"_a = py::none(), py::kw_only(),
-           "rate_hz"_a = py::none(), "config"_a = py::none(), "true_length_m"_a = 22.1, "id"_a = "arrays",
+           "rate_hz"_a = py::none(), "config"_a = py::none(), "true_length_m"_a = py::none(), "id"_a = "arrays",
            "A recording from arrays: t (N,) [s], accel (N, 3) [m/s^2], gyro (N, 3) [rad/s], body frame, as\n"
            "anything np.asarray(x, dtype=float64) reads (lists, float32, int64 t, DataFrames: accel by\n"
            "columns ax, ay, az and gyro by gx, gy, gz when it has them); or one DataFrame with columns\n"

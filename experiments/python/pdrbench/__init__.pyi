@@ -68,7 +68,7 @@ class Recording:
         *,
         rate_hz: float | None = None,  # Hz: the step without t, the nominal step with it
         config: str | None = None,
-        true_length_m: float = 22.1,
+        true_length_m: float | None = None,
         id: str = "arrays",
     ) -> None: ...
     @property
@@ -89,7 +89,7 @@ class Recording:
     def format(self) -> str | None: ...  # "iez", "xio", "si", a description file; None for arrays
     @property
     def rate_hz(self) -> float | None: ...  # nominal rate of the format or the arrays
-    true_length_m: float
+    true_length_m: float | None
     @property
     def clipped(self) -> dict[str, int]: ...
     @property
