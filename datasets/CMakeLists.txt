@@ -1,2 +1,4 @@
 pdr_library(datasets DEPS pdr::engine)
 target_link_libraries(pdr_datasets PRIVATE PkgConfig::MATIO)  # mat_file.cpp only
+find_package(ZLIB REQUIRED)
+target_link_libraries(pdr_datasets PRIVATE ZLIB::ZLIB)  # mat_layout.cpp: compressed MAT variables

@@ -4,12 +4,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <type_traits>
 
 #include "datasets/input_error.hpp"
+#include "datasets/mat_layout.hpp"
 
 namespace pdr::datasets {
 
@@ -82,7 +85,13 @@ MatFile::MatFile(std::string path) : path_(std::move(path)), h_(std::make_unique
   silence_matio();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path_, ec)) throw InputError(path_, 0, "cannot open: no such file");
-  h_->file_bytes = std::filesystem::file_size(path_, ec);
+  std::ifstream in(path_, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.eof() && !in) throw InputError(path_, 0, "cannot read the file");
+  h_->file_bytes = bytes.size();
+  // libmatio reads what a truncated or damaged file still holds without a word: the layout is
+  // checked first, so matio only ever reads whole, consistent variables.
+  (void)check_mat_layout(path_, bytes);
   h_->mat = Mat_Open(path_.c_str(), MAT_ACC_RDONLY);
   if (!h_->mat) throw InputError(path_, 0, "not a MAT file libmatio can read");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// A MATLAB v5 file read through libmatio (no hand-written MAT parser): open once, read named
+// A MATLAB v5 file read through libmatio, its byte layout checked first (datasets/mat_layout.hpp): open once, read named
 // variables checked for shape, type and finiteness. Every problem is an InputError naming the
 // file and the variable (line 0: a MAT file has no lines).
 #include <cstddef>

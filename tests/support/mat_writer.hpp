@@ -17,7 +17,7 @@ struct MatVar {
   std::variant<std::vector<double>, std::vector<std::int64_t>, std::vector<std::int32_t>, std::string> values;
 };
 
-inline void write_mat(const std::string& path, const std::vector<MatVar>& vars) {
+inline void write_mat(const std::string& path, const std::vector<MatVar>& vars, bool compressed = false) {
   mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
   if (!mat) throw std::runtime_error("cannot create " + path);
   for (const auto& v : vars) {
@@ -31,7 +31,7 @@ inline void write_mat(const std::string& path, const std::vector<MatVar>& vars) 
       m = Mat_VarCreate(v.name.c_str(), MAT_C_INT32, MAT_T_INT32, 2, dims, const_cast<std::int32_t*>(i32->data()), 0);
     else if (auto* s = std::get_if<std::string>(&v.values))
       m = Mat_VarCreate(v.name.c_str(), MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s->data()), 0);
-    if (!m || Mat_VarWrite(mat, m, MAT_COMPRESSION_NONE) != 0) throw std::runtime_error("cannot write " + v.name);
+    if (!m || Mat_VarWrite(mat, m, compressed ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE) != 0) throw std::runtime_error("cannot write " + v.name);
     Mat_VarFree(m);
   }
   Mat_Close(mat);
