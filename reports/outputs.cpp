@@ -1,6 +1,8 @@
 #include "reports/outputs.hpp"
 
 #include <filesystem>
+#include <stdexcept>
+#include <system_error>
 
 #include "reports/atomic_file.hpp"
 #include "reports/figures.hpp"
@@ -43,19 +45,25 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
 
 void write_outputs(const std::string& dir, const SweepResults& r, const OutputOptions& o) {
   const fs::path d(dir);
-  write_file_atomic((d / "results.json").string(), results_to_json(r));
-  write_file_atomic((d / "tables.md").string(), tables_markdown(r));
-  write_file_atomic((d / "walks.csv").string(), walks_csv(r));
-  if (const auto armse = armse_table_markdown(r) + grid_best_markdown(r); !armse.empty())
-    write_file_atomic((d / "armse.md").string(), armse);  // trajectory-truth sweeps (PyShoe's VICON trials)
-  if (o.trajectories) write_file_atomic((d / "trajectories.json").string(), trajectories_to_json(r));
   std::vector<Figure> figures;
   if (o.figures) {
     figures = make_figures(r);
-    fs::create_directories(d / "figures");
-    for (const auto& f : figures) write_file_atomic((d / "figures" / f.file).string(), f.svg);
+    std::error_code ec;
+    fs::create_directories(d / "figures", ec);
+    if (ec || !fs::is_directory(d / "figures"))
+      throw std::runtime_error("cannot write " + (d / "figures").string() + ": not a folder and cannot be made one" +
+                               (ec ? ": " + ec.message() : ""));
   }
-  write_file_atomic((d / "index.html").string(), index_html(r, figures));
+  FileSet files;  // every output or none
+  files.add((d / "results.json").string(), results_to_json(r));
+  files.add((d / "tables.md").string(), tables_markdown(r));
+  files.add((d / "walks.csv").string(), walks_csv(r));
+  if (const auto armse = armse_table_markdown(r) + grid_best_markdown(r); !armse.empty())
+    files.add((d / "armse.md").string(), armse);  // trajectory-truth sweeps (PyShoe's VICON trials)
+  if (o.trajectories) files.add((d / "trajectories.json").string(), trajectories_to_json(r));
+  for (const auto& f : figures) files.add((d / "figures" / f.file).string(), f.svg);
+  files.add((d / "index.html").string(), index_html(r, figures));
+  files.commit();
 }
 
 }  // namespace pdr::reports

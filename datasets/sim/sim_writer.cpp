@@ -1,10 +1,6 @@
 #include "datasets/sim/sim_writer.hpp"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 namespace pdr::datasets::sim {
 
@@ -17,17 +13,6 @@ void put_mat(std::ostream& o, const engine::Mat3& m) {
     put_vec(o, m.row(i).transpose());
   }
   o << ']';
-}
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
 }
 }  // namespace
 
@@ -70,12 +55,6 @@ std::string format_truth_json(const SimulatedWalk& w, const SimulationRequest& r
     o << (k ? ",\n    " : "\n    ") << '[' << t.t_s[k] << ", " << t.n_pos[k].x() << ", " << t.n_pos[k].y() << ", " << t.n_pos[k].z() << ']';
   o << "\n  ]}\n}\n";
   return std::move(o).str();
-}
-
-void write_walk(const SimulatedWalk& w, const SimulationRequest& r, int index, const std::string& dir) {
-  const std::filesystem::path base = std::filesystem::path(dir) / w.name;
-  write_file(base, format_iez_csv(w.rows));
-  write_file(base.string() + ".truth.json", format_truth_json(w, r, index));
 }
 
 }  // namespace pdr::datasets::sim

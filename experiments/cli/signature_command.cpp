@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/format_file.hpp"
+#include "reports/atomic_file.hpp"
 
 namespace pdr::cli {
 
@@ -175,9 +175,7 @@ int run_signature(const SignatureOptions& o) {
     if (two) j["vs"] = to_json(b, o.vs);
     if (!by_config.is_null()) j["vs_medians_by_config"] = by_config;
     if (!signed_ed.is_null()) j["signed_ed_by_config"] = signed_ed;
-    std::ofstream out(o.json);
-    out << j.dump(1) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + o.json);
+    reports::write_file_atomic(o.json, j.dump(1) + "\n");
   }
   return 0;
 }

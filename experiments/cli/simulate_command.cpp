@@ -1,7 +1,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "datasets/iez_csv.hpp"
 #include "datasets/sim/sim_writer.hpp"
+#include "reports/atomic_file.hpp"
 #include "experiments/cli/commands.hpp"
 
 namespace pdr::cli {
@@ -34,7 +36,11 @@ int run_simulate(const SimulateOptions& o) {
   if (ec) throw std::runtime_error("cannot create output directory " + o.out + ": " + ec.message());
   for (int i = r.first_index; i < r.first_index + r.walks; ++i) {
     const auto walk = datasets::sim::simulate_walk(r, i);
-    datasets::sim::write_walk(walk, r, i, o.out);
+    const std::string base = (std::filesystem::path(o.out) / walk.name).string();
+    reports::FileSet files;  // the walk and its truth together
+    files.add(base, datasets::format_iez_csv(walk.rows));
+    files.add(base + ".truth.json", datasets::sim::format_truth_json(walk, r, i));
+    files.commit();
     std::cout << (std::filesystem::path(o.out) / walk.name).string() << '\n';
   }
   if (r.regime == datasets::sim::Regime::kNormal)

@@ -1,10 +1,11 @@
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/walk.hpp"
+#include "reports/atomic_file.hpp"
 
 namespace pdr::cli {
 
@@ -19,17 +20,12 @@ struct WalkOptions {
 };
 
 void write_trajectory(const std::string& path, const datasets::Recording& rec, const engine::RunResult& result) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write trajectory to " + path);
-    out << "t,x,y,z\n" << std::setprecision(17);
-    for (std::size_t k = 0; k < result.n_pos.size(); ++k)
-      out << rec.samples[k].t_s << ',' << result.n_pos[k].x() << ',' << result.n_pos[k].y() << ','
-          << result.n_pos[k].z() << '\n';
-    if (!out) throw std::runtime_error("error writing trajectory to " + path);
-  }
-  std::rename(tmp.c_str(), path.c_str());
+  std::ostringstream out;
+  out << "t,x,y,z\n" << std::setprecision(17);
+  for (std::size_t k = 0; k < result.n_pos.size(); ++k)
+    out << rec.samples[k].t_s << ',' << result.n_pos[k].x() << ',' << result.n_pos[k].y() << ','
+        << result.n_pos[k].z() << '\n';
+  reports::write_file_atomic(path, out.str());
 }
 
 int run_walk(WalkOptions o) {
