@@ -83,6 +83,12 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
   }
 }
 
+// IMU 2 asked of a file that holds one: running IMU 1 instead would report a walk not asked for.
+InputError one_imu(const std::string& path, const std::string& format) {
+  return InputError(path, 0, "IMU 2 was asked for, but a " + format +
+                                 " recording holds one IMU (iez and gaitmap files hold two; fgo names the foot in the file name)");
+}
+
 }  // namespace
 
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) {
@@ -90,12 +96,14 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   const bool mat = !o.csv_format && (o.format == FileFormat::kPyshoeVicon ||
                                       (o.format == FileFormat::kAuto && std::filesystem::path(path).extension() == ".mat"));
   if (mat) {  // a MAT file, not text
+    if (o.imu == 2) throw one_imu(path, "pyshoe-vicon");
     LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};  // D_T: the truth's own path
     if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
     return out;
   }
   const std::string text = read_text_file(path);
   const CsvFormat format = o.format == FileFormat::kGdin && !o.csv_format ? gdin_format(text, path) : resolve_format(text, o);
+  if (o.imu == 2 && format.imu != 2) throw one_imu(path, format.name);
   const bool counts_need_config = (format.accel.unit == SensorUnit::kCounts && !format.accel.range) ||
                                   (format.gyro.unit == SensorUnit::kCounts && !format.gyro.range);
   auto config = o.config;

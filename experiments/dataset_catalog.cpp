@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -131,8 +132,16 @@ const DatasetEntry* find_dataset(const std::string& name) {
 }
 
 std::string resolve_data_root(const std::optional<std::string>& cli) {
-  if (cli) return *cli;
-  if (const char* env = std::getenv("PDR_DATA_ROOT"); env && *env) return env;
+  // A root given explicitly that is no folder would list nothing and find no file, silently.
+  const auto given = [](const std::string& dir, const std::string& how) {
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) throw std::invalid_argument("data root " + dir + " (" + how + ") does not exist");
+    if (!fs::is_directory(dir, ec))
+      throw std::invalid_argument("data root " + dir + " (" + how + ") is not a folder: it holds one folder per dataset");
+    return dir;
+  };
+  if (cli) return given(*cli, "--data-root");
+  if (const char* env = std::getenv("PDR_DATA_ROOT"); env && *env) return given(env, "PDR_DATA_ROOT");
   return "../shared/datasets";
 }
 

@@ -64,6 +64,7 @@ const std::vector<DatasetEntry>& dataset_catalog();
 const DatasetEntry* find_dataset(const std::string& name);
 
 /// --data-root, else $PDR_DATA_ROOT, else ../shared/datasets (relative to the working folder).
+/// A root given (option or variable) that does not exist or is not a folder: std::invalid_argument.
 std::string resolve_data_root(const std::optional<std::string>& cli);
 
 /// The files of `e` below `root`, sorted, with the true length that applies to each.

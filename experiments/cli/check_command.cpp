@@ -14,6 +14,8 @@
 // Besides each cell, each algorithm is judged over all its configurations (the values its cells
 // kept), per quantity, in the same Holm family: the real walks give two walks per cell and 28
 // per algorithm; the catalog's trajectory datasets pool their ATE.
+// Cells of the run the baseline lacks (a new algorithm or configuration), and quantities without
+// values on one side, are listed under "Not compared"; --require-all makes them a failure.
 // Results that cannot be compared exit 2 with a message: a cell of the baseline missing from the
 // run, walks of another dataset kind (simulated, real, emulated) in a cell, or a cell that
 // shares some walks with the baseline but not all.
@@ -45,6 +47,7 @@ struct CheckCli {
   std::string baseline;
   double tolerance = 0.1;
   double alpha = 0.05;
+  bool require_all = false;  ///< a cell of the run the baseline does not guard fails the check
 };
 
 constexpr double kNormalityAlpha = 0.05;  // Shapiro-Wilk on the differences: below, Wilcoxon judges
@@ -219,6 +222,10 @@ int check(const CheckCli& o) {
   const auto base = read_results(o.baseline);
   std::vector<CellCheck> checks;
   std::vector<std::string> failures;  ///< cells whose walks ran in the baseline and fail now
+  std::vector<std::string> unguarded;  ///< cells or quantities of the run nothing was compared for
+  for (const auto& c : now.cells)
+    if (base.find_cell(c.algorithm, c.config) == base.cells.size())
+      unguarded.push_back(c.algorithm + " " + c.config + ": no such cell in the baseline");
   std::size_t paired_cells = 0;
   struct Pool {
     std::map<std::string, double> now, base;  ///< kept values by walk
@@ -261,6 +268,10 @@ int check(const CheckCli& o) {
       const bool summarized = !q.metric || (b.of(*q.metric).summary && c.of(*q.metric).summary);
       if (summarized && !wn.kept[k].empty() && !wb.kept[k].empty())
         checks.push_back(judge(b.algorithm, b.config, q.title(), wn.kept[k], wb.kept[k], paired));
+      else
+        unguarded.push_back(b.algorithm + " " + b.config + " " + q.title() + ": " +
+                            (!summarized ? "no summary statistics" : "no walk kept") + " in " +
+                            (wn.kept[k].empty() || (q.metric && !c.of(*q.metric).summary) ? "the run" : "the baseline"));
       auto& pool = pools[{b.algorithm, q.title()}];
       pool.paired = pool.paired && paired;
       pool.now.insert(wn.kept[k].begin(), wn.kept[k].end());
@@ -299,6 +310,10 @@ int check(const CheckCli& o) {
     std::cout << line << (significant ? "" : " (not significant)") << " [" << x.detail << "]\n";
   }
   for (const auto& f : failures) std::cout << "FAILED     " << f << "\n";
+  if (!unguarded.empty()) {
+    std::cout << "Not compared (" << unguarded.size() << "; nothing guards them" << (o.require_all ? ", --require-all: a failure" : "") << "):\n";
+    for (const auto& u : unguarded) std::cout << (o.require_all ? "UNGUARDED  " : "  ") << u << "\n";
+  }
   std::cout << "pdrbench check: " << cell_checks << " cell means compared and " << checks.size() - cell_checks
             << " per algorithm over all configurations ("
             << (paired_cells == 0 ? "no walks shared with the baseline: Welch"
@@ -320,6 +335,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("--baseline,-b", o->baseline, "results.json of the baseline, e.g. reports/baselines/paper.json")->required();
   sub->add_option("--tolerance", o->tolerance, "Relative worsening of a mean that counts (0.1 = 10 %)");
   sub->add_option("--alpha", o->alpha, "Significance level, after Holm's adjustment across the cells");
+  sub->add_flag("--require-all", o->require_all, "Fail (exit 1) when a cell or quantity of the run has nothing in the baseline to compare with");
   sub->callback([o, &exit_code] { exit_code = check(*o); });
 }
 

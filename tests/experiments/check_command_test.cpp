@@ -254,3 +254,32 @@ TEST_CASE("check: walks that ran in the baseline and fail now fail the gate") {
                         Catch::Contains("diverged: non-finite state at sample 7)") &&
                         Catch::Contains("0 significantly worse (alpha 0.050, Holm across the 0 tested), 1 cells with walks failing"));
 }
+
+TEST_CASE("check: cells the baseline lacks are listed as not compared; --require-all fails on them") {
+  // The paper baseline plus an algorithm it never ran (9IEZ's walks under a new label).
+  auto j = nlohmann::json::parse(pdr::test::slurp(kBaseline));
+  j["algorithms"].push_back({{"id", "9IEZ"}, {"label", "9IEZ-new"}, {"parameters", nlohmann::json::object()}});
+  const auto walks = j["walks"];
+  for (auto w : walks)
+    if (w["algorithm"] == "9IEZ") {
+      w["algorithm"] = "9IEZ-new";
+      j["walks"].push_back(w);
+    }
+  TempDir dir;
+  const auto path = dir.write("new.json", j.dump());
+  const auto r = run_pdrbench(dir, {"check", path, "--baseline", kBaseline});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("Not compared (4; nothing guards them):\n  9IEZ-new C00: no such cell in the baseline\n") &&
+                        Catch::Contains("  9IEZ-new C33: no such cell in the baseline\n") &&
+                        Catch::Contains("32 cell means compared") && Catch::Contains(", 4 not compared\n"));
+  const auto strict = run_pdrbench(dir, {"check", path, "--baseline", kBaseline, "--require-all"});
+  INFO(strict.out << strict.err);
+  CHECK(strict.exit_code == 1);
+  CHECK_THAT(strict.out, Catch::Contains("Not compared (4; nothing guards them, --require-all: a failure):\n") &&
+                             Catch::Contains("UNGUARDED  9IEZ-new C03: no such cell in the baseline\n"));
+  // The baseline against itself: every cell compared, nothing listed, --require-all passes.
+  const auto same = run_pdrbench(dir, {"check", kBaseline, "--baseline", kBaseline, "--require-all"});
+  CHECK(same.exit_code == 0);
+  CHECK_THAT(same.out, !Catch::Contains("Not compared"));
+}

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "datasets/input_error.hpp"
+#include "support/pdrbench_exe.hpp"
 #include "support/shared_data.hpp"
 
 using namespace pdr::experiments;
@@ -33,7 +34,15 @@ TEST_CASE("The catalog finds each dataset's files below the data root", "[experi
   REQUIRE(xio.size() == 2);
   CHECK(*xio[0].true_length_m == 60.0);  // long_walk.csv sorts first
   CHECK(find_dataset_files(*find_dataset("gdin"), "/nonexistent").empty());
-  CHECK(resolve_data_root(std::string("/x")) == "/x");
+  CHECK(resolve_data_root(root) == root);
+}
+
+TEST_CASE("A data root given explicitly must be a folder", "[experiments][catalog][bad_input]") {
+  pdr::test::TempDir d;
+  const auto file = d.write("a.csv", "1\n");
+  CHECK_THROWS_WITH(resolve_data_root(file), Catch::Contains("data root " + file + " (--data-root) is not a folder"));
+  CHECK_THROWS_WITH(resolve_data_root(d.file("none")), Catch::Contains("(--data-root) does not exist"));
+  CHECK(resolve_data_root(d.path().string()) == d.path().string());
 }
 
 TEST_CASE("A catalog entry with an unknown key or a bad value names file and line", "[experiments][catalog]") {
