@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -19,6 +20,7 @@
 #include "experiments/format_file.hpp"
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
+#include "datasets/plausibility.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
@@ -366,6 +368,13 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
     }
     const auto& rec = mat.recording;
     const auto& format = mat.format;
+    // Once per recording, as `walk` does (experiments/walk.cpp): warnings with their figure, and
+    // a recording nothing can run on fails its walks with the cause.
+    datasets::Plausibility plausible;
+    if (load_failure.empty()) {
+      plausible = datasets::assess_plausibility(rec.samples);
+      for (const auto& warning : plausible.warnings) std::cerr << "pdrbench: warning: " + ref.path + ": " + warning + "\n";
+    }
     engine::FootstepSettings footsteps = engine::kDefaultFootstep;
     footsteps.align_stride = ds.align_stride;
     const std::size_t a0 = std::max(begin, r * n_alg) - r * n_alg;
@@ -403,7 +412,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         const auto& algorithm = own ? *mine : *algorithms[a];
         w.detector = detector_of(algorithm);
         w.stored_armse_2d_m = stored_figure(rec, w.detector);
-        run = algorithm.run(datasets::run_input(rec));
+        if (plausible.error.empty()) run = algorithm.run(datasets::run_input(rec));
+        else run.diag.failure = plausible.error;
       } catch (const std::invalid_argument& e) {  // a recording value the config names is missing
         run.diag.failure = e.what();
       }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "datasets/input_error.hpp"
+#include "datasets/plausibility.hpp"
 #include "engine/metrics.hpp"
 #include "engine/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
@@ -113,6 +114,12 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
                      const std::string& format_name) {
   WalkOutcome out;
   const auto time_steps = time_report(file, rec, a, out.warnings);
+  const auto plausible = datasets::assess_plausibility(rec.samples);
+  for (const auto& w : plausible.warnings) out.warnings.push_back(file + ": " + w);
+  if (!plausible.error.empty()) {  // the cause, not the filter's symptom (a non-finite state)
+    out.failure = file + ": " + a.id() + " failed: " + plausible.error;
+    return out;
+  }
   out.result = a.run(datasets::run_input(rec));
   const auto& result = out.result;
   if (!result.ok()) {

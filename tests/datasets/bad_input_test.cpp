@@ -142,15 +142,16 @@ TEST_CASE("a walk that is never stationary fails: no zero-velocity update", "[ba
   }
 }
 
-TEST_CASE("a walk whose filter diverges fails naming the sample", "[bad_input]") {
+TEST_CASE("an all-zero accelerometer fails naming the cause: no gravity", "[bad_input]") {
   TempDir d;
-  // Zero specific force: the alignment's roll atan(0 / 0) is NaN, the state goes non-finite.
+  // Zero specific force: the alignment's roll atan(0 / 0) would be NaN and the state go
+  // non-finite at sample 1; the walk fails with the cause before any filter runs.
   const auto f = d.write("conf-0000-dead.csv", prototype_text(400, pdr::test::kNoForce));
   const auto r = run_pdrbench(d, {"walk", f});
   INFO("stderr: " << r.err);
   REQUIRE(r.signal == 0);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains(f) && Contains("9IEZ failed: diverged: non-finite state at sample 1"));
+  CHECK_THAT(r.err, Contains(f) && Contains("9IEZ failed: no gravity in the accelerometer: |f| is at most 0 m/s^2 in every sample"));
 }
 
 TEST_CASE("a walk that never moves is a valid walk of zero length", "[bad_input]") {

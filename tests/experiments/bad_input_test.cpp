@@ -15,6 +15,7 @@
 
 #include "tests/support/pdrbench_exe.hpp"
 #include "tests/support/prototype_file.hpp"
+#include "tests/support/shared_data.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -27,7 +28,15 @@ using pdr::test::TempDir;
 namespace {
 
 /// A folder of prototype walks in C00 for a `kind: real` dataset: three at rest (valid walks of
-/// zero length), one never at rest, one whose alignment is 0/0, one too short to align.
+/// zero length), one never at rest, one with no gravity (all-zero accelerometer), one too short to align.
+/// Every file below `dir` whose name holds ".tmp" (a temporary output that survived).
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) out.push_back(e.path().string());
+  return out;
+}
+
 std::string write_walks(const TempDir& d) {
   d.write("walks/conf-0000-rest-a.csv", prototype_text(400, kRestC00));
   d.write("walks/conf-0000-rest-b.csv", prototype_text(450, kRestC00));
@@ -145,7 +154,7 @@ TEST_CASE("walks the filter cannot use are recorded as failed with their reason;
   for (const auto& w : j["walks"]) failure[w["walk"].get<std::string>()] = w["failure"].is_null() ? "" : w["failure"].get<std::string>();
   CHECK(failure.at("conf-0000-rest-a.csv#imu1").empty());
   CHECK_THAT(failure.at("conf-0000-spin.csv#imu1"), Contains("no zero-velocity update"));
-  CHECK_THAT(failure.at("conf-0000-dead.csv#imu1"), Contains("diverged: non-finite state at sample 1"));
+  CHECK_THAT(failure.at("conf-0000-dead.csv#imu1"), Contains("no gravity in the accelerometer"));
   CHECK_THAT(failure.at("conf-0000-brief.csv#imu1"), Contains("too few samples: 120"));
   REQUIRE(j["cells"].size() == 1);
   const auto& cell = j["cells"][0];
@@ -222,3 +231,78 @@ void check_interrupted(int sig) {
 TEST_CASE("an interrupted sweep (SIGINT) leaves no half-written result file", "[bad_input]") { check_interrupted(SIGINT); }
 
 TEST_CASE("a terminated sweep (SIGTERM) leaves no half-written result file", "[bad_input]") { check_interrupted(SIGTERM); }
+
+TEST_CASE("walk --trajectory naming a folder or an unwritable path is exit 2, nothing left behind", "[bad_input]") {
+  TempDir d;
+  const auto f = d.write("conf-0000-still.csv", prototype_text(400, kRestC00));
+  fs::create_directories(d.file("traj.csv"));
+  const auto r = run_pdrbench(d, {"walk", f, "--trajectory", d.file("traj.csv")});
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("pdrbench: error: cannot write " + d.file("traj.csv") + ": it is a folder"));
+  CHECK(r.out.empty());  // no result printed beside a trajectory not written
+  CHECK(temporaries(d.path()).empty());
+  CHECK(fs::is_empty(d.file("traj.csv")));
+  const auto missing = d.file("no/such/folder/traj.csv");
+  const auto m = run_pdrbench(d, {"walk", f, "--trajectory", missing});
+  CHECK(m.exit_code == 2);
+  CHECK_THAT(m.err, Contains("cannot write " + missing + ": cannot create " + missing + ".tmp.") && Contains("No such file or directory"));
+  CHECK(temporaries(d.path()).empty());
+}
+
+TEST_CASE("a sweep output that cannot be written is exit 2 naming it; no output and no temporary survives", "[bad_input]") {
+  TempDir d;
+  const auto walks = write_walks(d);
+  const auto cfg = d.write("sweep.yaml", config_text(walks));
+  fs::create_directories(d.file("out/tables.md"));  // a folder where a file must go
+  const auto r = run_pdrbench(d, {"run", cfg, "--out", d.file("out"), "--threads", "1"});
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("pdrbench: error: cannot write " + d.file("out/tables.md") + ": it is a folder"));
+  CHECK(!fs::exists(d.file("out/results.json")));  // all the outputs or none
+  CHECK(!fs::exists(d.file("out/walks.csv")));
+  CHECK(temporaries(d.path()).empty());
+}
+
+TEST_CASE("--imu 2 on a one-IMU recording is exit 2, not a run of IMU 1", "[bad_input][shared]") {
+  TempDir d;
+  const auto mat = pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-22-03.mat");
+  const auto r = run_pdrbench(d, {"walk", mat, "--imu", "2"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains(mat + ": IMU 2 was asked for, but a pyshoe-vicon recording holds one IMU"));
+  CHECK(r.out.empty());
+  const auto gdin = pdr::test::shared_file("datasets/gdin/SensorConnectData_31.csv");
+  const auto g = run_pdrbench(d, {"walk", gdin, "--format", "gdin", "--imu", "2"});
+  CHECK(g.exit_code == 2);
+  CHECK_THAT(g.err, Contains(gdin + ": IMU 2 was asked for, but a gdin recording holds one IMU"));
+  // A prototype file holds two: IMU 2 runs and says so.
+  const auto f = d.write("conf-0000-still.csv", prototype_text(400, kRestC00));
+  const auto two = run_pdrbench(d, {"walk", f, "--imu", "2"});
+  CHECK(two.exit_code == 0);
+  CHECK(nlohmann::json::parse(two.out)["imu"] == 2);
+}
+
+TEST_CASE("datasets --data-root naming a file or nothing is exit 2", "[bad_input]") {
+  TempDir d;
+  const auto file = d.write("a.csv", "1\n");
+  const auto r = run_pdrbench(d, {"datasets", "--data-root", file});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("pdrbench: error: data root " + file + " (--data-root) is not a folder"));
+  CHECK(r.out.empty());
+  const auto none = run_pdrbench(d, {"datasets", "--data-root", d.file("none")});
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.err, Contains("(--data-root) does not exist"));
+}
+
+TEST_CASE("a truncated MAT trial is exit 2 naming the byte and variable, in walk and in a sweep", "[bad_input][shared]") {
+  TempDir d;
+  const auto text = pdr::test::slurp(pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-22-03.mat"));
+  const auto cut = d.write("trials/cut.mat", text.substr(0, text.size() * 6 / 10));
+  const auto r = run_pdrbench(d, {"walk", cut});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("pdrbench: error: " + cut + ": truncated at byte 468072 inside variable 'imu' (it ends at byte 571648)"));
+  CHECK(r.out.empty());
+  const auto b = run_pdrbench(d, {"bench", cut, "--algorithm", "9IEZ", "--seconds", "0.01"});
+  CHECK(b.exit_code == 2);
+  CHECK_THAT(b.err, Contains("truncated at byte 468072 inside variable 'imu'"));
+}
