@@ -147,7 +147,7 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
       double sum = 0.0;
       for (const auto& [file, v] : f.per_file) {
         const bool present = std::any_of(r.walks.begin(), r.walks.end(),
-                                         [&](const WalkRecord& w) { return w.dataset == d.name && walk_file(w.walk) == file; });
+                                         [&, &name = file](const WalkRecord& w) { return w.dataset == d.name && walk_file(w.walk) == name; });
         if (!present) continue;
         files.push_back(file);
         sum += v;

@@ -323,8 +323,8 @@ int check(const CheckCli& o) {
             << "), " << moved << " moved by more than " << reports::fixed(100.0 * o.tolerance, 1) << " %, "
             << regressions << " significantly worse (alpha " << reports::fixed(o.alpha, 3) << ", Holm across the "
             << p.size() << " tested)" << (failures.empty() ? "" : ", " + std::to_string(failures.size()) + " cells with walks failing")
-            << "\n";
-  return regressions + failures.size() > 0 ? 1 : 0;
+            << (unguarded.empty() ? "" : ", " + std::to_string(unguarded.size()) + " not compared") << "\n";
+  return regressions + failures.size() + (o.require_all ? unguarded.size() : 0) > 0 ? 1 : 0;
 }
 }  // namespace
 

@@ -47,7 +47,8 @@ std::vector<Measured> measure_set(const std::vector<std::string>& files, const S
       experiments::apply_format_settings(*zupt, loaded.format);
       const auto& c = loaded.recording.config;
       out.push_back({c ? engine::config_code(*c) : "-", datasets::measure_signature(loaded.recording, *zupt)});
-      if (loaded.recording.imu != i) break;  // single-IMU formats
+      // A file of one IMU (or a description that picks its IMU) has no IMU 2 to ask for.
+      if (load.csv_format || loaded.format.imu != i) break;
     }
   return out;
 }

@@ -274,7 +274,7 @@ TEST_CASE("--imu 2 on a one-IMU recording is exit 2, not a run of IMU 1", "[bad_
   const auto gdin = pdr::test::shared_file("datasets/gdin/SensorConnectData_31.csv");
   const auto g = run_pdrbench(d, {"walk", gdin, "--format", "gdin", "--imu", "2"});
   CHECK(g.exit_code == 2);
-  CHECK_THAT(g.err, Contains(gdin + ": IMU 2 was asked for, but a gdin recording holds one IMU"));
+  CHECK_THAT(g.err, Contains(gdin + ": IMU 2 was asked for, but a gdin (layout A) recording holds one IMU"));
   // A prototype file holds two: IMU 2 runs and says so.
   const auto f = d.write("conf-0000-still.csv", prototype_text(400, kRestC00));
   const auto two = run_pdrbench(d, {"walk", f, "--imu", "2"});
