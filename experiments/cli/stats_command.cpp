@@ -69,13 +69,13 @@ std::pair<std::vector<double>, std::vector<double>> read_pairs(const std::string
 
 void run_paired(const std::string& file_a, const std::string& file_b) {
   const auto [a, b] = read_pairs(file_a, file_b, 2, "paired t-test");
-  const auto r = naming_files(file_a + ", " + file_b, [&] { return stats::paired_t_test(a, b, 0.95); });
+  const auto r = naming_files(file_a + ", " + file_b, [&, &x = a, &y = b] { return stats::paired_t_test(x, y, 0.95); });
   print(Json{{"n", r.n}, {"mean_diff", r.mean_diff}, {"t", r.t}, {"df", r.df}, {"p", r.p}});
 }
 
 void run_wilcoxon(const std::string& file_a, const std::string& file_b) {
   const auto [a, b] = read_pairs(file_a, file_b, 1, "Wilcoxon signed-rank test");
-  const auto r = naming_files(file_a + ", " + file_b, [&] { return stats::wilcoxon_signed_rank(a, b); });
+  const auto r = naming_files(file_a + ", " + file_b, [&, &x = a, &y = b] { return stats::wilcoxon_signed_rank(x, y); });
   print(Json{{"n", r.n}, {"zeros", r.zeros}, {"V", r.V}, {"p", r.p}, {"exact", r.exact}});
 }
 

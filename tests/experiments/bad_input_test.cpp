@@ -264,7 +264,7 @@ TEST_CASE("a sweep output that cannot be written is exit 2 naming it; no output 
   CHECK(temporaries(d.path()).empty());
 }
 
-TEST_CASE("--imu 2 on a one-IMU recording is exit 2, not a run of IMU 1", "[bad_input][shared]") {
+TEST_CASE("walk --imu 2 on a one-IMU recording is exit 2, not a run of IMU 1", "[bad_input][shared]") {
   TempDir d;
   const auto mat = pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-22-03.mat");
   const auto r = run_pdrbench(d, {"walk", mat, "--imu", "2"});

@@ -109,11 +109,14 @@ TEST_CASE("config: a catalog dataset by name, found below the data root", "[shar
   CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("unknown dataset 'gdim'") && Catch::Contains("pyshoe-vicon"));
   msg.clear();
   try {
-    parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, "/nonexistent");
+    parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, root + "/iez");
   } catch (const pdr::datasets::InputError& e) {
     msg = e.what();
   }
-  CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("no files of dataset gdin in /nonexistent/gdin"));
+  CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("no files of dataset gdin in " + root + "/iez/gdin"));
+  // A root that is no folder at all is refused before any dataset is looked for.
+  CHECK_THROWS_WITH(parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, "/nonexistent"),
+                    Catch::Contains("data root /nonexistent (--data-root) does not exist"));
   msg.clear();
   try {
     parse_sweep_config("datasets:\n  - {name: gdin, walks: 3}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, root);
