@@ -294,7 +294,7 @@ TEST_CASE("datasets --data-root naming a file or nothing is exit 2", "[bad_input
   CHECK_THAT(none.err, Contains("(--data-root) does not exist"));
 }
 
-TEST_CASE("a truncated MAT trial is exit 2 naming the byte and variable, in walk and in a sweep", "[bad_input][shared]") {
+TEST_CASE("a truncated MAT trial is exit 2 naming the byte and variable, in walk and in bench", "[bad_input][shared]") {
   TempDir d;
   const auto text = pdr::test::slurp(pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-22-03.mat"));
   const auto cut = d.write("trials/cut.mat", text.substr(0, text.size() * 6 / 10));
