@@ -101,6 +101,7 @@ const std::vector<DatasetEntry>& dataset_catalog();
 const DatasetEntry* find_dataset(const std::string& name);
 
 /// --data-root, else $PDR_DATA_ROOT, else ../shared/datasets (relative to the working folder).
+/// A root given (option or variable) that does not exist or is not a folder: std::invalid_argument.
 std::string resolve_data_root(const std::optional<std::string>& cli);
 
 /// One file of a dataset, with the truth that applies to it (its own, else the dataset's).

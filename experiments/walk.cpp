@@ -6,6 +6,7 @@
 #include "datasets/input_error.hpp"
 #include <filesystem>
 
+#include "datasets/plausibility.hpp"
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "engine/time_step.hpp"
@@ -157,6 +158,12 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
                      const std::string& format_name, const std::string& truth_from) {
   WalkOutcome out;
   const auto time_steps = time_report(file, rec, a, out.warnings);
+  const auto plausible = datasets::assess_plausibility(rec.samples);
+  for (const auto& w : plausible.warnings) out.warnings.push_back(file + ": " + w);
+  if (!plausible.error.empty()) {  // the cause, not the filter's symptom (a non-finite state)
+    out.failure = file + ": " + a.id() + " failed: " + plausible.error;
+    return out;
+  }
   out.result = a.run(datasets::run_input(rec));
   const auto& result = out.result;
   if (!result.ok()) {

@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "experiments/format_file.hpp"
+#include "reports/atomic_file.hpp"
 
 namespace pdr::cli {
 
@@ -50,7 +50,8 @@ std::vector<Measured> measure_set(const std::vector<std::string>& files, const S
       experiments::apply_format_settings(*zupt, loaded.format);
       const auto& c = loaded.recording.config;
       out.push_back({c ? engine::config_code(*c) : "-", experiments::measure_signature(loaded.recording, *zupt)});
-      if (loaded.recording.imu != i) break;  // single-IMU formats
+      // A file of one IMU (or a description that picks its IMU) has no IMU 2 to ask for.
+      if (load.csv_format || loaded.format.imu != i) break;
     }
   return out;
 }
@@ -178,9 +179,7 @@ int run_signature(const SignatureOptions& o) {
     if (two) j["vs"] = to_json(b, o.vs);
     if (!by_config.is_null()) j["vs_medians_by_config"] = by_config;
     if (!signed_ed.is_null()) j["signed_ed_by_config"] = signed_ed;
-    std::ofstream out(o.json);
-    out << j.dump(1) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + o.json);
+    reports::write_file_atomic(o.json, j.dump(1) + "\n");
   }
   return 0;
 }

@@ -46,7 +46,15 @@ TEST_CASE("The catalog finds each dataset's files below the data root", "[experi
   CHECK(none.files.empty());
   REQUIRE(none.problems.size() == 1);
   CHECK_THAT(none.problems[0].text, Catch::Contains("folder /nonexistent/gdin does not exist"));
-  CHECK(resolve_data_root(std::string("/x")) == "/x");
+  CHECK(resolve_data_root(root) == root);
+}
+
+TEST_CASE("A data root given explicitly must be a folder", "[experiments][catalog][bad_input]") {
+  pdr::test::TempDir d;
+  const auto file = d.write("a.csv", "1\n");
+  CHECK_THROWS_WITH(resolve_data_root(file), Catch::Contains("data root " + file + " (--data-root) is not a folder"));
+  CHECK_THROWS_WITH(resolve_data_root(d.file("none")), Catch::Contains("(--data-root) does not exist"));
+  CHECK(resolve_data_root(d.path().string()) == d.path().string());
 }
 
 TEST_CASE("A description with an unknown key or a bad value names file and line", "[experiments][catalog]") {
