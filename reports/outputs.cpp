@@ -63,7 +63,6 @@ void write_outputs(const std::string& dir, const SweepResults& r, const OutputOp
   files.add((d / "walks.csv").string(), walks_csv(r));
   if (const auto armse = armse_table_markdown(r) + grid_best_markdown(r); !armse.empty())
     files.add((d / "armse.md").string(), armse);  // trajectory-truth sweeps (PyShoe's VICON trials)
-  if (o.trajectories) files.add((d / "trajectories.json").string(), trajectories_to_json(r));
   for (const auto& f : figures) files.add((d / "figures" / f.file).string(), f.svg);
   files.add((d / "index.html").string(), index_html(r, figures));
   files.commit();

@@ -125,8 +125,8 @@ int decimals_of(const std::string& metric) { return metric == "EP" || metric == 
 std::optional<double> walk_figure(const WalkRecord& w, const std::string& metric) {
   if (const auto v = w.truth_value(metric)) return v;
   // EP and ED (eqs. 30-31) are kept in their own fields, against the walk's true length.
-  if (w.true_length_m > 0.0 && metric == "EP") return w.EP;
-  if (w.true_length_m > 0.0 && metric == "abs_ED") return std::abs(w.ED);
+  if (metric == "EP") return metric_of(w, Metric::kEP);
+  if (metric == "abs_ED") return metric_of(w, Metric::kAbsED);
   return std::nullopt;
 }
 

@@ -250,7 +250,7 @@ TEST_CASE("walk --trajectory naming a folder or an unwritable path is exit 2, no
   CHECK(temporaries(d.path()).empty());
 }
 
-TEST_CASE("a sweep output that cannot be written is exit 2 naming it; no output and no temporary survives", "[bad_input]") {
+TEST_CASE("a sweep output that cannot be written is exit 2 naming it, no output and no temporary survives", "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);
   const auto cfg = d.write("sweep.yaml", config_text(walks));

@@ -269,7 +269,7 @@ TEST_CASE("check: walks that ran in the baseline and fail now fail the gate") {
                         Catch::Contains("0 significantly worse (alpha 0.050, Holm across the 0 tested), 1 cells with walks failing"));
 }
 
-TEST_CASE("check: cells the baseline lacks are listed as not compared; --require-all fails on them") {
+TEST_CASE("check: cells the baseline lacks are listed as not compared, --require-all fails on them") {
   // The paper baseline plus an algorithm it never ran (9IEZ's walks under a new label).
   auto j = nlohmann::json::parse(pdr::test::slurp(kBaseline));
   j["algorithms"].push_back({{"id", "9IEZ"}, {"label", "9IEZ-new"}, {"parameters", nlohmann::json::object()}});

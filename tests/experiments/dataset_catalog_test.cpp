@@ -108,7 +108,7 @@ TEST_CASE("A user's description: files beside it by a glob, a truth for the data
   CHECK_FALSE(truth_for_file(e, "/elsewhere/z_xx.txt").has_value());
 }
 
-TEST_CASE("A glob matching nothing says so; a folder where a file is expected says it is a folder", "[experiments][catalog]") {
+TEST_CASE("A glob matching nothing says so, a folder where a file is expected says it is a folder", "[experiments][catalog]") {
   const pdr::test::TempDir dir;
   dir.write("walks/sub/x.txt", "x");
   const auto path = dir.write("my.yaml", "name: mine\nfiles:\n  - walks/*_rf.txt\n  - walks/sub\n  - walks/gone.csv\n");

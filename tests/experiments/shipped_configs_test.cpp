@@ -11,7 +11,7 @@ TEST_CASE("shipped configs: a build-tree binary finds the source tree's configs"
   CHECK(std::filesystem::equivalent(shipped_configs_dir(), std::string(PDR_SOURCE_DIR) + "/configs"));
 }
 
-TEST_CASE("shipped configs: bare names resolve there; paths and unknown names stay as given") {
+TEST_CASE("shipped configs: bare names resolve there, paths and unknown names stay as given") {
   const auto cwd = std::filesystem::current_path();
   std::filesystem::current_path(std::filesystem::temp_directory_path());
   CHECK(std::filesystem::equivalent(resolve_config("paper.yaml"), std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml"));

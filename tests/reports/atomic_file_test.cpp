@@ -78,6 +78,6 @@ TEST_CASE("atomic files: a set is renamed only when every target can take it", "
   set.add(dir.file("a.txt"), "a");
   set.add(dir.file("c.txt"), "c");
   set.commit();
-  CHECK(pdr::reports::read_file(dir.file("c.txt")) == "c");
+  CHECK(pdr::test::slurp(dir.file("c.txt")) == "c");
   CHECK(entries(dir.path()) == 3);
 }
