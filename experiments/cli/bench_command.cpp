@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "datasets/loader.hpp"
+#include "datasets/plausibility.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/format_file.hpp"
@@ -40,6 +41,14 @@ int run_bench(const BenchOptions& o) {
   experiments::apply_format_settings(*algorithm, loaded.format);  // as walk: the format's defaults first
   for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s, &rec.scalars);
   const auto input = datasets::run_input(rec);
+  // The same plausibility check as walk and the sweep (datasets/plausibility.hpp): the cause
+  // (no gravity, a unit mix-up) rather than the filter's symptom.
+  const auto plausible = datasets::assess_plausibility(rec.samples);
+  for (const auto& w : plausible.warnings) std::cerr << "pdrbench: warning: " << o.file << ": " << w << "\n";
+  if (!plausible.error.empty()) {
+    std::cerr << "pdrbench: " << o.file << ": " << algorithm->id() << " failed: " << plausible.error << "\n";
+    return 2;
+  }
   // A failing run would time the early exit, not the algorithm: refuse it.
   const auto first = algorithm->run(input);
   if (!first.ok()) {

@@ -8,6 +8,7 @@
 
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
+#include "engine/registry.hpp"
 #include "tests/support/mat_writer.hpp"
 #include "tests/support/pdrbench_exe.hpp"
 #include "tests/support/shared_data.hpp"
@@ -120,5 +121,23 @@ TEST_CASE("pyshoe-vicon refuses each bad variable naming the file and the variab
       CHECK(e.file() == bad);
       CHECK_THAT(e.what(), Contains(c.problem));
     }
+  }
+}
+
+TEST_CASE("a damaged trial that overflows a smoother is a failed run, never non-finite positions", "[datasets][pyshoe]") {
+  // A fuzz finding (experiments/fuzz/corpus/mat_file/found_16.mat): the MAT layout is sound, the
+  // numbers absurd. With the fuzz target's settings 15IEZ+ZARU+RTS's forward pass stayed finite
+  // and its backward pass did not, and the run said it succeeded.
+  const auto rec = read_pyshoe_vicon(std::string(PDR_SOURCE_DIR) + "/experiments/fuzz/corpus/mat_file/found_16.mat");
+  for (auto make : pdr::engine::algorithm_factories()) {
+    auto a = make();
+    a->set_parameter("dt", 0.005);
+    a->set_parameter("alignment.samples", 4);
+    a->set_parameter("stance.window", 3);
+    const auto r = a->run(rec.samples);
+    INFO(a->id() << ": " << (r.ok() ? "ok" : r.diag.failure));
+    if (!r.ok()) continue;
+    REQUIRE(r.n_pos.size() == rec.samples.size());
+    for (const auto& p : r.n_pos) REQUIRE(p.allFinite());
   }
 }

@@ -36,4 +36,10 @@ TEST_CASE("bench: bad input exits 2 with a message", "[experiments][bench]") {
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Catch::Contains("NO-SUCH-ALGORITHM"));
   CHECK(run_pdrbench(dir, {"bench", text, "--seconds", "0"}).exit_code == 2);
+  // An all-zero accelerometer: the cause is named (as walk names it), not the filter's divergence.
+  std::string zeros = "t,ax,ay,az,gx,gy,gz\n";
+  for (int k = 0; k < 300; ++k) zeros += std::to_string(0.01 * k) + ",0,0,0,0,0,0\n";
+  const auto dead = run_pdrbench(dir, {"bench", dir.write("dead.csv", zeros), "--format", "si"});
+  CHECK(dead.exit_code == 2);
+  CHECK_THAT(dead.err, Catch::Contains("no gravity in the accelerometer"));
 }
