@@ -36,6 +36,7 @@ algorithms:
   - {label: PYSHOE+RTS/adaptive, id: PYSHOE+RTS, parameters: {stance.detector: adaptive}}
   - {label: 9IEZ+RTS/adaptive, id: 9IEZ+RTS, parameters: {stance.detector: adaptive}}
   - {label: 15IEZ+ZARU+RTS/adaptive, id: 15IEZ+ZARU+RTS, parameters: {stance.detector: adaptive}}
+  - {label: GAITMAP/adaptive, id: GAITMAP, parameters: {stance.detector: adaptive}}
 statistics:
   outliers: {rule: none}
   alpha: 0.05
