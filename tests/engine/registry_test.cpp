@@ -172,7 +172,13 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
   std::vector<pdr::datasets::Recording> walks;
   for (int i = 1; i <= 4; ++i)
     walks.push_back(pdr::datasets::sim::to_recording(pdr::datasets::sim::simulate_walk(request, i), 1, request.config));
-  for_each_algorithm([&](const Algorithm& a) {
+  for_each_algorithm([&](const Algorithm& given) {
+    // GAITMAP's detector default (2310129700) is set for gaitmap's own sensor and marks 0.13 of
+    // the simulated walking as stance; the battery holds its filter to the common bounds with
+    // the stance found (threshold 1e10, docs/methods/gaitmap-rts.md).
+    const auto configured = given.clone();
+    if (given.id() == "GAITMAP") REQUIRE(configured->set_parameter("stance.threshold", 1e10));
+    const Algorithm& a = *configured;
     double stance = 0.0, abs_ed = 0.0;
     for (const auto& w : walks) {
       const auto r = a.run(w.samples);
@@ -180,7 +186,8 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
       stance += stance_fraction_of_walking(r.diag.stance) / 4.0;
       abs_ed += std::abs(*compute_metrics(r.n_pos, w.true_length_m).ED) / 4.0;
     }
-    CHECK(stance > (a.id() == "GAITMAP" ? 0.12 : 0.29));
+    INFO(a.id() << ": stance share " << stance << ", mean abs(ED) " << abs_ed);
+    CHECK(stance > 0.29);
     CHECK(stance < 0.37);
     // The simulator's acceptance (docs/methods/simulator.md s5) is stated for the paper's
     // filters. The peers' methods run with
@@ -188,11 +195,9 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     // above what they give here: XIO 0.385 (on the 20 unclipped real walks 0.037-0.092, a
     // simulator gap; 0.25 without the heel-strike ring), PYSHOE
     // 0.401 (PyShoe's MicroStrain noise and SHOE threshold on an MPU-6050; 0.31 before).
-    // GAITMAP at its detector's default (2310129700, set for gaitmap's own sensor) marks 0.13
-    // of the simulated walking as stance: its gravity direction is the recording's mean, which
-    // the simulated swing and stance roll pull off the stance direction; the filter itself,
-    // given the stance (threshold 1e10), gives abs(ED) 0.10 on walk 2. Held to 0.05 above.
-    const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : a.id() == "GAITMAP" ? 1.31 : 0.1;  // and PYSHOE+RTS
+    // GAITMAP (at threshold 1e10, above): 0.129; no alignment to gravity and an open-loop filter
+    // (docs/methods/gaitmap-rts.md).
+    const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : a.id() == "GAITMAP" ? 0.179 : 0.1;  // and PYSHOE+RTS
     CHECK(abs_ed < bound);
   });
 }
