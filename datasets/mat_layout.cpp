@@ -253,7 +253,8 @@ std::vector<MatLayoutVariable> check_mat_layout(const std::string& path, const s
   const bool little = bytes[126] == 'I' && bytes[127] == 'M';
   if (!little && !(bytes[126] == 'M' && bytes[127] == 'I'))
     throw InputError(path, 0, "not a MAT v5 file: no 'IM' or 'MI' endian mark at byte 126");
-  const unsigned version = little ? bytes[124] | bytes[125] << 8 : bytes[125] | bytes[124] << 8;
+  const auto byte_at = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[i])); };
+  const unsigned version = little ? byte_at(124) | byte_at(125) << 8u : byte_at(125) | byte_at(124) << 8u;
   if (version != 0x0100)
     throw InputError(path, 0, "not a MAT v5 file: header version 0x" + [&] {
       char s[8];

@@ -110,7 +110,7 @@ std::pair<double, std::vector<std::string>> owners_figure(const SweepResults& r,
   double sum = 0.0;
   for (const auto& [file, v] : f.per_file) {
     const bool present = std::any_of(r.walks.begin(), r.walks.end(),
-                                     [&](const WalkRecord& w) { return w.config == d.name && walk_file(w.walk) == file; });
+                                     [&, &name = file](const WalkRecord& w) { return w.config == d.name && walk_file(w.walk) == name; });
     if (!present) continue;
     files.push_back(file);
     sum += v;
