@@ -152,7 +152,7 @@ run_pyshoe() {
   c=$(config pyshoe-single)
   measure pyshoe-single "pdrbench run configs/pyshoe-single.yaml --out DIR --threads $threads" \
     "$pdrbench" run "$c" --out "$work/pyshoe-single" --threads "$threads"
-  sections "$work/pyshoe-single/armse.md" '^## Threshold search: one value for all recordings' | append
+  sections "$work/pyshoe-single/armse.md" '^## Protocols: the figure at the setting' | append
   blocks+=(pyshoe:pyshoe-single)
 }
 
