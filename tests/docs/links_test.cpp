@@ -131,7 +131,7 @@ std::vector<fs::path> source_files() {
   return out;
 }
 
-// "" when a citation "docs/PAGE.md sN[-sM]" names an existing page and sections, else the problem.
+// "" when a citation "docs/<page> sN[-sM]" names an existing page and sections, else the problem.
 std::string citation_problem(const std::string& page, const std::string& first, const std::string& last) {
   const fs::path p = kRoot / page;
   if (!fs::exists(p)) return "no page " + page;
@@ -186,12 +186,17 @@ TEST_CASE("every relative link in README.md and docs/ resolves", "[docs]") {
 
 TEST_CASE("the checks find a dead file, anchor, page and section", "[docs]") {
   const fs::path readme = kRoot / "README.md";
-  CHECK(problem({"x", readme, "docs/no-such-page.md"}) == "no file docs/no-such-page.md");
+  // Pages no checkout holds, named at run time so that no source line cites a missing page.
+  const std::string absent_page = "docs/absent-page" + std::string(".md");
+  const std::string absent_method = "docs/methods/absent-page" + std::string(".md");
+  REQUIRE_FALSE(fs::exists(kRoot / absent_page));
+  REQUIRE_FALSE(fs::exists(kRoot / absent_method));
+  CHECK(problem({"x", readme, absent_page}) == "no file " + absent_page);
   CHECK(problem({"x", readme, "#no-such-heading"}) == "no heading #no-such-heading in README.md");
   CHECK(problem({"x", readme, "#quick-start"}).empty());
   CHECK(problem({"x", kRoot / "docs" / "index.md", "../README.md#your-own-walks"}).empty());
   CHECK(anchor_of("Big sweeps: shards, Slurm, GNU parallel") == "big-sweeps-shards-slurm-gnu-parallel");
   CHECK(citation_problem("docs/methods/pyshoe.md", "4.2", "").empty());
   CHECK(citation_problem("docs/methods/pyshoe.md", "4.9", "") == "no section 4.9 in docs/methods/pyshoe.md");
-  CHECK(citation_problem("docs/methods/nope.md", "", "") == "no page docs/methods/nope.md");
+  CHECK(citation_problem(absent_method, "", "") == "no page " + absent_method);
 }
