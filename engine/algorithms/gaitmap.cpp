@@ -267,7 +267,7 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
     nominal_p[n] = nom.p;
     nominal_v[n] = nom.v;
     if (!post.x.allFinite() || !nom.p.allFinite() || !nom.v.allFinite()) {
-      out.diag.failure = "GAITMAP diverged: the forward pass left finite numbers";
+      out.diag.failure = "diverged: GAITMAP's forward pass is non-finite";
       return out;
     }
 
@@ -299,12 +299,11 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
         }
       }
     }
-    for (const auto& p : out.n_pos)
-      if (!p.allFinite()) {
-        out.diag.failure = "GAITMAP diverged: the smoothed positions are not finite";
-        out.n_pos.clear();
-        return out;
-      }
+    fail_if_not_finite(out, "the smoothed state");  // the run contract, as the other smoothers
+    if (!out.ok()) {
+      out.n_pos.clear();
+      return out;
+    }
     out.diag.stance = std::move(detected.stance);
     for (auto st : out.diag.stance) out.diag.stance_samples += st;
     return out;
