@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "datasets/csv_text.hpp"
@@ -132,6 +134,17 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
       const auto key = r.as<std::string>(kv.first, "algorithm: a key");
       f.algorithm_settings.emplace_back(key, r.as<std::string>(kv.second, key));
     }
+  }
+  // The file has a time column (required above): it is integrated over unless the description
+  // says otherwise, and the nominal step is the nominal rate's; --set still overrides both.
+  const auto states = [&](const char* key) {
+    return std::any_of(f.algorithm_settings.begin(), f.algorithm_settings.end(), [&](const auto& kv) { return kv.first == key; });
+  };
+  if (!states("time.use_timestamps")) f.algorithm_settings.emplace_back("time.use_timestamps", "true");
+  if (!states("dt") && f.nominal_rate_hz > 0.0) {
+    std::ostringstream step;  // 17 digits: reads back as the same double
+    step << std::setprecision(17) << 1.0 / f.nominal_rate_hz;
+    f.algorithm_settings.emplace_back("dt", step.str());
   }
   if (const auto p = datasets::format_problem(f); !p.empty()) throw datasets::InputError(file, 1, p);
   return f;

@@ -16,7 +16,8 @@
 //   imu: 0                     # which IMU of a multi-IMU file (names the recording #imuN)
 //   nominal_rate: 400          # Hz
 //   algorithm:                 # defaults for these recordings, field units; --set overrides
-//     time.use_timestamps: true
+//     time.use_timestamps: false  # default true: the time column is integrated over
+//     dt: 0.0025               # s; default 1 / nominal_rate when that is given
 //
 // A column is a 1-based number or a header name; the three columns are the body x, y, z axes,
 // so order and signs remap the sensor's axes. counts take `range: 0..3` (MPU-6050 range index),
