@@ -1,6 +1,7 @@
 #include "datasets/csv_format.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -333,6 +334,34 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
   if (!have_header) throw InputError(name, 0, "empty file: no header and no data rows");
   if (r.samples.empty()) throw InputError(name, 0, f.header ? "header only: no data rows" : "no data rows");
   return r;
+}
+
+engine::RecordingFacts recording_facts(const CsvFormat& f) {
+  engine::RecordingFacts facts;
+  if (f.nominal_rate_hz > 0.0) facts.nominal_dt_s = 1.0 / f.nominal_rate_hz;
+  const auto bad = [&](const std::string& key, const std::string& value, const char* wants) {
+    return std::invalid_argument("format " + f.name + ": " + key + " needs " + wants + ", got '" + value + "'");
+  };
+  const auto seconds = [&](const std::string& key, const std::string& value) {
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (ec != std::errc() || ptr != value.data() + value.size() || !std::isfinite(v) || v < 0.0)
+      throw bad(key, value, "a number of seconds >= 0");
+    return v;
+  };
+  for (const auto& [key, value] : f.algorithm_settings) {
+    if (key == "dt") {
+      facts.nominal_dt_s = seconds(key, value);
+      if (!(*facts.nominal_dt_s > 0.0)) throw bad(key, value, "a step > 0 s");
+    } else if (key == "alignment.seconds") {
+      facts.alignment_s = seconds(key, value);
+    } else if (key == "time.use_timestamps") {
+      if (value == "true" || value == "1") facts.use_timestamps = true;
+      else if (value == "false" || value == "0") facts.use_timestamps = false;
+      else throw bad(key, value, "true or false");
+    }
+  }
+  return facts;
 }
 
 }  // namespace pdr::datasets

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "datasets/recording.hpp"
+#include "engine/run_input.hpp"
 
 namespace pdr::datasets {
 
@@ -68,6 +69,11 @@ struct CsvFormat {
   /// before the user's settings, e.g. the integration step of the nominal rate.
   std::vector<std::pair<std::string, std::string>> algorithm_settings;
 };
+
+/// The step, timestamps and alignment window `f` states for its recordings: its settings dt,
+/// time.use_timestamps and alignment.seconds (SI seconds), the step else 1 / nominal rate.
+/// Throws std::invalid_argument naming the format and the key for a value that is not one.
+engine::RecordingFacts recording_facts(const CsvFormat& f);
 
 /// The prototype's file (shared/datasets/iez/README.md): no header, 13 columns t_ms and
 /// ax ay az gx gy gz of IMU 1 then 2 as raw counts, ranges from the configuration.

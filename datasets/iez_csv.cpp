@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "datasets/csv_format.hpp"
 #include "datasets/csv_text.hpp"
 #include "datasets/input_error.hpp"
 
@@ -54,6 +55,7 @@ Recording to_recording(const std::vector<IezRow>& rows, int imu, engine::RangeCo
   r.id = std::filesystem::path(path).filename().string() + "#imu" + std::to_string(imu);
   r.imu = imu;
   r.config = config;
+  r.facts = recording_facts(iez_format(imu));  // the prototype's nominal 100 Hz, as its format states
   r.samples.resize(rows.size());
   const std::size_t off = imu == 2 ? 6 : 0;
   for (std::size_t k = 0; k < rows.size(); ++k) {

@@ -176,6 +176,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   if (mat) {  // a MAT file, not text
     if (o.imu == 2) throw one_imu(path, "pyshoe-vicon");
     LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};  // D_T: the truth's own path
+    out.recording.facts = recording_facts(out.format);
     if (o.true_length_m) out.recording.true_length_m = *o.true_length_m;
     return out;
   }
@@ -204,6 +205,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
       throw InputError(path, 0, "the file name does not start with conf-<a1><g1><a2><g2>; give the configuration explicitly (e.g. --config C33)");
   }
   LoadedRecording out{read_csv(text, path, format, config), format};
+  out.recording.facts = recording_facts(format);  // its step and timestamps reach every algorithm
   if (const auto w = timestamp_warning(out.recording, text, format, o.strict_timestamps))
     std::cerr << "pdrbench: warning: " + *w + "\n";
   auto& rec = out.recording;

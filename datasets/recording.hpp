@@ -37,6 +37,9 @@ struct Recording {
   std::map<std::string, std::vector<std::uint8_t>> labels;
   /// Named numbers stored with the recording (e.g. PyShoe's per-trial thresholds `G_shoe_opt`).
   std::map<std::string, double> scalars;
+  /// The step, timestamps and alignment window its format states (recording_facts in
+  /// csv_format.hpp); every algorithm receives them in RunInput::facts.
+  engine::RecordingFacts facts;
 };
 
 /// What an algorithm runs on for this recording: the samples, the stored stance labels, and the
@@ -44,6 +47,7 @@ struct Recording {
 inline engine::RunInput run_input(const Recording& r) {
   engine::RunInput in(r.samples);
   in.labels = &r.labels;
+  in.facts = r.facts;
   if (const auto* t = std::get_if<TrajectoryTruth>(&r.truth); t && t->per_imu_sample && t->pos_m.size() == r.samples.size())
     in.truth_pos = &t->pos_m;
   return in;

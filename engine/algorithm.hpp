@@ -70,6 +70,10 @@ class Algorithm {
   /// as diag.failure, never as an exception or a crash.
   virtual RunResult run(const RunInput& in) const = 0;
   virtual std::unique_ptr<Algorithm> clone() const = 0;
+  /// True when run() takes the step, timestamps and alignment window from RunInput::facts (a
+  /// new algorithm need not declare dt, time.use_timestamps, alignment.seconds); the harness
+  /// then counts a format's value of those keys as used, and otherwise names it as not applied.
+  virtual bool reads_recording_facts() const { return false; }
 };
 
 /// Implements the parameter plumbing for an algorithm whose settings struct has a

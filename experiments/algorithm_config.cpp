@@ -91,17 +91,29 @@ bool some_algorithm_declares(std::string_view key) {
 }
 }  // namespace
 
-void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format) {
+bool is_recording_fact(std::string_view key) {
+  return key == "dt" || key == "time.use_timestamps" || key == "alignment.seconds";
+}
+
+SettingNotes apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format) {
+  SettingNotes notes;
   for (const auto& [key, value] : format.algorithm_settings) {
-    // A format's defaults serve every algorithm: a key this one lacks (XIO has no alignment)
-    // is skipped when another registered algorithm declares it; a key none declares is a typo.
-    if (!declares(a, key) && some_algorithm_declares(key)) continue;
+    // A format's defaults serve every algorithm; one this algorithm lacks (XIO has no alignment)
+    // is named, not applied, when another registered algorithm declares it; one none declares
+    // is a typo.
+    if (!declares(a, key) && (some_algorithm_declares(key) || is_recording_fact(key))) {
+      if (!(is_recording_fact(key) && a.reads_recording_facts()))
+        notes.push_back((format.name.empty() ? std::string("the recording's settings") : "format " + format.name) + ": " + key + " = " + value + " not applied: " + a.id() +
+                        " has no such parameter");
+      continue;
+    }
     try {
       set_field_parameter(a, key, value);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("format " + format.name + ": " + e.what());
     }
   }
+  return notes;
 }
 
 void apply_assignment(engine::Algorithm& a, std::string_view assignment, const RecordingValues* recording) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "datasets/csv_format.hpp"
 #include "engine/algorithm.hpp"
@@ -36,10 +37,22 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
 /// Whether `value` is written as a name (letter or _ first), not a number.
 bool names_a_value(std::string_view value);
 
+/// Settings that reached no parameter of an algorithm, each said in words with its source, key
+/// and value ("format xio: alignment.seconds = 2 not applied: XIO has no such parameter"). The
+/// harness prints them as warnings and stores them with the results: nothing is dropped in
+/// silence.
+using SettingNotes = std::vector<std::string>;
+
+/// Whether `key` is one of the recording facts every algorithm receives in RunInput::facts
+/// (dt, time.use_timestamps, alignment.seconds).
+bool is_recording_fact(std::string_view key);
+
 /// A file format's algorithm defaults (datasets::CsvFormat::algorithm_settings: the x-io
-/// format's 400 Hz step, for one), applied before a user's own parameters; keys the algorithm
-/// lacks but another registered one declares are skipped; errors name the format.
-void apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format);
+/// format's 400 Hz step, for one), applied before a user's own parameters. A key the algorithm
+/// does not declare is not applied and comes back as a note, unless it is a recording fact and
+/// the algorithm reads those from RunInput::facts; a key no registered algorithm declares is a
+/// typo (std::invalid_argument naming the format).
+SettingNotes apply_format_settings(engine::Algorithm& a, const datasets::CsvFormat& format);
 
 /// "key=value" as given to --set.
 void apply_assignment(engine::Algorithm& a, std::string_view assignment, const RecordingValues* recording = nullptr);

@@ -92,11 +92,17 @@ AlgorithmParamFile load_algorithm_params(const std::string& path) {
   return parse_algorithm_params(datasets::read_text_file(path), path);
 }
 
-void apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFile& file) {
-  for (const auto& p : file.common)
+SettingNotes apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFile& file) {
+  SettingNotes notes;
+  for (const auto& p : file.common) {
     if (has_key(a, p.key)) apply(a, p, file.path);
+    else  // a recording fact included: the recording's own value reaches an algorithm that reads facts
+      notes.push_back(file.path + ":" + std::to_string(p.line) + ": common " + p.key + " = " + p.value +
+                      " not applied: " + a.id() + " has no such parameter");
+  }
   if (auto it = file.per_algorithm.find(a.id()); it != file.per_algorithm.end())
     for (const auto& p : it->second) apply(a, p, file.path);
+  return notes;
 }
 
 }  // namespace pdr::experiments

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/algorithm.hpp"
+#include "experiments/algorithm_config.hpp"
 
 namespace pdr::experiments {
 
@@ -28,7 +29,8 @@ struct AlgorithmParamFile {
 AlgorithmParamFile load_algorithm_params(const std::string& path);
 AlgorithmParamFile parse_algorithm_params(const std::string& text, const std::string& path);
 
-/// Applies `common` (keys the algorithm has) and then the algorithm's own section.
-void apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFile& file);
+/// Applies `common` (keys the algorithm has) and then the algorithm's own section; each common
+/// key the algorithm lacks comes back as a note naming file:line (SettingNotes).
+SettingNotes apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFile& file);
 
 }  // namespace pdr::experiments

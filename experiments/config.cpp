@@ -449,9 +449,12 @@ SweepConfig load_sweep_config(const std::string& path, const std::optional<std::
 }
 
 std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format,
-                                                   const RecordingValues* recording) {
+                                                   const RecordingValues* recording, SettingNotes* not_applied) {
   auto a = make_algorithm_or_throw(spec.id);
-  if (format) apply_format_settings(*a, *format);
+  if (format) {
+    auto notes = apply_format_settings(*a, *format);
+    if (not_applied) not_applied->insert(not_applied->end(), notes.begin(), notes.end());
+  }
   for (const auto& [k, v] : spec.parameters) set_field_parameter(*a, k, v, recording);
   return a;
 }

@@ -13,6 +13,7 @@
 
 #include "datasets/csv_format.hpp"
 #include "engine/algorithm.hpp"
+#include "experiments/algorithm_config.hpp"
 #include "engine/mpu6050.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "reports/sweep.hpp"
@@ -93,9 +94,11 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
 /// A configured instance of an algorithm entry (already validated by the loader), with a file
 /// format's algorithm defaults applied first when given.
 /// `recording`: the values a parameter may name (stance.threshold: G_shoe_opt); without, such
-/// parameters stay at their defaults.
+/// parameters stay at their defaults. `not_applied`, when given, receives the format's settings
+/// the algorithm has no parameter for (apply_format_settings).
 std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format = nullptr,
-                                                   const std::map<std::string, double>* recording = nullptr);
+                                                   const std::map<std::string, double>* recording = nullptr,
+                                                   SettingNotes* not_applied = nullptr);
 
 /// FNV-1a 64-bit hash as 16 hex digits (config provenance).
 std::string fnv1a_hex(std::string_view text);

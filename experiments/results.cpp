@@ -200,8 +200,14 @@ SweepResults merge_results(std::vector<SweepResults> parts, const std::vector<st
   const bool sharded = std::any_of(parts.begin(), parts.end(), [](const auto& p) { return !p.provenance.shard.empty(); });
   if (sharded) check_shards(parts, names);
   SweepResults out = std::move(parts.front());
-  for (std::size_t i = 1; i < parts.size(); ++i)
+  auto& notes = out.provenance.settings_not_applied;
+  for (std::size_t i = 1; i < parts.size(); ++i) {
     for (auto& w : parts[i].walks) out.walks.push_back(std::move(w));
+    const auto& more = parts[i].provenance.settings_not_applied;
+    notes.insert(notes.end(), more.begin(), more.end());
+  }
+  std::sort(notes.begin(), notes.end());  // each shard saw the ones of its own jobs
+  notes.erase(std::unique(notes.begin(), notes.end()), notes.end());
   std::sort(out.walks.begin(), out.walks.end(), [](const auto& a, const auto& b) { return a.job < b.job; });
   for (std::size_t i = 0; i < out.walks.size(); ++i) {
     if (out.walks[i].job != i)

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -21,6 +22,7 @@
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
 #include "datasets/plausibility.hpp"
+#include "datasets/sim/range_emulation.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
@@ -37,10 +39,6 @@ namespace pdr::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool dominates(engine::RangeConfig wide, engine::RangeConfig narrow) {
-  return wide.accel >= narrow.accel && wide.gyro >= narrow.gyro;
-}
 
 /// Prototype files of a folder, sorted by name, with their IMUs' configurations.
 std::vector<std::string> prototype_files(const std::string& dir) {
@@ -126,23 +124,8 @@ class Progress {
 
 datasets::Recording emulate_narrower(const std::string& path, int imu, engine::RangeConfig source,
                                      engine::RangeConfig target) {
-  if (!dominates(source, target))
-    throw std::invalid_argument("range emulation needs a narrower target: " + engine::config_code(target) +
-                                " from " + engine::config_code(source));
-  auto rows = datasets::read_iez_csv(path);
-  const std::size_t off = imu == 2 ? 6 : 0;
-  const auto su = [](int r) { return static_cast<std::size_t>(r); };
-  const double accel_ratio = engine::kAccelLsbPerG[su(target.accel)] / engine::kAccelLsbPerG[su(source.accel)];
-  const double gyro_ratio = engine::kGyroLsbPerDps[su(target.gyro)] / engine::kGyroLsbPerDps[su(source.gyro)];
-  for (auto& row : rows) {
-    for (std::size_t i = 0; i < 6; ++i) {
-      auto& c = row.counts[off + i];
-      const double ratio = i < 3 ? accel_ratio : gyro_ratio;
-      // A source reading at its limit was at least that large: it saturates the narrower range too.
-      const double v = engine::is_saturated(c) ? (c > 0 ? 1e9 : -1e9) : std::round(c * ratio);
-      c = static_cast<std::int32_t>(std::clamp(v, double(engine::kCountMin), double(engine::kCountMax)));
-    }
-  }
+  // The one range emulation (datasets/sim/range_emulation.hpp) on the prototype's counts.
+  const auto rows = datasets::sim::emulate_ranges(datasets::read_iez_csv(path), source, target);
   auto rec = datasets::to_recording(rows, imu, target, path);
   rec.id += "@" + engine::config_code(target);
   rec.source = path + " (" + engine::config_code(source) + " emulated as " + engine::config_code(target) + ")";
@@ -216,7 +199,7 @@ std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
             // Only sources wide enough for every configuration of the sweep, so each
             // configuration is compared on the same physical walks.
             if (!std::all_of(c.configurations.begin(), c.configurations.end(),
-                             [&](auto t) { return dominates(*own, t); }))
+                             [&](auto t) { return datasets::sim::can_emulate(*own, t); }))
               continue;
             ref.source_config = *own;
             ref.id = name + "@" + engine::config_code(target);
@@ -353,6 +336,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   const auto t1 = clock::now();
 
   Progress progress(o.progress, end - begin);
+  std::mutex notes_mutex;  // the settings an algorithm had no parameter for, each said once
+  std::set<std::string> not_applied;
   const auto run_recording = [&](std::size_t r) {
     const auto& ref = refs[r];
     // Materialised inside the job: only a few recordings are alive at once.
@@ -413,7 +398,14 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.grid_value = c.algorithms[a].grid_value;
       try {
         std::unique_ptr<engine::Algorithm> mine;
-        if (own) mine = build_algorithm(c.algorithms[a], format ? &*format : nullptr, &rec.scalars);
+        if (own) {
+          SettingNotes notes;
+          mine = build_algorithm(c.algorithms[a], format ? &*format : nullptr, &rec.scalars, &notes);
+          if (!notes.empty()) {
+            const std::lock_guard lock(notes_mutex);
+            not_applied.insert(notes.begin(), notes.end());
+          }
+        }
         const auto& algorithm = own ? *mine : *algorithms[a];
         w.detector = detector_of(algorithm);
         w.stored_armse_2d_m = stored_figure(rec, w.detector);
@@ -465,6 +457,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   });
   const auto t2 = clock::now();
   auto& p = results.provenance;
+  p.settings_not_applied.assign(not_applied.begin(), not_applied.end());
+  for (const auto& note : not_applied) std::cerr << "pdrbench: warning: " << note << "\n";
   p.command_line = o.command_line;
   p.threads = static_cast<std::size_t>(arena.max_concurrency());
   p.shard = o.shard.active() ? o.shard.text() : "";

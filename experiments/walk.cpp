@@ -127,10 +127,14 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
   return loaded;
 }
 
-void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                              const std::vector<std::string>& assignments, const datasets::Recording* rec) {
-  if (!params_file.empty()) apply_algorithm_params(a, load_algorithm_params(params_file));
-  if (format) apply_format_settings(a, *format);  // over the file: the recording's own step (walk.hpp)
+SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
+                                      const std::vector<std::string>& assignments, const datasets::Recording* rec) {
+  SettingNotes notes;
+  if (!params_file.empty()) notes = apply_algorithm_params(a, load_algorithm_params(params_file));
+  if (format) {  // over the file: the recording's own step (walk.hpp)
+    const auto more = apply_format_settings(a, *format);
+    notes.insert(notes.end(), more.begin(), more.end());
+  }
   for (const auto& s : assignments) {
     try {
       apply_assignment(a, s, rec ? &rec->scalars : nullptr);
@@ -138,6 +142,7 @@ void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* f
       throw datasets::InputError(rec->source, 0, e.what());
     }
   }
+  return notes;
 }
 
 namespace {
@@ -155,8 +160,9 @@ void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const 
 }  // namespace
 
 WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
-                     const std::string& format_name, const std::string& truth_from) {
+                     const std::string& format_name, const std::string& truth_from, const SettingNotes& not_applied) {
   WalkOutcome out;
+  out.warnings = not_applied;
   const auto time_steps = time_report(file, rec, a, out.warnings);
   const auto plausible = datasets::assess_plausibility(rec.samples);
   for (const auto& w : plausible.warnings) out.warnings.push_back(file + ": " + w);
@@ -195,6 +201,7 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   add_pyshoe_metric(j, rec, result);
   j["ground_truth"] = truth_report(rec, result);
   if (!truth_from.empty()) j["ground_truth"]["from"] = truth_from;
+  j["settings_not_applied"] = not_applied;
   return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "datasets/loader.hpp"
 #include "engine/algorithm.hpp"
+#include "experiments/algorithm_config.hpp"
 
 namespace pdr::experiments {
 
@@ -39,8 +40,10 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
 /// Only --set, which names this walk, overrides the format. An assignment may name a value of
 /// `rec` (stance.threshold=G_shoe_opt); one it lacks is an InputError naming the recording. Throws
 /// std::invalid_argument or datasets::InputError naming the key, value or file:line.
-void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                              const std::vector<std::string>& assignments, const datasets::Recording* rec = nullptr);
+/// Returns the settings of the parameter file and the format the algorithm has no parameter for
+/// (SettingNotes), for the output.
+SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
+                                      const std::vector<std::string>& assignments, const datasets::Recording* rec = nullptr);
 
 struct WalkOutcome {
   engine::RunResult result;
@@ -51,8 +54,10 @@ struct WalkOutcome {
 
 /// Runs `a` on `rec`. `file` names the recording in the record and the messages; `format_name`
 /// is the format it was read in (null in the record when empty, e.g. a Python user's arrays).
-/// `truth_from` (load_walk's) goes into the record's ground_truth object as "from".
+/// `truth_from` (load_walk's) goes into the record's ground_truth object as "from";
+/// `not_applied` (configure_walk_algorithm's notes) into its "settings_not_applied" and warnings.
 WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
-                     const std::string& format_name, const std::string& truth_from = {});
+                     const std::string& format_name, const std::string& truth_from = {},
+                     const SettingNotes& not_applied = {});
 
 }  // namespace pdr::experiments

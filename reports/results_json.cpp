@@ -127,6 +127,7 @@ std::string results_to_json(const SweepResults& r) {
                      {"threads", p.threads},
                      {"shard", p.shard},
                      {"total_jobs", p.total_jobs},
+                     {"settings_not_applied", p.settings_not_applied},
                      {"timings_s", {{"load", p.seconds_load}, {"run", p.seconds_run}, {"stats", p.seconds_stats}}}};
   json algs = json::array();
   for (const auto& a : r.algorithms) {
@@ -208,6 +209,8 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   pv.seeds = get<std::vector<std::uint64_t>>(p, "seeds", name);
   pv.shard = get<std::string>(p, "shard", name);
   pv.total_jobs = get<std::size_t>(p, "total_jobs", name);
+  if (p.contains("settings_not_applied"))  // older results: absent
+    pv.settings_not_applied = get<std::vector<std::string>>(p, "settings_not_applied", name);
   if (j.contains("partial")) r.figures = get<bool>(field(j, "partial", name), "figures", name);
   for (const auto& a : field(j, "algorithms", name)) {
     AlgorithmEntry e{get<std::string>(a, "label", name), get<std::string>(a, "id", name), {}};

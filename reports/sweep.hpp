@@ -120,6 +120,9 @@ struct Provenance {
   std::size_t threads = 0;
   std::string shard;            ///< "K/N" or empty
   std::size_t total_jobs = 0;   ///< of the unsharded sweep
+  /// Settings of a format or a parameter file an algorithm had no parameter for, each once
+  /// ("format xio: alignment.seconds = 2 not applied: XIO has no such parameter"), sorted.
+  std::vector<std::string> settings_not_applied;
   double seconds_load = 0.0, seconds_run = 0.0, seconds_stats = 0.0;
 };
 

@@ -532,6 +532,11 @@ std::string tables_markdown(const SweepResults& r) {
   const bool paper = !paper_columns(r).empty();
   std::string s = "# " + r.provenance.config_name + (paper ? ": Tables III and IV" : ": results") + "\n\n" +
                   summary_paragraph(r) + "\n\n";
+  if (const auto& notes = r.provenance.settings_not_applied; !notes.empty()) {
+    s += "Settings not applied (the algorithm named has no such parameter and ran without it):\n\n";
+    for (const auto& n : notes) s += "- " + n + "\n";
+    s += "\n";
+  }
   s += to_markdown(summary_table(r));
   s += main_tables_markdown(r);
   s += field_tables_markdown(r);

@@ -15,25 +15,20 @@
 namespace pdr::engine {
 
 /// SI inside the engine; a config gives field units and the loader converts (ParameterInfo).
+/// The step, the timestamps choice and the alignment length are not settings: they are facts of
+/// the recording, which the harness hands to every run (RunInput::facts).
 struct MySettings {
   AlignmentSettings alignment = kDefaultAlignment;  ///< the leading rest the attitude is levelled on
-  double alignment_s = 0.0;                         ///< alignment length [s] when > 0 (a format's alignment.seconds)
   StanceSettings stance = kDefaultStance;           ///< any of the shared detectors
-  TimeStepSettings time = kDefaultTimeSteps;        ///< integrate over the recorded steps (a format's time.use_timestamps)
-  double dt = 0.01;                                 ///< nominal step [s] (a format's dt)
   double gravity = kReferenceGravity;               ///< [m/s^2]
 };
 inline constexpr MySettings kDefaultMy{};
+inline constexpr double kMyDefaultStep_s = 0.01;  ///< when the recording states no step (100 Hz)
 
-/// The keys a dataset's format sets on every algorithm that declares them (its step, alignment
-/// length, timestamps, detector window): declare them and the recording's facts reach the run.
 template <class F>
 void visit_parameters(MySettings& s, F&& f) {
   f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
-  f(ParameterInfo{"alignment.seconds", "s", 1.0, "alignment length when > 0 (replaces alignment.samples)"}, s.alignment_s);
   visit_parameters(s.stance, f);  // stance.detector, stance.threshold, stance.window_s, ...
-  f(ParameterInfo{"time.use_timestamps", "bool", 1.0, "integrate over the recorded steps instead of dt"}, s.time.use_timestamps);
-  f(ParameterInfo{"dt", "s", 1.0, "nominal integration step"}, s.dt);
   f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed in the navigation frame"}, s.gravity);
 }
 
@@ -42,24 +37,29 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
   MyFilter() : AlgorithmWith(kDefaultMy) {}
   std::string id() const override { return "MY"; }
   std::string description() const override { return "template: strapdown INS, zero velocity at stance"; }
+  bool reads_recording_facts() const override { return true; }  // step, timestamps, alignment: in.facts
 
   RunResult run(const RunInput& in) const override {
     const ImuSeries& imu = in.imu;
     RunResult out;  // data problems go to out.diag.failure, never an exception
+    // The recording's facts (its format states them): nominal step, timestamps, alignment length.
+    const double dt_s = in.facts.nominal_dt_s.value_or(kMyDefaultStep_s);
+    TimeStepSettings time = kDefaultTimeSteps;
+    time.use_timestamps = in.facts.use_timestamps.value_or(time.use_timestamps);
     AlignmentSettings alignment = settings_.alignment;
-    if (settings_.alignment_s > 0.0) alignment.samples = samples_in(settings_.alignment_s, settings_.dt);
+    if (in.facts.alignment_s) alignment.samples = samples_in(*in.facts.alignment_s, dt_s);
     if (alignment.samples < 1 || imu.size() <= static_cast<std::size_t>(alignment.samples)) {
       out.diag.failure = "too few samples for an alignment of " + std::to_string(alignment.samples) + " samples";
       return out;
     }
     // dt[k] is the step into sample k: the nominal dt, or the recorded one (0: sample dropped).
-    const TimeSteps steps = compute_time_steps(imu, settings_.dt, settings_.time);
+    const TimeSteps steps = compute_time_steps(imu, dt_s, time);
     if (!steps.report.failure.empty()) {
       out.diag.failure = steps.report.failure;
       return out;
     }
     // stance[k] = 1 at rest; statistic[k] and threshold for the PyShoe detectors (empty for paper).
-    StanceOutcome stance = detect(settings_.stance, in, settings_.dt);
+    StanceOutcome stance = detect(settings_.stance, in, dt_s);
     if (!stance.failure.empty()) {
       out.diag.failure = stance.failure;
       return out;

@@ -38,7 +38,8 @@ int run_bench(const BenchOptions& o) {
   experiments::select_format(o.format, load);
   const auto loaded = datasets::load_with_format(o.file, load);
   const auto& rec = loaded.recording;
-  experiments::apply_format_settings(*algorithm, loaded.format);  // as walk: the format's defaults first
+  for (const auto& note : experiments::apply_format_settings(*algorithm, loaded.format))  // as walk: the format's first
+    std::cerr << "pdrbench: warning: " << note << "\n";
   for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s, &rec.scalars);
   const auto input = datasets::run_input(rec);
   // The same plausibility check as walk and the sweep (datasets/plausibility.hpp): the cause

@@ -36,8 +36,8 @@ int run_walk(WalkOptions o) {
   auto algorithm = experiments::make_algorithm_or_throw(o.algorithm);  // an unknown id before any reading
   std::string truth_from;
   const auto loaded = experiments::load_walk(o.input, &truth_from);
-  experiments::configure_walk_algorithm(*algorithm, &loaded.format, o.params, o.settings, &loaded.recording);
-  const auto walk = experiments::run_walk(*algorithm, loaded.recording, o.input.file, loaded.format.name, truth_from);
+  const auto notes = experiments::configure_walk_algorithm(*algorithm, &loaded.format, o.params, o.settings, &loaded.recording);
+  const auto walk = experiments::run_walk(*algorithm, loaded.recording, o.input.file, loaded.format.name, truth_from, notes);
   for (const auto& w : walk.warnings) std::cerr << "pdrbench: warning: " << w << "\n";
   if (!walk.failure.empty()) {
     std::cerr << "pdrbench: " << walk.failure << "\n";

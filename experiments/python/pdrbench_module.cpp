@@ -231,6 +231,7 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
   f.nominal_rate_hz = 1.0 / step_s;
   f.algorithm_settings = {{"dt", exact_text(step_s)}};
   if (ta) f.algorithm_settings.emplace_back("time.use_timestamps", "true");
+  out->rec.facts = datasets::recording_facts(f);
   out->format = std::move(f);
   return out;
 }
@@ -385,8 +386,8 @@ Result run(const std::string& algorithm, const std::shared_ptr<Recording>& recor
     py::gil_scoped_release free;
     a = experiments::make_algorithm_or_throw(algorithm);
     const auto* format = recording->format ? &*recording->format : nullptr;
-    experiments::configure_walk_algorithm(*a, format, file, assignments, &recording->rec);
-    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "", recording->truth_from);
+    const auto notes = experiments::configure_walk_algorithm(*a, format, file, assignments, &recording->rec);
+    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "", recording->truth_from, notes);
   }
   warn_all(walk.warnings);
   if (!walk.failure.empty()) throw py::value_error(walk.failure);

@@ -194,3 +194,21 @@ TEST_CASE("inconsistent descriptions are rejected", "[datasets][csv_format]") {
   CHECK(format_problem(xio_format()).empty());
   CHECK(format_problem(si_format()).empty());
 }
+
+TEST_CASE("A format's step, timestamps and alignment become the recording's facts", "[datasets][csv]") {
+  const auto xio = recording_facts(xio_format());
+  REQUIRE(xio.nominal_dt_s);
+  CHECK(*xio.nominal_dt_s == 0.0025);  // its settings' dt, the 400 Hz of the NGIMU
+  CHECK(xio.use_timestamps == std::optional<bool>(true));
+  CHECK(xio.alignment_s == std::optional<double>(2.0));
+  const auto iez = recording_facts(iez_format(1));  // no settings: the nominal rate's step, nothing else said
+  CHECK(iez.nominal_dt_s == std::optional<double>(1.0 / 100.0));
+  CHECK_FALSE(iez.use_timestamps);
+  CHECK_FALSE(iez.alignment_s);
+  CsvFormat bad = si_format();
+  bad.name = "mine";
+  bad.algorithm_settings = {{"time.use_timestamps", "yes"}};
+  CHECK_THROWS_WITH(recording_facts(bad), Catch::Contains("format mine: time.use_timestamps needs true or false, got 'yes'"));
+  bad.algorithm_settings = {{"dt", "0"}};
+  CHECK_THROWS_WITH(recording_facts(bad), Catch::Contains("dt needs a step > 0 s"));
+}

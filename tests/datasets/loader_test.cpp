@@ -63,3 +63,13 @@ TEST_CASE("A foot by name where the format knows its feet", "[datasets][loader][
   o.foot = "up";
   CHECK_THROWS_WITH(load_with_format(shared_file("datasets/gaitmap/imu_sample.csv"), o), Catch::Contains("foot must be left or right"));
 }
+
+TEST_CASE("A loaded recording carries its format's facts to the run input", "[datasets][loader][shared]") {
+  LoadOptions o;
+  o.format = FileFormat::kXio;
+  const auto xio = load_with_format(shared_file("datasets/xio/short_walk.csv"), o);
+  CHECK(xio.recording.facts == recording_facts(xio.format));
+  CHECK(run_input(xio.recording).facts.nominal_dt_s == std::optional<double>(0.0025));
+  const auto iez = load_recording(shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv"));
+  CHECK(run_input(iez).facts.nominal_dt_s == std::optional<double>(0.01));
+}

@@ -116,6 +116,17 @@ TEST_CASE("runner: a file format's algorithm defaults apply first, the sweep's p
   CHECK(fixed_step.ED != plain.ED);
 }
 
+TEST_CASE("runner: a format's setting an algorithm has no parameter for is named once in the results", "[shared]") {
+  const std::string file = pdr::test::shared_file("datasets/xio/short_walk.csv");
+  const auto c = parse_sweep_config("datasets: [{kind: files, name: xio-twice, format: xio, files: [" + file + ", " + file +
+                                        "]}]\nalgorithms: [{id: XIO}, {id: 9IEZ}]\n",
+                                    std::string(PDR_SOURCE_DIR) + "/configs/t.yaml");
+  const auto r = run_sweep(c, RunOptions{});
+  CHECK(r.provenance.settings_not_applied ==
+        std::vector<std::string>{"format xio: alignment.seconds = 2 not applied: XIO has no such parameter",
+                                 "format xio: stance.window_s = 0.1 not applied: XIO has no such parameter"});
+}
+
 namespace {
 /// A data root with an fgo folder: both feet standing still for 4 s (truth per sample), the
 /// right foot's file with a field that is not a number on line 5.

@@ -106,3 +106,56 @@ TEST_CASE("walk: time_steps reports the policy the algorithm applies (XIO keeps 
   REQUIRE(xio.warnings.size() == 1);
   CHECK_THAT(xio.warnings[0], Catch::EndsWith("1 time steps backwards; policy keep"));
 }
+
+TEST_CASE("walk configuration: a setting an algorithm has no parameter for is named, never dropped", "[experiments][walk]") {
+  const auto xio = datasets::xio_format();  // dt, time.use_timestamps, alignment.seconds, stance.window_s
+  auto paper = experiments::make_algorithm_or_throw("15IEZ+ZARU");
+  CHECK(experiments::configure_walk_algorithm(*paper, &xio, "", {}).empty());  // declares all four
+  auto x = experiments::make_algorithm_or_throw("XIO");
+  const auto notes = experiments::configure_walk_algorithm(*x, &xio, "", {});
+  CHECK(notes == experiments::SettingNotes{"format xio: alignment.seconds = 2 not applied: XIO has no such parameter",
+                                           "format xio: stance.window_s = 0.1 not applied: XIO has no such parameter"});
+  const std::string params = std::string(PDR_SOURCE_DIR) + "/configs/algorithms.yaml";
+  const auto from_file = experiments::configure_walk_algorithm(*x, nullptr, params, {});
+  REQUIRE_FALSE(from_file.empty());  // the file's common keys XIO lacks, each with its line
+  for (const auto& n : from_file) CHECK_THAT(n, Catch::Contains("configs/algorithms.yaml:") && Catch::Contains("not applied: XIO"));
+  // walk's record and warnings carry them
+  const auto w = experiments::run_walk(*x, at_rest(600), "rest.csv", "xio", "", notes);
+  CHECK(w.record["settings_not_applied"] == nlohmann::json(notes));
+  CHECK(std::count(w.warnings.begin(), w.warnings.end(), notes.front()) == 1);
+}
+
+namespace {
+/// A stand-in for a user's new algorithm: it declares no step, timestamps or alignment key and
+/// reports what the harness handed it in RunInput::facts.
+struct FactsReader : engine::Algorithm {
+  mutable engine::RecordingFacts seen;
+  std::string id() const override { return "FACTS"; }
+  std::string description() const override { return "records RunInput::facts"; }
+  std::vector<engine::ParameterInfo> parameters() const override { return {}; }
+  bool set_parameter(std::string_view, double) override { return false; }
+  bool set_text_parameter(std::string_view, std::string_view) override { return false; }
+  bool reads_recording_facts() const override { return true; }
+  engine::RunResult run(const engine::RunInput& in) const override {
+    seen = in.facts;
+    engine::RunResult r;
+    r.n_pos.assign(in.imu.size(), engine::Vec3::Zero());
+    r.diag.stance.assign(in.imu.size(), 1);
+    return r;
+  }
+  std::unique_ptr<engine::Algorithm> clone() const override { return std::make_unique<FactsReader>(*this); }
+};
+}  // namespace
+
+TEST_CASE("walk: a new algorithm gets the recording's step, timestamps and alignment without declaring them", "[experiments][walk]") {
+  auto f = datasets::xio_format();
+  f.algorithm_settings.pop_back();  // stance.window_s: a detector key, not a fact of the recording
+  FactsReader a;
+  CHECK(experiments::configure_walk_algorithm(a, &f, "", {}).empty());  // facts reach it: nothing to say
+  auto rec = at_rest(600);
+  rec.facts = datasets::recording_facts(f);
+  REQUIRE(experiments::run_walk(a, rec, "rest.csv", "xio").failure.empty());
+  CHECK(a.seen.nominal_dt_s == std::optional<double>(0.0025));
+  CHECK(a.seen.use_timestamps == std::optional<bool>(true));
+  CHECK(a.seen.alignment_s == std::optional<double>(2.0));
+}

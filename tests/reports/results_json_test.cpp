@@ -16,6 +16,7 @@ SweepResults sample() {
   r.provenance.config_hash = "00ff";
   r.provenance.total_jobs = 2;
   r.provenance.seeds = {7};
+  r.provenance.settings_not_applied = {"format xio: alignment.seconds = 2 not applied: XIO has no such parameter"};
   r.grid_best_by = {{"P", "armse_3d"}};
   for (std::size_t j = 0; j < 2; ++j) {
     WalkRecord w;
@@ -47,6 +48,7 @@ TEST_CASE("results.json: walks, options and provenance read back exactly") {
   CHECK(back.algorithms[0].parameters == r.algorithms[0].parameters);
   CHECK(back.statistics.comparison_pairs == r.statistics.comparison_pairs);
   CHECK(back.provenance.seeds == r.provenance.seeds);
+  CHECK(back.provenance.settings_not_applied == r.provenance.settings_not_applied);
   CHECK(back.grid_best_by == r.grid_best_by);  // merge and check rebuild the best-value table by it
   CHECK(back.walks[0].trajectory.empty());  // paths are not in results.json
   // the same records serialise to the same bytes (what merge relies on)

@@ -206,3 +206,13 @@ TEST_CASE("tables: the Welch tables follow the means and are left out past kWelc
   r.statistics.welch_tables = false;
   CHECK_THAT(with_tests(1), !Catch::Contains("Welch's t-tests on EP") && Catch::Contains("statistics.welch_tables: false"));
 }
+
+TEST_CASE("tables: the settings no algorithm applied are listed before the tables") {
+  auto r = cell(0.03);
+  CHECK_THAT(tables_markdown(r), !Catch::Contains("Settings not applied"));
+  r.provenance.settings_not_applied = {"format xio: alignment.seconds = 2 not applied: XIO has no such parameter"};
+  const auto md = tables_markdown(r);
+  const auto at = md.find("- format xio: alignment.seconds = 2 not applied: XIO has no such parameter");
+  REQUIRE(at != std::string::npos);
+  CHECK(at < md.find("### Summary"));
+}

@@ -49,8 +49,12 @@ def test_arrays_with_t_integrate_as_a_csv_with_that_time_column(tmp_path, walk_c
     for algorithm in ("9IEZ", "15IEZ+ZARU+MAD", "PYSHOE"):
         a, b = pdrbench.run(algorithm, from_file), pdrbench.run(algorithm, from_arrays)
         assert np.array_equal(a.position, b.position)
+        notes_a, notes_b = a.metrics.pop("settings_not_applied"), b.metrics.pop("settings_not_applied")
         assert without_source(a.metrics) == without_source(b.metrics)
         assert b.metrics["file"] == "arrays" and b.metrics["format"] is None
+        # a setting PyShoe's INS has no parameter for is named, for the file's format and the arrays alike
+        expected = [] if algorithm != "PYSHOE" else ["time.use_timestamps = true not applied: PYSHOE has no such parameter"]
+        assert notes_a == ["format timed: " + n for n in expected] and notes_b == ["the recording's settings: " + n for n in expected]
         assert b.metrics["time_steps"]["nominal_dt_s"] == b.parameters["dt"] == step
         # PyShoe's INS always takes its fixed step (it has no timestamp policy); the IEZ filters integrate over t
         assert b.metrics["time_steps"]["use_timestamps"] == (algorithm != "PYSHOE")
