@@ -26,6 +26,7 @@
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
+#include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/truth_metrics.hpp"
 #include "reports/build_info.hpp"
@@ -417,20 +418,19 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       if (!run.ok()) {
         w.failure = run.diag.failure;
       } else {
-        const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
+        TruthPaths paths;
+        const auto scored = score(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
+        const auto& m = scored.walk;
         w.EP = m.EP;  // none without a walk length (walks.csv leaves them empty)
         w.ED = m.ED;
         w.distance_m = m.D_E;
         w.displacement_m = m.D_if;
-        w.stationary_fraction = rec.samples.empty() ? 0.0
-                                                    : static_cast<double>(run.diag.stance_samples) /
-                                                          static_cast<double>(rec.samples.size());
-        TruthPaths paths;
-        // Every walk with a truth beyond its length is scored against it (the reports show each
+        w.stationary_fraction = scored.stance_fraction;
+        // Every walk with a truth beyond its length keeps its truth figures (the reports show each
         // such dataset); EP and ED above already cover a length.
         if (ref.kind == DatasetKind::kCatalog || (!std::holds_alternative<datasets::LengthTruth>(rec.truth) &&
                                                   !std::holds_alternative<std::monostate>(rec.truth)))
-          w.truth = truth_figures(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
+          w.truth = scored.truth;
         if (c.outputs.figures) {
           w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
           w.aligned_path = downsample(paths.estimate, c.outputs.trajectory_stride);
@@ -440,9 +440,9 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         }
         // PyShoe's alignment is undefined (0/0) when the estimate is still at its start at the
         // fallback index (ZVR on the crawling trial 2018-02-09-11-16-53): no figure, not NaN.
-        if (const auto score = pyshoe_truth_score(rec, run); score && std::isfinite(score->armse_2d_m)) {
-          w.armse_2d_m = score->armse_2d_m;
-          w.armse_3d_m = score->armse_3d_m;
+        if (scored.pyshoe && std::isfinite(scored.pyshoe->armse_2d_m)) {
+          w.armse_2d_m = scored.pyshoe->armse_2d_m;
+          w.armse_3d_m = scored.pyshoe->armse_3d_m;
         }
       }
       progress.add(1);

@@ -35,7 +35,7 @@ AteFit ate_fit(const datasets::TrajectoryTruth& truth, const datasets::Recording
 }
 
 TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
-                                const engine::RunResult& run, TruthPaths* paths) {
+                                const engine::RunResult& run, TruthPaths* paths, const engine::PyshoeScore* pyshoe) {
   const auto [p_truth, ate] = ate_fit(truth, rec, run);
   if (paths) {
     paths->estimate.clear();
@@ -50,7 +50,9 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
   // PyShoe's own alignment and ARMSE (docs/methods/pyshoe.md s6-s7) where the truth is per sample; its 2D
   // figure divides the horizontal error by sqrt(2), so sqrt(2) ARMSE_2D is the mean horizontal
   // error after aligning the start and the heading at 0.8 m only.
-  if (const auto s = pyshoe_truth_score(rec, run)) {
+  std::optional<engine::PyshoeScore> own;
+  if (!pyshoe) own = pyshoe_truth_score(rec, run);
+  if (const auto* s = pyshoe ? pyshoe : own ? &*own : nullptr) {
     f.emplace_back("armse_2d_m", s->armse_2d_m);
     f.emplace_back("armse_3d_m", s->armse_3d_m);
     f.emplace_back("h_err_start_aligned_m", std::sqrt(2.0) * s->armse_2d_m);
@@ -61,10 +63,10 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
 }  // namespace
 
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
-                           const engine::FootstepSettings& footsteps, TruthPaths* paths) {
+                           const engine::FootstepSettings& footsteps, TruthPaths* paths, const engine::PyshoeScore* pyshoe) {
   if (run.n_pos.empty()) return {};
   const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
-  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth)) return trajectory_figures(*t, rec, run, paths);
+  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth)) return trajectory_figures(*t, rec, run, paths, pyshoe);
   if (const auto* f = std::get_if<datasets::FootstepTruth>(&rec.truth)) {
     const auto r = engine::footstep_error(run.n_pos, run.diag.stance, times(rec), f->pos_m, footsteps);
     if (paths) {
@@ -113,11 +115,10 @@ std::optional<std::string> gated_truth_figure(std::string_view truth_kind) {
   return std::nullopt;
 }
 
-nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
-                            const engine::FootstepSettings& footsteps) {
+nlohmann::json truth_report(const datasets::Recording& rec, const TruthFigures& figures) {
   nlohmann::json j;
   j["kind"] = datasets::truth_kind(rec.truth);
-  for (const auto& [k, v] : truth_figures(rec, run, footsteps)) {
+  for (const auto& [k, v] : figures) {
     if (k == "truth_samples" || k.rfind("strides_", 0) == 0) j[k] = static_cast<long long>(std::llround(v));
     else j[k] = v;
   }

@@ -21,6 +21,7 @@
 
 #include "datasets/recording.hpp"
 #include "engine/algorithm.hpp"
+#include "engine/pyshoe_metrics.hpp"
 #include "engine/trajectory_metrics.hpp"
 
 namespace pdr::experiments {
@@ -37,9 +38,10 @@ struct TruthPaths {
 /// The figures of `run` on `rec` for its kind of truth (empty for none). `footsteps` sets the
 /// stance-phase rules and the alignment stride of footstep truth; `paths`, when given, receives
 /// what a figure draws.
+/// `pyshoe`: PyShoe's score of this run when the caller has it (score.hpp), else computed here.
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
                            const engine::FootstepSettings& footsteps = engine::kDefaultFootstep,
-                           TruthPaths* paths = nullptr);
+                           TruthPaths* paths = nullptr, const engine::PyshoeScore* pyshoe = nullptr);
 
 /// The one figure the CI gate (`pdrbench check`) compares for a kind of truth, lower is better:
 /// trajectory ate_2d_m (every trajectory truth has it, per sample or interpolated; RMS after the
@@ -62,8 +64,8 @@ enum class TruthAlignment { kAte, kPyshoe };
 std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec, const engine::RunResult& run,
                                                   TruthAlignment how);
 
-/// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
-nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,
-                            const engine::FootstepSettings& footsteps = engine::kDefaultFootstep);
+/// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth", from the run's
+/// truth figures (Score::truth, score.hpp).
+nlohmann::json truth_report(const datasets::Recording& rec, const TruthFigures& figures);
 
 }  // namespace pdr::experiments

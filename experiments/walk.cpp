@@ -14,6 +14,7 @@
 #include "experiments/algorithm_params.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/truth_metrics.hpp"
+#include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 
 namespace pdr::experiments {
@@ -148,8 +149,7 @@ SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvF
 namespace {
 /// PyShoe's ARMSE against a per-sample trajectory truth (docs/methods/pyshoe.md s6-s7), at the top level of
 /// the record as PyShoe reports it; the ground_truth object carries it too.
-void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const engine::RunResult& result) {
-  const auto s = pyshoe_truth_score(rec, result);
+void add_pyshoe_metric(nlohmann::json& j, const std::optional<engine::PyshoeScore>& s) {
   if (!s) return;
   j["armse_2d_m"] = s->armse_2d_m;
   j["armse_3d_m"] = s->armse_3d_m;
@@ -176,7 +176,8 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
     out.failure = file + ": " + a.id() + " failed: " + result.diag.failure;
     return out;
   }
-  const auto m = engine::compute_metrics(result.n_pos, rec.true_length_m);
+  const auto scored = score(rec, result);
+  const auto& m = scored.walk;
   auto& j = out.record;
   j["file"] = file;
   j["imu"] = rec.imu;
@@ -198,8 +199,8 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["true_length_m"] = rec.true_length_m ? nlohmann::json(*rec.true_length_m) : nlohmann::json(nullptr);
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
   j["time_steps"] = time_steps;
-  add_pyshoe_metric(j, rec, result);
-  j["ground_truth"] = truth_report(rec, result);
+  add_pyshoe_metric(j, scored.pyshoe);
+  j["ground_truth"] = truth_report(rec, scored.truth);
   if (!truth_from.empty()) j["ground_truth"]["from"] = truth_from;
   j["settings_not_applied"] = not_applied;
   return out;

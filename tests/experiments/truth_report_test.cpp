@@ -98,10 +98,10 @@ TEST_CASE("Closed loop, length and no truth", "[experiments][truth_report]") {
   f = experiments::truth_figures(rec, run);
   CHECK(figure(f, "EP") == Approx(0.5));
   CHECK(figure(f, "abs_ED") == Approx(0.3));  // walked 7 m of 10
-  const auto j = experiments::truth_report(rec, run);
+  const auto j = experiments::truth_report(rec, experiments::truth_figures(rec, run));
   CHECK(j.at("kind") == "length");
   CHECK(j.at("true_length_m") == 10.0);
   rec.truth = std::monostate{};
   CHECK(experiments::truth_figures(rec, run).empty());
-  CHECK(experiments::truth_report(rec, run).at("kind") == "none");
+  CHECK(experiments::truth_report(rec, experiments::truth_figures(rec, run)).at("kind") == "none");
 }
