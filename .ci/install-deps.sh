@@ -3,7 +3,7 @@
 # Used by both README Quick start commands and by .ci/run.
 set -euo pipefail
 packages=(cmake g++ ninja-build libeigen3-dev libboost-dev nlohmann-json3-dev libyaml-cpp-dev
-          catch2 libcli11-dev libtbb-dev libbenchmark-dev libmatio-dev pkg-config
+          catch2 libcli11-dev libtbb-dev libbenchmark-dev libmatio-dev libssl-dev pkg-config
           python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
           python3-matplotlib python3-sklearn
           parallel jq)  # the sweep scripts' tests: GNU parallel, and jq to compare results.json

@@ -2,3 +2,5 @@ pdr_library(datasets DEPS pdr::engine)
 target_link_libraries(pdr_datasets PRIVATE PkgConfig::MATIO)  # mat_file.cpp only
 find_package(ZLIB REQUIRED)
 target_link_libraries(pdr_datasets PRIVATE ZLIB::ZLIB)  # mat_layout.cpp: compressed MAT variables
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(pdr_datasets PRIVATE OpenSSL::Crypto)  # file_digest.cpp: SHA-256 of dataset files

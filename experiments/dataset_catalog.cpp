@@ -3,8 +3,10 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -13,6 +15,7 @@
 #include <utility>
 
 #include "datasets/csv_text.hpp"
+#include "datasets/file_digest.hpp"
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
 #include "experiments/format_file.hpp"
@@ -77,12 +80,45 @@ std::string resolve(const std::string& base_dir, const std::string& p) {
 
 bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
+/// `checksums:`: each file once, relative to the folder, with its size and a 64-digit SHA-256.
+std::vector<FileChecksum> read_checksums(const YamlReader& r, const YAML::Node& n) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail(n, "checksums must be a non-empty list of {file, bytes, sha256} (pdrbench datasets --checksums NAME writes it)");
+  std::vector<FileChecksum> out;
+  std::map<std::string, std::size_t> first_line;
+  for (const auto& c : n) {
+    r.keys(c, "a checksum entry", {"file", "bytes", "sha256"});
+    for (const char* k : {"file", "bytes", "sha256"})
+      if (!c[k]) r.fail(c, std::string("a checksum entry needs ") + k + " (it has file, bytes, sha256)");
+    FileChecksum f;
+    f.line = YamlReader::line_of(c);
+    f.file = r.as<std::string>(c["file"], "checksums.file");
+    const fs::path p(f.file);
+    if (f.file.empty() || p.is_absolute() || has_glob(f.file) ||
+        std::any_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; }))
+      r.fail(c["file"], "checksums.file '" + f.file + "' must be a path relative to the dataset's folder (no glob, no ..)");
+    f.file = p.lexically_normal().string();
+    f.bytes = r.count(c["bytes"], "checksums.bytes (the file's size in bytes)");
+    f.sha256 = r.as<std::string>(c["sha256"], "checksums.sha256");
+    if (!datasets::is_sha256_hex(f.sha256))
+      r.fail(c["sha256"], "checksums.sha256 of " + f.file + " must be 64 hex digits, got " + std::to_string(f.sha256.size()) +
+                              " characters");
+    std::transform(f.sha256.begin(), f.sha256.end(), f.sha256.begin(), [](char ch) {
+      return static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    });
+    if (const auto [it, fresh] = first_line.emplace(f.file, f.line); !fresh)
+      r.fail(c, "checksums list " + f.file + " twice (first at line " + std::to_string(it->second) + ")");
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
 }  // namespace
 
 DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& root, const std::string& base_dir,
                                    std::initializer_list<const char*> extra) {
-  std::vector<const char*> allowed{"name", "title", "origin", "licence", "citation", "folder", "files", "format",
-                                   "imus", "rate", "floor", "truth", "published"};
+  std::vector<const char*> allowed{"name", "title", "origin", "url", "licence", "citation", "folder", "files", "format",
+                                   "imus", "rate", "floor", "truth", "published", "checksums"};
   allowed.insert(allowed.end(), extra.begin(), extra.end());
   if (!root.IsMap()) r.fail(root, "a dataset description is a map with name, files, format, truth, ...");
   for (const auto& kv : root) {
@@ -99,6 +135,9 @@ DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& root, 
   e.name = text_of(r, root, "name", false);
   e.title = text_of(r, root, "title", false);
   e.origin = text_of(r, root, "origin", false);
+  e.url = text_of(r, root, "url", false);
+  if (!e.url.empty() && e.url.rfind("https://", 0) != 0 && e.url.rfind("http://", 0) != 0)
+    r.fail(root["url"], "url must be an address a user can fetch (https://...), got '" + e.url + "'");
   e.licence = text_of(r, root, "licence", false);
   e.citation = text_of(r, root, "citation", false);
   e.folder = text_of(r, root, "folder", false);
@@ -172,6 +211,7 @@ DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& root, 
       e.published.push_back(std::move(f));
     }
   }
+  if (const auto& c = root["checksums"]) e.checksums = read_checksums(r, c);
   return e;
 }
 
@@ -282,9 +322,13 @@ std::string resolve_data_root(const std::optional<std::string>& cli) {
   return "../shared/datasets";
 }
 
+std::string dataset_dir(const DatasetEntry& e, const std::string& root) {
+  return e.folder.empty() ? e.base_dir : (fs::path(root) / e.folder).string();
+}
+
 FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root) {
   FoundFiles out;
-  out.dir = e.folder.empty() ? e.base_dir : (fs::path(root) / e.folder).string();
+  out.dir = dataset_dir(e, root);
   std::set<std::string> seen;
   for (const auto& p : e.files) {
     const auto at = [&](std::string text) { out.problems.push_back({p.line, std::move(text)}); };
@@ -315,6 +359,137 @@ FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root) {
     if (names.empty()) at("glob '" + glob + "' matches no file in " + dir.string());
     for (auto& n : names)
       if (seen.insert(n).second) out.files.push_back({std::move(n), truth});
+  }
+  return out;
+}
+
+const char* to_string(FileState s) {
+  switch (s) {
+    case FileState::ok: return "ok";
+    case FileState::missing: return "missing";
+    case FileState::truncated: return "truncated";
+    case FileState::changed: return "changed";
+    case FileState::unreadable: return "unreadable";
+    case FileState::not_a_file: return "not a file";
+    case FileState::not_listed: return "not listed";
+  }
+  return "?";
+}
+
+bool DatasetCheck::ok() const {
+  return has_checksums && std::all_of(files.begin(), files.end(), [](const FileCheck& f) {
+           return f.state == FileState::ok || f.state == FileState::not_listed;
+         });
+}
+
+namespace {
+
+/// `path` relative to `dir` (both as find_dataset_files builds them).
+std::string relative_to(const std::string& path, const std::string& dir) {
+  return fs::path(path).lexically_normal().lexically_relative(fs::path(dir).lexically_normal()).string();
+}
+
+FileCheck check_file(const std::string& dir, const FileChecksum& c, std::uintmax_t& hashed) {
+  FileCheck out{c.file, FileState::ok, {}, c.line};
+  const auto path = (fs::path(dir) / c.file).string();
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (ec && st.type() != fs::file_type::not_found) {  // e.g. a folder on the way without permission
+    out.state = FileState::unreadable;
+    out.detail = ec.message();
+    return out;
+  }
+  if (!fs::exists(st)) {
+    out.state = FileState::missing;
+    out.detail = "listed with " + std::to_string(c.bytes) + " bytes";
+    return out;
+  }
+  if (!fs::is_regular_file(st)) {
+    out.state = FileState::not_a_file;
+    out.detail = std::string(fs::is_directory(st) ? "a folder" : "not a regular file") + " is where the file is listed";
+    return out;
+  }
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size < c.bytes) {  // no need to read it: it cannot be the listed file
+    out.state = FileState::truncated;
+    out.detail = std::to_string(size) + " of " + std::to_string(c.bytes) + " bytes";
+    return out;
+  }
+  if (!ec && size > c.bytes) {
+    out.state = FileState::changed;
+    out.detail = std::to_string(size) + " bytes, listed " + std::to_string(c.bytes);
+    return out;
+  }
+  try {
+    const auto d = datasets::sha256_file(path);
+    hashed += d.bytes;
+    if (d.bytes != c.bytes) {  // it changed while read
+      out.state = d.bytes < c.bytes ? FileState::truncated : FileState::changed;
+      out.detail = std::to_string(d.bytes) + " bytes read, listed " + std::to_string(c.bytes);
+    } else if (d.sha256 != c.sha256) {
+      out.state = FileState::changed;
+      out.detail = "same size, sha256 " + d.sha256 + ", listed " + c.sha256;
+    } else {
+      out.detail = std::to_string(d.bytes) + " bytes";
+    }
+  } catch (const datasets::InputError& x) {
+    out.state = FileState::unreadable;
+    out.detail = x.problem();
+  }
+  return out;
+}
+
+}  // namespace
+
+DatasetCheck verify_dataset_files(const DatasetEntry& e, const std::string& root) {
+  DatasetCheck out;
+  out.dir = dataset_dir(e, root);
+  out.has_checksums = !e.checksums.empty();
+  std::set<std::string> listed;
+  for (const auto& c : e.checksums) {
+    listed.insert(c.file);
+    out.files.push_back(check_file(out.dir, c, out.bytes_hashed));
+  }
+  const auto found = find_dataset_files(e, root);
+  for (const auto& f : found.files) {
+    const auto rel = relative_to(f.path, out.dir);
+    if (listed.count(rel)) continue;
+    std::size_t line = 0;
+    for (const auto& p : e.files)
+      if (fnmatch(fs::path(p.pattern).filename().c_str(), fs::path(rel).filename().c_str(), 0) == 0) {
+        line = p.line;
+        break;
+      }
+    out.files.push_back({rel, FileState::not_listed, "found by files:, not in checksums", line});
+  }
+  return out;
+}
+
+std::vector<FileChecksum> compute_checksums(const DatasetEntry& e, const std::string& root,
+                                            const std::vector<std::string>& extra) {
+  DatasetEntry patterns = e;  // the extra globs go through the same search as `files:`
+  for (const auto& x : extra) patterns.files.push_back({x, 0, std::nullopt});
+  const auto found = find_dataset_files(patterns, root);
+  for (const auto& p : found.problems)
+    throw datasets::InputError(p.line ? e.file : std::string("--with"), p.line, p.text);
+  std::set<std::string> names;
+  for (const auto& f : found.files) names.insert(relative_to(f.path, found.dir));
+  for (const auto& c : e.checksums) names.insert(c.file);
+  std::vector<FileChecksum> out;
+  for (const auto& n : names) {
+    const auto d = datasets::sha256_file((fs::path(found.dir) / n).string());
+    out.push_back({n, d.bytes, d.sha256, 0});
+  }
+  return out;
+}
+
+std::string checksums_yaml(const std::vector<FileChecksum>& sums, const std::string& comment) {
+  std::string out = "checksums:" + (comment.empty() ? "" : "  # " + comment) + "\n";
+  for (const auto& s : sums) {
+    // A name with a character YAML's flow style reads as syntax is quoted.
+    const bool plain = s.file.find_first_of(":#{}[],'\"") == std::string::npos;
+    out += "  - {file: " + (plain ? s.file : "\"" + s.file + "\"") + ", bytes: " + std::to_string(s.bytes) +
+           ", sha256: " + s.sha256 + "}\n";
   }
   return out;
 }

@@ -4,7 +4,8 @@
 //
 //   name: gdin                      # the dataset's column in the tables
 //   title: ...                      # one line
-//   origin: "GitHub repository owner/name, folder ..."   # where a user gets it (public)
+//   origin: "GitHub repository owner/name, folder ..."   # where a user gets it (public), in words
+//   url: https://github.com/owner/name/tree/COMMIT/folder  # the same, as an address to fetch
 //   licence: MIT
 //   citation: ...
 //   folder: gdin                    # files below the data root; without it, beside the description
@@ -23,10 +24,13 @@
 //     align_stride: 3               # footsteps: heading aligned on stride 0 -> this stride
 //   published:                      # the owners' figures, each with where it comes from
 //     - {metric: footstep_error_mean_m, value: 0.31 | per_file: {FILE: value}, method: ..., source: ...}
+//   checksums:                      # the files as published: `pdrbench datasets --verify` checks a copy
+//     - {file: SensorConnectData_31.csv, bytes: 1366144, sha256: 64 hex digits}   # relative to the folder
 //
 // Unknown keys are errors naming file:line. The data root is --data-root, else $PDR_DATA_ROOT,
 // else ../shared/datasets relative to the working folder. The catalog is every description
 // found in the catalog folders (catalog_dirs), the first of a name winning.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -64,9 +68,18 @@ struct CatalogFile {
   std::optional<DeclaredTruth> truth;   ///< this file's own truth, over the dataset's
 };
 
+/// One file of `checksums:`, as its publisher's copy is: size and SHA-256.
+struct FileChecksum {
+  std::string file;          ///< relative to the dataset's folder, no ".." and no glob
+  std::uintmax_t bytes = 0;
+  std::string sha256;        ///< 64 lower-case hex digits
+  std::size_t line = 0;      ///< in the description (messages)
+};
+
 struct DatasetEntry {
   std::string file;    ///< the description it came from (messages)
   std::string name, title, origin, licence, citation;
+  std::string url;     ///< the public origin as an http(s) address; empty: not given
   std::string folder;  ///< below the data root; empty: `base_dir`
   std::string base_dir;  ///< where files without `folder` are found (the description's folder)
   std::string format;  ///< a built-in name or the resolved path of a format file
@@ -76,6 +89,7 @@ struct DatasetEntry {
   DeclaredTruth truth;
   bool flat_floor = false;
   std::vector<PublishedFigure> published;
+  std::vector<FileChecksum> checksums;  ///< empty: none given (verify says so)
 };
 
 /// Parses one description; relative paths (format file, files) resolve against `base_dir`
@@ -118,8 +132,50 @@ struct FoundFiles {
   std::string dir;                     ///< the folder searched
   std::vector<FileProblem> problems;   ///< a pattern that found nothing, a folder, a missing file
 };
-/// The files of `e`: below `root`/folder, or below its base_dir without a folder.
+/// The folder of `e`'s files: `root`/folder, or its base_dir without a folder.
+std::string dataset_dir(const DatasetEntry& e, const std::string& root);
+/// The files of `e`: below dataset_dir(e, root).
 FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root);
+
+/// What `--verify` found for one file.
+enum class FileState {
+  ok,          ///< size and SHA-256 as listed
+  missing,     ///< listed, not there
+  truncated,   ///< listed, smaller than listed
+  changed,     ///< listed, same size and another SHA-256, or larger
+  unreadable,  ///< listed, cannot be read (permission, I/O error)
+  not_a_file,  ///< listed, a folder (or other non-file) is there
+  not_listed,  ///< found by `files:` but not in `checksums:` (not checked)
+};
+const char* to_string(FileState s);
+
+struct FileCheck {
+  std::string file;           ///< relative to the dataset's folder
+  FileState state = FileState::ok;
+  std::string detail;         ///< sizes, hashes or the system's reason
+  std::size_t line = 0;       ///< of the checksum entry, or of the `files:` pattern (not listed)
+};
+struct DatasetCheck {
+  std::string dir;                    ///< the folder checked
+  bool has_checksums = false;         ///< false: nothing could be verified
+  std::vector<FileCheck> files;       ///< the listed ones in listed order, then the not listed
+  std::uintmax_t bytes_hashed = 0;
+  /// Every listed file ok (and some listed); files not listed do not make it fail.
+  bool ok() const;
+};
+/// Checks the files of `e` below `root` against its `checksums:`. Never throws for a file's
+/// problem: each is a state.
+DatasetCheck verify_dataset_files(const DatasetEntry& e, const std::string& root);
+
+/// Size and SHA-256 of the files `e`'s patterns find, of those `extra` patterns (globs relative to
+/// the dataset's folder, e.g. truth files the format reads beside them) find, and of the files
+/// its `checksums:` already lists, in file-name order. A pattern that finds nothing or a listed
+/// file that cannot be read: InputError naming it.
+std::vector<FileChecksum> compute_checksums(const DatasetEntry& e, const std::string& root,
+                                            const std::vector<std::string>& extra = {});
+/// The `checksums:` block of a description for `sums` (what `datasets --checksums` prints), with
+/// `comment` on its first line.
+std::string checksums_yaml(const std::vector<FileChecksum>& sums, const std::string& comment = {});
 
 /// The truth of the file of `e` whose pattern matches `path`'s file name (its own, else the
 /// dataset's); nullopt when no pattern matches.

@@ -2,6 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "datasets/input_error.hpp"
 #include "support/pdrbench_exe.hpp"
 #include "support/shared_data.hpp"
@@ -135,4 +140,144 @@ TEST_CASE("Catalog folders given with --catalog come first and must exist", "[ex
   CHECK_THROWS_WITH(dataset_catalog(), Catch::Contains("nothing-here") && Catch::Contains("does not exist (from --catalog)"));
   set_catalog_dirs({});
   CHECK(find_dataset("mine") == nullptr);
+}
+
+namespace {
+
+const std::string kAbc = "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad";  // SHA-256 of "abc"
+
+/// A user's folder: walks/a.csv ("abc") and walks/b.csv, described with their checksums.
+struct ChecksummedFolder {
+  pdr::test::TempDir dir;
+  std::string description;
+  ChecksummedFolder() {
+    dir.write("walks/a.csv", "abc");
+    dir.write("walks/b.csv", "0123456789");
+    const auto draft = dir.write("my.yaml", "name: mine\nfiles: walks/*.csv\n");
+    const auto sums = compute_checksums(read_dataset_description(draft), "/unused");
+    description = dir.write("my.yaml", "name: mine\nfiles: walks/*.csv\n" + checksums_yaml(sums, "test"));
+  }
+  DatasetCheck verify() const { return verify_dataset_files(read_dataset_description(description), "/unused"); }
+};
+
+FileState state_of(const DatasetCheck& c, const std::string& file) {
+  for (const auto& f : c.files)
+    if (f.file == file) return f.state;
+  FAIL("no line for " << file);
+  return FileState::ok;
+}
+
+}  // namespace
+
+TEST_CASE("Checksums and url: parsed, each malformed entry named by file and line", "[experiments][catalog]") {
+  const std::string head = "name: d\nurl: https://example.org/d\nfiles: a.csv\nchecksums:\n";
+  const auto e = parse_catalog_entry(head + "  - {file: a.csv, bytes: 3, sha256: " + kAbc + "}\n"
+                                            "  - {file: sub/b.csv, bytes: 0, sha256: " + std::string(64, 'E') + "}\n", "d.yaml");
+  CHECK(e.url == "https://example.org/d");
+  REQUIRE(e.checksums.size() == 2);
+  CHECK(e.checksums[0].file == "a.csv");
+  CHECK(e.checksums[0].bytes == 3);
+  CHECK(e.checksums[0].line == 5);
+  CHECK(e.checksums[1].sha256 == std::string(64, 'e'));  // compared in lower case
+  const auto bad = [&](const std::string& entry) { return parse_catalog_entry(head + entry, "d.yaml"); };
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3, sha256: " + kAbc.substr(1) + "}\n"),
+                    Catch::Contains("d.yaml:5") && Catch::Contains("64 hex digits, got 63"));
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: -3, sha256: " + kAbc + "}\n"),
+                    Catch::Contains("d.yaml:5") && Catch::Contains("must not be negative"));
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3, sha256: " + kAbc + "}\n  - {file: ./a.csv, bytes: 3, sha256: " + kAbc + "}\n"),
+                    Catch::Contains("d.yaml:6") && Catch::Contains("a.csv twice (first at line 5)"));
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3, sha: " + kAbc + "}\n"), Catch::Contains("d.yaml:5") && Catch::Contains("'sha'"));
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3}\n"), Catch::Contains("d.yaml:5") && Catch::Contains("needs sha256"));
+  CHECK_THROWS_WITH(bad("  - {file: ../a.csv, bytes: 3, sha256: " + kAbc + "}\n"), Catch::Contains("d.yaml:5") && Catch::Contains("no .."));
+  CHECK_THROWS_WITH(bad("  - {file: '*.csv', bytes: 3, sha256: " + kAbc + "}\n"), Catch::Contains("no glob"));
+  CHECK_THROWS_WITH(bad("  []\n"), Catch::Contains("d.yaml:5") && Catch::Contains("non-empty list"));
+  CHECK_THROWS_WITH(parse_catalog_entry("name: d\nfiles: a.csv\nurl: github.com/x/y\n", "d.yaml"),
+                    Catch::Contains("d.yaml:3") && Catch::Contains("https://"));
+}
+
+TEST_CASE("Verify: ok, one byte changed, truncated, grown, deleted, a folder, and a file not listed", "[experiments][catalog]") {
+  const ChecksummedFolder f;
+  const auto fresh = f.verify();
+  CHECK(fresh.has_checksums);
+  CHECK(fresh.ok());
+  REQUIRE(fresh.files.size() == 2);
+  CHECK(fresh.files[0].state == FileState::ok);
+  CHECK(fresh.bytes_hashed == 13);
+
+  f.dir.write("walks/a.csv", "abd");  // same size, one byte other
+  auto c = f.verify();
+  CHECK(state_of(c, "walks/a.csv") == FileState::changed);
+  CHECK_THAT(c.files[0].detail, Catch::Contains("listed " + kAbc));
+  CHECK_FALSE(c.ok());
+  f.dir.write("walks/a.csv", "ab");
+  CHECK(state_of(f.verify(), "walks/a.csv") == FileState::truncated);
+  f.dir.write("walks/a.csv", "abcd");
+  CHECK(state_of(f.verify(), "walks/a.csv") == FileState::changed);
+  f.dir.write("walks/a.csv", "abc");
+  CHECK(f.verify().ok());
+
+  std::filesystem::remove(f.dir.file("walks/b.csv"));
+  c = f.verify();
+  CHECK(state_of(c, "walks/b.csv") == FileState::missing);
+  CHECK_FALSE(c.ok());
+  f.dir.write("walks/b.csv/inside", "x");  // a folder where the file is listed
+  CHECK(state_of(f.verify(), "walks/b.csv") == FileState::not_a_file);
+  std::filesystem::remove_all(f.dir.file("walks/b.csv"));
+  f.dir.write("walks/b.csv", "0123456789");
+
+  f.dir.write("walks/c.csv", "new");
+  c = f.verify();
+  CHECK(state_of(c, "walks/c.csv") == FileState::not_listed);
+  CHECK(c.files.back().line == 2);  // the files: pattern that found it
+  CHECK(c.ok());  // said, but only the listed files decide
+}
+
+TEST_CASE("Verify: a description without checksums is not ok", "[experiments][catalog]") {
+  const pdr::test::TempDir dir;
+  dir.write("a.csv", "abc");
+  const auto c = verify_dataset_files(read_dataset_description(dir.write("my.yaml", "name: mine\nfiles: a.csv\n")), "/unused");
+  CHECK_FALSE(c.has_checksums);
+  CHECK_FALSE(c.ok());
+  REQUIRE(c.files.size() == 1);
+  CHECK(c.files[0].state == FileState::not_listed);
+}
+
+TEST_CASE("Verify: a file without read permission is unreadable, not missing and not a crash", "[experiments][catalog][bad_input]") {
+  const ChecksummedFolder f;
+  namespace fs = std::filesystem;
+  fs::permissions(f.dir.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                    fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(f.dir.file("walks/a.csv"), fs::perms::none);
+  // Root reads any file: the check runs in a child that gives up root for nobody (65534).
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(10);
+    const auto c = f.verify();
+    const bool a_unreadable = c.files.size() == 2 && c.files[0].state == FileState::unreadable &&
+                              c.files[0].detail.find("Permission denied") != std::string::npos;
+    const bool b_ok = c.files.size() == 2 && c.files[1].state == FileState::ok;
+    ::_exit(a_unreadable && b_ok ? 0 : 11);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  fs::permissions(f.dir.file("walks/a.csv"), fs::perms::owner_read | fs::perms::owner_write);
+}
+
+TEST_CASE("Every shipped description names its public origin and verifies against the local copy",
+          "[experiments][catalog][shared]") {
+  const auto root = pdr::test::shared_dir() + "/datasets";
+  for (const auto& e : dataset_catalog()) {
+    INFO(e.name);
+    CHECK(e.url.rfind("https://", 0) == 0);
+    REQUIRE_FALSE(e.checksums.empty());
+    const auto c = verify_dataset_files(e, root);
+    for (const auto& file : c.files) {
+      INFO(file.file << ": " << to_string(file.state) << " " << file.detail);
+      CHECK(file.state == FileState::ok);  // and none found but not listed
+    }
+    CHECK(c.ok());
+  }
 }
