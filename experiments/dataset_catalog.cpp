@@ -80,6 +80,14 @@ std::string resolve(const std::string& base_dir, const std::string& p) {
 
 bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
+/// The first pattern of `files:` matching `path`'s file name, or nullptr.
+const CatalogFile* pattern_for(const DatasetEntry& e, const std::string& path) {
+  const auto name = fs::path(path).filename().string();
+  for (const auto& p : e.files)
+    if (fnmatch(fs::path(p.pattern).filename().c_str(), name.c_str(), 0) == 0) return &p;
+  return nullptr;
+}
+
 /// `checksums:`: each file once, relative to the folder, with its size and a 64-digit SHA-256.
 std::vector<FileChecksum> read_checksums(const YamlReader& r, const YAML::Node& n) {
   if (!n.IsSequence() || n.size() == 0)
@@ -454,13 +462,8 @@ DatasetCheck verify_dataset_files(const DatasetEntry& e, const std::string& root
   for (const auto& f : found.files) {
     const auto rel = relative_to(f.path, out.dir);
     if (listed.count(rel)) continue;
-    std::size_t line = 0;
-    for (const auto& p : e.files)
-      if (fnmatch(fs::path(p.pattern).filename().c_str(), fs::path(rel).filename().c_str(), 0) == 0) {
-        line = p.line;
-        break;
-      }
-    out.files.push_back({rel, FileState::not_listed, "found by files:, not in checksums", line});
+    const auto* p = pattern_for(e, rel);
+    out.files.push_back({rel, FileState::not_listed, "found by files:, not in checksums", p ? p->line : 0});
   }
   return out;
 }
@@ -495,9 +498,7 @@ std::string checksums_yaml(const std::vector<FileChecksum>& sums, const std::str
 }
 
 std::optional<DeclaredTruth> truth_for_file(const DatasetEntry& e, const std::string& path) {
-  const auto name = fs::path(path).filename().string();
-  for (const auto& p : e.files)
-    if (fnmatch(fs::path(p.pattern).filename().c_str(), name.c_str(), 0) == 0) return p.truth ? *p.truth : e.truth;
+  if (const auto* p = pattern_for(e, path)) return p->truth ? *p->truth : e.truth;
   return std::nullopt;
 }
 

@@ -1,7 +1,7 @@
 name: fgo
 title: Constrained ZUPT FGO walk, one IMU per foot with motion capture (2 min, 60 Hz)
 origin: "GitHub repository Azurehappen/Constrained-ZUPT-FGO, measData/"
-url: https://github.com/Azurehappen/Constrained-ZUPT-FGO/tree/792dcee57c71414208d9198bc6047309929ed3d7/measData  # the commit whose files the checksums below are
+url: https://github.com/Azurehappen/Constrained-ZUPT-FGO/tree/792dcee57c71414208d9198bc6047309929ed3d7/measData  # the commit whose files the checksums below list
 licence: MIT
 citation: 'Y. Hu, W. Hu, "Constrained Factor Graph Optimization for Robust Networked Pedestrian Inertial Navigation", IEEE/ION PLANS 2025 (arXiv 2505.08229)'
 folder: fgo

@@ -1,7 +1,7 @@
 name: gaitmap
 title: gaitmap example walk, two foot IMUs with motion capture (20 m out and back)
 origin: "GitHub repository mad-lab-fau/gaitmap, folder example_data/"
-url: https://github.com/mad-lab-fau/gaitmap/tree/05ad9716161cdfeb4ba9fcb28eb796df0420e48d/example_data  # the commit whose files the checksums below are
+url: https://github.com/mad-lab-fau/gaitmap/tree/05ad9716161cdfeb4ba9fcb28eb796df0420e48d/example_data  # the commit whose files the checksums below list
 licence: MIT (the repository's non-gaitmap_mad part)
 citation: 'A. Küderle et al., "Gaitmap - An Open Ecosystem for IMU-Based Human Gait Analysis and Algorithm Benchmarking", IEEE Open Journal of Engineering in Medicine and Biology 5, 163-172, 2024, doi 10.1109/OJEMB.2024.3356791'
 folder: gaitmap

@@ -1,7 +1,7 @@
 name: gdin
 title: Gait-driven inertial navigation dataset, 13 walks with measured footstep positions
 origin: "GitHub repository mtahakoroglu/gait-driven-inertial-navigation-dataset, data/own/"
-url: https://github.com/mtahakoroglu/gait-driven-inertial-navigation-dataset/tree/b3b804e142976fe831a53b732bcb1429c5a1d622/data/own  # the commit whose files the checksums below are
+url: https://github.com/mtahakoroglu/gait-driven-inertial-navigation-dataset/tree/b3b804e142976fe831a53b732bcb1429c5a1d622/data/own  # the commit whose files the checksums below list
 licence: MIT
 citation: 'G. Cetin, M. T. Koroglu, "A New Dataset for Gait Driven Inertial Navigation", 2025 (arXiv preprint)'
 folder: gdin

@@ -4,7 +4,7 @@
 name: iez
 title: Real walks of the paper's prototype (two MPU-6050 on one foot)
 origin: "GitHub repository pajaraca/IEZ, folder dataset/"
-url: https://github.com/pajaraca/IEZ/tree/30b06d5473973a3831e7d2d8af453ecc7f396fe3/dataset  # the commit whose files the checksums below are
+url: https://github.com/pajaraca/IEZ/tree/30b06d5473973a3831e7d2d8af453ecc7f396fe3/dataset  # the commit whose files the checksums below list
 licence: none stated (the repository has no licence file)
 citation: 'R. N. Rocha e Silva, G. E. Gonçalves, V. W. C. de Medeiros, "Avaliação de Unidade de Medição Inercial Utilizando Técnicas de Reconstrução de Trajetória de Pedestres"'
 folder: iez

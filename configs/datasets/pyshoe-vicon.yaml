@@ -1,7 +1,7 @@
 name: pyshoe-vicon
 title: University of Toronto foot-mounted inertial navigation dataset, the 56 VICON trials
 origin: "IEEE DataPort, doi 10.21227/v1z6-9z84 (code: GitHub utiasSTARS/pyshoe); the MAT files as redistributed in GitHub mtahakoroglu/gait-driven-inertial-navigation-dataset, data/vicon/processed/"
-url: https://github.com/mtahakoroglu/gait-driven-inertial-navigation-dataset/tree/b3b804e142976fe831a53b732bcb1429c5a1d622/data/vicon/processed  # the commit whose files the checksums below are
+url: https://github.com/mtahakoroglu/gait-driven-inertial-navigation-dataset/tree/b3b804e142976fe831a53b732bcb1429c5a1d622/data/vicon/processed  # the commit whose files the checksums below list
 licence: unclear (the redistributor's MIT notice; the publishers give none)
 citation: 'B. Wagstaff, V. Peretroukhin, J. Kelly, "Robust Data-Driven Zero-Velocity Detection for Foot-Mounted Inertial Navigation", IEEE Sensors Journal 20(2), 957-967, 2019; dataset: "University of Toronto Foot-Mounted Inertial Navigation Dataset", IEEE DataPort, 2021, doi 10.21227/v1z6-9z84'
 folder: pyshoe-vicon

@@ -1,7 +1,7 @@
 name: xio
 title: x-io Gait-Tracking short and long walks (NGIMU on one foot)
 origin: "GitHub repository xioTechnologies/Gait-Tracking"
-url: https://github.com/xioTechnologies/Gait-Tracking/tree/ac0dbf6271d1ceb3d6ea90cec09976ec4bd9dc76  # the commit whose files the checksums below are
+url: https://github.com/xioTechnologies/Gait-Tracking/tree/ac0dbf6271d1ceb3d6ea90cec09976ec4bd9dc76  # the commit whose files the checksums below list
 licence: MIT
 citation: x-io Technologies, Gait-Tracking (GitHub repository xioTechnologies/Gait-Tracking)
 folder: xio

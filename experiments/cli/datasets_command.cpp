@@ -87,7 +87,7 @@ int verify(const DatasetsOptions& o, const std::string& dir) {
 }  // namespace
 
 void add_datasets_command(CLI::App& app, int& exit_code) {
-  auto* sub = app.add_subcommand("datasets", "List the dataset descriptions (configs/datasets/, --catalog DIR) and the files found on disk");
+  auto* sub = app.add_subcommand("datasets", "List the dataset descriptions (configs/datasets/, --catalog DIR) and the files found on disk; --verify checks a copy against their checksums");
   auto o = std::make_shared<DatasetsOptions>();
   sub->add_option("--data-root", o->root, "Folder holding one folder per dataset (default $PDR_DATA_ROOT, else ../shared/datasets)");
   sub->add_option("--catalog", o->catalogs, "Also read the dataset descriptions (*.yaml) of this folder, before the shipped ones (repeatable; also PDR_CATALOG)");
