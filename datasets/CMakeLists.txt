@@ -3,4 +3,4 @@ target_link_libraries(pdr_datasets PRIVATE PkgConfig::MATIO)  # mat_file.cpp onl
 find_package(ZLIB REQUIRED)
 target_link_libraries(pdr_datasets PRIVATE ZLIB::ZLIB)  # mat_layout.cpp: compressed MAT variables
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(pdr_datasets PRIVATE OpenSSL::Crypto)  # file_digest.cpp: SHA-256 of dataset files
+target_link_libraries(pdr_datasets PRIVATE OpenSSL::Crypto)  # libssl-dev; file_digest.cpp: SHA-256 of dataset files

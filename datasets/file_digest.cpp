@@ -66,11 +66,12 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 FileDigest sha256_file(const std::string& path) {
-  Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  // O_NONBLOCK: opening a FIFO for reading would wait for a writer; on a regular file it is a no-op.
+  Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (f.fd < 0) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   struct stat st {};
   if (::fstat(f.fd, &st) != 0) throw InputError(path, 0, std::string("cannot stat: ") + std::strerror(errno));
-  // read() on a folder fails with EISDIR on Linux, but a FIFO would block: only regular files.
+  // Only regular files: a folder's read() fails, a FIFO or device never ends.
   if (!S_ISREG(st.st_mode)) throw InputError(path, 0, S_ISDIR(st.st_mode) ? "is a folder, not a file" : "is not a regular file");
   const auto ctx = start();
   std::vector<char> chunk(std::size_t{1} << 20);  // 1 MiB: few system calls, little memory

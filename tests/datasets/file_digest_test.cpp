@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <string>
 
 #include "datasets/input_error.hpp"
@@ -41,6 +43,8 @@ TEST_CASE("A file that cannot be read is an InputError naming it, never a crash"
   dir.write("sub/x", "x");
   CHECK_THROWS_WITH(sha256_file(dir.file("sub")), Catch::Contains("is a folder, not a file"));
   CHECK_THROWS_AS(sha256_file(dir.file("sub")), InputError);
+  REQUIRE(::mkfifo(dir.file("pipe").c_str(), 0600) == 0);  // would wait for a writer if opened blocking
+  CHECK_THROWS_WITH(sha256_file(dir.file("pipe")), Catch::Contains("is not a regular file"));
 }
 
 TEST_CASE("A SHA-256 in a description is 64 hex digits", "[datasets][digest]") {
