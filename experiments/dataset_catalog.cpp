@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -46,10 +47,71 @@ std::string where(const YamlReader& r, const YAML::Node& n) {
   return r.file() + ":" + std::to_string(YamlReader::line_of(n));
 }
 
+/// `truth.file`: where each recording's truth file is and how to read it, units converted to SI
+/// factors here (the one place).
+datasets::TruthFileSpec read_truth_file_spec(const YamlReader& r, const YAML::Node& n, bool footsteps) {
+  r.keys(n, "truth.file", {"path", "columns", "time_unit", "time_offset", "position_unit", "delimiter", "skip_lines",
+                           "header", "frame", "left_handed", "z_up"});
+  datasets::TruthFileSpec s;
+  s.kind = footsteps ? datasets::TruthFileKind::kFootsteps : datasets::TruthFileKind::kTrajectory;
+  s.pattern = text_of(r, n, "path");
+  if (s.pattern.empty() || s.pattern.find('/') != std::string::npos)
+    r.fail(n["path"], "truth.file.path is a file name beside each recording, e.g. \"{name}_gt.csv\"");
+  const auto& c = n["columns"];
+  if (!c) r.fail(n, footsteps ? "truth.file needs columns: {stride, x, y[, z]}" : "truth.file needs columns: {[t,] x, y, z}");
+  if (footsteps) r.keys(c, "truth.file.columns", {"stride", "x", "y", "z"});
+  else r.keys(c, "truth.file.columns", {"t", "x", "y", "z"});
+  for (const char* axis : {"x", "y"})
+    if (!c[axis]) r.fail(c, std::string("truth.file.columns needs ") + axis);
+  if (!footsteps && !c["z"]) r.fail(c, "truth.file.columns needs z");
+  if (footsteps && !c["stride"]) r.fail(c, "truth.file.columns needs stride (the stride number)");
+  if (footsteps) s.stride = read_column(r, c["stride"], "truth.file.columns.stride");
+  if (c["t"]) s.time = read_column(r, c["t"], "truth.file.columns.t");
+  s.position[0] = read_column(r, c["x"], "truth.file.columns.x");
+  s.position[1] = read_column(r, c["y"], "truth.file.columns.y");
+  if (c["z"]) s.position[2] = read_column(r, c["z"], "truth.file.columns.z");
+  if (const auto& u = n["time_unit"]) {
+    if (!s.time) r.fail(u, "truth.file.time_unit without a time column (columns.t)");
+    const auto unit = r.as<std::string>(u, "truth.file.time_unit");
+    if (unit == "s") s.time_scale_s = 1.0;
+    else if (unit == "ms") s.time_scale_s = 1e-3;
+    else if (unit == "us") s.time_scale_s = 1e-6;
+    else r.fail(u, "truth.file.time_unit: unknown unit '" + unit + "' (s, ms, us)");
+  }
+  if (const auto& o = n["time_offset"]) {
+    if (!s.time) r.fail(o, "truth.file.time_offset without a time column (columns.t)");
+    s.time_offset_s = r.as<double>(o, "truth.file.time_offset [s]");
+    if (!std::isfinite(s.time_offset_s)) r.fail(o, "truth.file.time_offset must be a finite number of s");
+    if (const auto u = r.unit_comment(o); !u.empty() && u != "s") r.fail(o, "truth.file.time_offset is in s, but the comment says " + u);
+  }
+  if (const auto& u = n["position_unit"]) {
+    const auto unit = r.as<std::string>(u, "truth.file.position_unit");
+    if (unit == "m") s.position_scale_m = 1.0;
+    else if (unit == "cm") s.position_scale_m = 1e-2;
+    else if (unit == "mm") s.position_scale_m = 1e-3;
+    else r.fail(u, "truth.file.position_unit: unknown unit '" + unit + "' (m, cm, mm)");
+  }
+  if (const auto& d = n["delimiter"]) {
+    const auto text = r.as<std::string>(d, "truth.file.delimiter");
+    if (text.size() != 1) r.fail(d, "truth.file.delimiter must be one character, got '" + text + "'");
+    s.delimiter = text[0];
+  }
+  if (n["skip_lines"]) s.skip_lines = r.count(n["skip_lines"], "truth.file.skip_lines");
+  if (n["header"]) s.header = r.as<bool>(n["header"], "truth.file.header (true or false)");
+  if (!s.header)
+    for (const auto* col : {&s.stride, &s.position[0], &s.position[1], &s.position[2]})
+      if (!col->name.empty()) r.fail(c, "truth.file: a column named '" + col->name + "' needs header: true");
+  if (n["frame"]) s.frame = r.as<std::string>(n["frame"], "truth.file.frame");
+  if (n["left_handed"]) s.left_handed = r.as<bool>(n["left_handed"], "truth.file.left_handed (true or false)");
+  if (n["z_up"]) s.z_up = r.as<bool>(n["z_up"], "truth.file.z_up (true or false)");
+  if (!s.z_up) r.fail(n["z_up"], "truth.file.z_up: false is not supported: give the truth in a z-up frame");
+  return s;
+}
+
 /// `truth:` of the dataset (`file_level` false) or of one file, over `base`.
 DeclaredTruth read_truth(const YamlReader& r, const YAML::Node& n, DeclaredTruth t, bool file_level) {
   if (file_level) r.keys(n, "a file's truth", {"closed_loop", "length_m", "source"});
-  else r.keys(n, "truth", {"kind", "source", "align_stride", "closed_loop", "length_m"});
+  else r.keys(n, "truth", {"kind", "source", "align_stride", "closed_loop", "length_m", "file"});
   t.from = where(r, n);
   if (n["source"]) t.source = r.as<std::string>(n["source"], "truth.source");
   if (n["closed_loop"]) t.closed_loop = r.as<bool>(n["closed_loop"], "truth.closed_loop (true or false)");
@@ -66,6 +128,10 @@ DeclaredTruth read_truth(const YamlReader& r, const YAML::Node& n, DeclaredTruth
   }
   if (t.kind == "length" && !t.length_m) r.fail(n, "a length truth needs length_m (m)");
   if (t.kind == "closed_loop" && !t.closed_loop) t.closed_loop = true;
+  if (const auto& f = n["file"]) {
+    if (t.kind != "trajectory" && t.kind != "footsteps") r.fail(f, "truth.file needs kind: trajectory or kind: footsteps");
+    t.file = read_truth_file_spec(r, f, t.kind == "footsteps");
+  }
   if (n["align_stride"]) {
     if (t.kind != "footsteps") r.fail(n["align_stride"], "align_stride applies to footsteps only");
     t.align_stride = static_cast<int>(r.count(n["align_stride"], "align_stride"));
@@ -510,6 +576,11 @@ const DatasetEntry* catalog_entry_for(const std::string& path, const std::string
 
 void apply_declared_truth(datasets::Recording& rec, const DeclaredTruth& truth) {
   if (truth.length_m) rec.true_length_m = *truth.length_m;
+  if (truth.file) {  // the description names it: over whatever the format loaded
+    rec.truth = datasets::read_truth_file(datasets::truth_file_path(*truth.file, rec.source, rec.imu), *truth.file,
+                                          rec.samples.size());
+    return;
+  }
   if (!std::holds_alternative<std::monostate>(rec.truth)) {
     if (auto* l = std::get_if<datasets::LengthTruth>(&rec.truth); l && rec.true_length_m) l->length_m = *rec.true_length_m;
     return;

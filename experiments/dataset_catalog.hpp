@@ -22,6 +22,15 @@
 //     length_m: 22.1 # m            # the walk's length (EP and ED, paper eqs. 30-31)
 //     source: ...                   # where the truth comes from, in words
 //     align_stride: 3               # footsteps: heading aligned on stride 0 -> this stride
+//     file:                         # trajectory | footsteps: a truth file beside each recording
+//       path: "{name}_gt.csv"       #   {name}: the recording's file name without extension; {imu}
+//       columns: {t: time, x: X, y: Y, z: Z}  # names or 1-based numbers; footsteps {stride, x, y[, z]};
+//                                   #   a trajectory without t has one row per IMU sample
+//       time_unit: s                #   s | ms | us
+//       time_offset: 0 # s          #   added to the truth's times to put them on the IMU's clock
+//       position_unit: m            #   m | cm | mm
+//       delimiter: ","              #   also skip_lines, header (true)
+//       frame: "room, z up"         #   in words; left_handed: true for a mirrored frame
 //   published:                      # the owners' figures, each with where it comes from
 //     - {metric: footstep_error_mean_m, value: 0.31 | per_file: {FILE: value}, method: ..., source: ...}
 //   checksums:                      # the files as published: `pdrbench datasets --verify` checks a copy
@@ -39,6 +48,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "datasets/recording.hpp"
+#include "datasets/truth_file.hpp"
 
 namespace pdr::experiments {
 
@@ -60,6 +70,9 @@ struct DeclaredTruth {
   std::optional<double> length_m;
   bool closed_loop = false;
   std::string from;      ///< "FILE:LINE" of the description key that said it (walk's output)
+  /// A trajectory or footsteps read from a file beside each recording (`truth.file`); none: the
+  /// format loads such truth itself, or there is none.
+  std::optional<datasets::TruthFileSpec> file;
 };
 
 struct CatalogFile {
@@ -185,8 +198,10 @@ std::optional<DeclaredTruth> truth_for_file(const DatasetEntry& e, const std::st
 /// (a prototype file conf-*.csv: iez, the paper's course), or nullptr.
 const DatasetEntry* catalog_entry_for(const std::string& path, const std::string& format_name);
 
-/// Gives `rec` the declared truth when its format loaded none (a user's format): a length, or
-/// a closed loop; also sets its walk length from `truth.length_m`.
+/// Gives `rec` the declared truth: a truth file's trajectory or footsteps (found beside the
+/// recording's file, rec.source; datasets::InputError naming the truth file:line when it is bad),
+/// else when its format loaded none a length or a closed loop; also sets its walk length from
+/// `truth.length_m`.
 void apply_declared_truth(datasets::Recording& rec, const DeclaredTruth& truth);
 
 }  // namespace pdr::experiments

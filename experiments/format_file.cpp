@@ -16,14 +16,8 @@
 
 namespace pdr::experiments {
 
-namespace {
-
-using datasets::SensorUnit;
-
-using Reader = YamlReader;
-
 /// A 1-based column number, or a header name for anything that is not a whole number.
-datasets::Column column(const YamlReader& r, const YAML::Node& n, const std::string& what) {
+datasets::Column read_column(const YamlReader& r, const YAML::Node& n, const std::string& what) {
   if (!n.IsScalar()) r.fail(n, what + ": a column is a 1-based number or a header name");
   datasets::Column c;
   long long number = 0;
@@ -35,6 +29,12 @@ datasets::Column column(const YamlReader& r, const YAML::Node& n, const std::str
   }
   return c;
 }
+
+namespace {
+
+using datasets::SensorUnit;
+
+using Reader = YamlReader;
 
 SensorUnit sensor_unit(const Reader& r, const YAML::Node& n, bool accel) {
   const auto u = r.as<std::string>(n, "unit");
@@ -55,7 +55,7 @@ void read_axes(const Reader& r, const YAML::Node& n, bool accel, datasets::CsvFo
   auto& g = accel ? f.accel : f.gyro;
   const auto& cols = n["columns"];
   if (!cols || !cols.IsSequence() || cols.size() != 3) r.fail(cols ? cols : n, what + ".columns must list 3 columns (x, y, z)");
-  for (std::size_t i = 0; i < 3; ++i) g.axes[i] = column(r, cols[i], what + ".columns");
+  for (std::size_t i = 0; i < 3; ++i) g.axes[i] = read_column(r, cols[i], what + ".columns");
   if (!n["unit"]) r.fail(n, what + " needs a unit");
   g.unit = sensor_unit(r, n["unit"], accel);
   if (const auto& signs = n["signs"]) {
@@ -101,7 +101,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   if (!t) throw datasets::InputError(file, 1, "missing time: {column: ..., unit: s|ms|us}");
   r.keys(t, "time", {"column", "unit"});
   if (!t["column"]) r.fail(t, "time needs a column");
-  f.time = column(r, t["column"], "time.column");
+  f.time = read_column(r, t["column"], "time.column");
   if (const auto& u = t["unit"]) {
     const auto s = r.as<std::string>(u, "time.unit");
     if (s == "s") f.time_unit = datasets::TimeUnit::kSeconds;
@@ -120,7 +120,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
       if (label.empty()) r.fail(kv.first, "labels: a label name must not be empty");
       for (const auto& known : f.labels)
         if (known.name == label) r.fail(kv.first, "labels: '" + label + "' is given twice");
-      f.labels.push_back({label, column(r, kv.second, "labels." + label)});
+      f.labels.push_back({label, read_column(r, kv.second, "labels." + label)});
     }
   }
   if (root["imu"]) f.imu = static_cast<int>(r.count(root["imu"], "imu"));

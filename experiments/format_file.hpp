@@ -25,10 +25,17 @@
 #include <string>
 #include <string_view>
 
+#include <yaml-cpp/yaml.h>
+
 #include "datasets/csv_format.hpp"
 #include "datasets/loader.hpp"
 
 namespace pdr::experiments {
+
+class YamlReader;
+
+/// A column in YAML: a 1-based number or a header name (a format's and a truth file's).
+datasets::Column read_column(const YamlReader& r, const YAML::Node& n, const std::string& what);
 
 datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string& file);
 datasets::CsvFormat read_format_file(const std::string& path);

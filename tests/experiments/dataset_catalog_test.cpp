@@ -281,3 +281,26 @@ TEST_CASE("Every shipped description names its public origin and verifies agains
     CHECK(c.ok());
   }
 }
+
+TEST_CASE("A truth file's description: unknown keys, units and kinds named by file and line", "[experiments][catalog][bad_input]") {
+  const auto parse = [](const std::string& truth) {
+    return parse_catalog_entry("name: mine\nformat: si\nfiles: \"*.csv\"\ntruth:\n" + truth, "/d/mine.yaml", "/d");
+  };
+  const auto ok = parse("  kind: trajectory\n  file: {path: \"{name}_gt.csv\", columns: {t: 1, x: 2, y: 3, z: 4}, time_unit: ms, "
+                        "position_unit: cm, header: false}\n");
+  REQUIRE(ok.truth.file);
+  CHECK(ok.truth.file->time_scale_s == 1e-3);
+  CHECK(ok.truth.file->position_scale_m == 1e-2);
+  CHECK(ok.truth.file->position[2].number == 4);
+  CHECK_THROWS_WITH(parse("  kind: closed_loop\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}}\n"),
+                    Catch::Contains("/d/mine.yaml:6") && Catch::Contains("needs kind: trajectory or kind: footsteps"));
+  CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, units: mm}\n"),
+                    Catch::Contains("/d/mine.yaml:6") && Catch::Contains("units"));
+  CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, position_unit: ft}\n"),
+                    Catch::Contains("unknown unit 'ft' (m, cm, mm)"));
+  CHECK_THROWS_WITH(parse("  kind: footsteps\n  file: {path: a.csv, columns: {x: 1, y: 2}}\n"), Catch::Contains("needs stride"));
+  CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, time_unit: s}\n"),
+                    Catch::Contains("time_unit without a time column"));
+  CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: sub/a.csv, columns: {x: 1, y: 2, z: 3}}\n"),
+                    Catch::Contains("a file name beside each recording"));
+}

@@ -3,8 +3,14 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 #include "datasets/loader.hpp"
+#include "datasets/sim/simulated_dataset.hpp"
+#include "experiments/truth_report.hpp"
+#include "experiments/walk.hpp"
+#include "support/pdrbench_exe.hpp"
 #include "support/shared_data.hpp"
 
 using namespace pdr::experiments;
@@ -170,4 +176,68 @@ TEST_CASE("runner: a catalog dataset forms its own column, a file that cannot be
   REQUIRE(r.field_datasets.size() == 1);
   CHECK(r.field_datasets[0].published.size() == 2);
   std::filesystem::remove_all(root);
+}
+
+namespace {
+std::string exact(double v) {
+  std::ostringstream o;
+  o << std::setprecision(17) << v;
+  return o.str();
+}
+}  // namespace
+
+TEST_CASE("runner: a user's truth file beside each walk scores as the same truth held in memory", "[experiments][catalog]") {
+  // A user's folder in a foreign layout: ';'-separated, time in ms, g and deg/s, the truth in mm
+  // with its own clock starting at the first IMU sample (time_offset).
+  namespace sim = pdr::datasets::sim;
+  sim::SimulationRequest req;
+  const auto walk = sim::simulate_walk(req, 1);
+  const auto rec = sim::to_recording(walk, 1, req.config);
+  const pdr::test::TempDir dir;
+  std::string imu = "ms;ax;ay;az;gx;gy;gz\n", gt = "time;X;Y;Z\n";
+  for (const auto& s : rec.samples) {
+    imu += exact(s.t_s * 1e3);
+    for (int i = 0; i < 3; ++i) imu += ";" + exact(s.b_f[i] / 9.81);
+    for (int i = 0; i < 3; ++i) imu += ";" + exact(s.b_omega[i] * 180.0 / 3.14159265358979323846);
+    imu += "\n";
+  }
+  for (std::size_t k = 0; k < walk.truth.t_s.size(); ++k)
+    gt += exact(walk.truth.t_s[k] * 1e3) + ";" + exact(walk.truth.n_pos[k].x() * 1e3) + ";" + exact(walk.truth.n_pos[k].y() * 1e3) +
+          ";" + exact(walk.truth.n_pos[k].z() * 1e3) + "\n";
+  const auto file = dir.write("walk_01.csv", imu);
+  dir.write("walk_01_gt.csv", gt);
+  dir.write("logger.yaml", "delimiter: \";\"\nheader: true\ntime: {column: ms, unit: ms}\n"
+                           "accel: {columns: [ax, ay, az], unit: g, g: 9.81}\ngyro: {columns: [gx, gy, gz], unit: deg/s}\n"
+                           "nominal_rate: 100 # Hz\n");
+  dir.write("mine.yaml", "name: mine\nformat: logger.yaml\nfiles: \"walk_??.csv\"\ntruth:\n  kind: trajectory\n  file:\n"
+                         "    path: \"{name}_gt.csv\"\n    delimiter: \";\"\n    columns: {t: time, x: X, y: Y, z: Z}\n"
+                         "    time_unit: ms\n    time_offset: " + exact(rec.samples.front().t_s) + " # s\n"
+                         "    position_unit: mm\n    frame: simulator's navigation frame, z up\n");
+  const auto sweep = dir.write("sweep.yaml", "datasets: [{description: mine.yaml}]\nalgorithms: [{id: 15IEZ+ZARU}]\n");
+  const auto r = run_sweep(load_sweep_config(sweep), RunOptions{});
+  REQUIRE(r.walks.size() == 1);
+  const auto& w = r.walks[0];
+  REQUIRE(w.failure.empty());
+  CHECK(w.truth_kind == "trajectory");
+  double from_file = -1.0;
+  for (const auto& [k, v] : w.truth)
+    if (k == "ate_2d_m") from_file = v;
+  // The same walk with the simulator's truth put in by hand (times on the IMU's clock).
+  WalkInput in;
+  in.file = file;
+  in.format = dir.file("logger.yaml");
+  auto loaded = load_walk(in);
+  pdr::datasets::TrajectoryTruth t;
+  for (std::size_t k = 0; k < walk.truth.t_s.size(); ++k) t.t_s.push_back(walk.truth.t_s[k] + rec.samples.front().t_s);
+  t.pos_m = walk.truth.n_pos;
+  loaded.recording.truth = t;
+  auto a = make_algorithm_or_throw("15IEZ+ZARU");
+  configure_walk_algorithm(*a, &loaded.format, "", {});
+  const auto run = a->run(pdr::datasets::run_input(loaded.recording));
+  double in_memory = -2.0;
+  for (const auto& [k, v] : truth_figures(loaded.recording, run))
+    if (k == "ate_2d_m") in_memory = v;
+  CHECK(from_file == Approx(in_memory).margin(1e-9));  // 17-digit text: the same truth to rounding
+  CHECK(from_file > 0.0);
+  CHECK(from_file < 0.5);  // the filter follows the simulated foot: an ATE of decimetres on a 22 m walk
 }
