@@ -5,27 +5,22 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
-#include "datasets/iez_csv.hpp"
-#include "experiments/format_file.hpp"
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
 #include "datasets/plausibility.hpp"
-#include "datasets/sim/range_emulation.hpp"
-#include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
+#include "experiments/dataset_sources.hpp"
+#include "experiments/progress.hpp"
 #include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/truth_metrics.hpp"
@@ -41,32 +36,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Prototype files of a folder, sorted by name, with their IMUs' configurations.
-std::vector<std::string> prototype_files(const std::string& dir) {
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const auto name = e.path().filename().string();
-    if (e.is_regular_file() && name.rfind("conf-", 0) == 0 && e.path().extension() == ".csv")
-      files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw datasets::InputError(dir, 0, "no prototype files conf-<a1><g1><a2><g2>-*.csv in this folder");
-  return files;
-}
-
-datasets::Recording materialize_simulated(const SweepConfig& c, const RecordingRef& ref) {
-  const auto& ds = c.datasets[ref.dataset];
-  datasets::sim::SimulationRequest req;
-  req.config = ref.config;
-  req.seed = ds.seed;
-  req.walks = 1;
-  req.regime = datasets::sim::parse_regime(ds.regime);
-  req.length_m = ds.length_m;
-  // Walk k of a seed is generated alone, in whatever job and thread needs it.
-  const auto walk = datasets::sim::simulate_walk(req, static_cast<int>(ref.walk_index) + 1);
-  return datasets::sim::to_recording(walk, ref.imu, ref.config);
-}
-
 std::vector<reports::Point2> downsample(const std::vector<engine::Vec3>& n_pos, std::size_t stride) {
   std::vector<reports::Point2> out;
   if (n_pos.empty()) return out;
@@ -78,179 +47,17 @@ std::vector<reports::Point2> downsample(const std::vector<engine::Vec3>& n_pos, 
   return out;
 }
 
-/// Live progress on stderr: done/total, rate, ETA; only when asked (stderr is a terminal).
-class Progress {
- public:
-  Progress(bool on, std::size_t total) : on_(on), total_(total), start_(clock::now()) {
-    if (on_) thread_ = std::thread([this] { loop(); });
-  }
-  ~Progress() {
-    if (!on_) return;
-    {
-      std::lock_guard lock(m_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-    print();
-    std::fputc('\n', stderr);
-  }
-  void add(std::size_t n) { done_.fetch_add(n, std::memory_order_relaxed); }
-
- private:
-  using clock = std::chrono::steady_clock;
-  void loop() {
-    std::unique_lock lock(m_);
-    while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) print();
-  }
-  void print() const {
-    const auto done = done_.load(std::memory_order_relaxed);
-    const double s = std::chrono::duration<double>(clock::now() - start_).count();
-    const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
-    const double eta = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
-    std::fprintf(stderr, "\r%zu/%zu walk runs, %.0f/s, ETA %.1f s   ", done, total_, rate, eta);
-    std::fflush(stderr);
-  }
-  bool on_;
-  std::size_t total_;
-  clock::time_point start_;
-  std::atomic<std::size_t> done_{0};
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool stop_ = false;
-  std::thread thread_;
-};
-
 }  // namespace
-
-datasets::Recording emulate_narrower(const std::string& path, int imu, engine::RangeConfig source,
-                                     engine::RangeConfig target) {
-  // The one range emulation (datasets/sim/range_emulation.hpp) on the prototype's counts.
-  const auto rows = datasets::sim::emulate_ranges(datasets::read_iez_csv(path), source, target);
-  auto rec = datasets::to_recording(rows, imu, target, path);
-  rec.id += "@" + engine::config_code(target);
-  rec.source = path + " (" + engine::config_code(source) + " emulated as " + engine::config_code(target) + ")";
-  return rec;
-}
 
 std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
   std::vector<RecordingRef> refs;
-  for (std::size_t d = 0; d < c.datasets.size(); ++d) {
-    const auto& ds = c.datasets[d];
-    if (ds.kind == DatasetKind::kCatalog) {  // its own column, whatever the configurations
-      RecordingRef ref;
-      ref.dataset = d;
-      ref.kind = ds.kind;
-      ref.column = ds.catalog;
-      for (std::size_t i = 0; i < ds.files.size(); ++i)
-        for (int imu : ds.imus) {
-          ref.walk_index = i;
-          ref.imu = imu;
-          ref.path = ds.files[i].path;
-          const auto name = fs::path(ref.path).filename().string();
-          // The loader's recording ids (iez "#imuN", gaitmap "#left"/"#right"), known before loading.
-          ref.id = ds.format == "iez"       ? name + "#imu" + std::to_string(imu)
-                   : ds.format == "gaitmap" ? name + (imu == 2 ? "#right" : "#left")
-                   : ds.imus.size() > 1     ? name + "#imu" + std::to_string(imu)
-                                            : name;
-          refs.push_back(ref);
-        }
-      continue;
-    }
-    std::vector<std::string> files;
-    if (ds.kind == DatasetKind::kReal || ds.kind == DatasetKind::kEmulated) files = prototype_files(ds.path);
-    for (const auto target : c.configurations) {
-      RecordingRef ref;
-      ref.dataset = d;
-      ref.kind = ds.kind;
-      ref.config = target;
-      ref.column = engine::config_code(target);
-      if (ds.kind == DatasetKind::kFiles) {  // listed walks, in their own configuration column only
-        if (!(ds.config == target)) continue;
-        for (std::size_t i = 0; i < ds.files.size(); ++i)
-          for (int imu : ds.imus) {
-            ref.walk_index = i;
-            ref.imu = imu;
-            ref.path = ds.files[i].path;
-            ref.id = fs::path(ref.path).filename().string() + (ds.imus.size() > 1 ? "#imu" + std::to_string(imu) : "");
-            refs.push_back(ref);
-          }
-        continue;
-      }
-      if (ds.kind == DatasetKind::kSimulated) {
-        for (std::size_t w = 0; w < ds.walks; ++w)
-          for (int imu : ds.imus) {
-            ref.walk_index = w;
-            ref.imu = imu;
-            ref.id = datasets::sim::walk_file_name(target, ds.seed, static_cast<int>(w) + 1) + "#imu" +
-                     std::to_string(imu);
-            refs.push_back(ref);
-          }
-        continue;
-      }
-      for (const auto& f : files)
-        for (int imu : ds.imus) {
-          const auto own = datasets::config_from_filename(f, imu);
-          if (!own) continue;
-          const auto name = fs::path(f).filename().string() + "#imu" + std::to_string(imu);
-          if (ds.kind == DatasetKind::kReal) {
-            if (!(*own == target)) continue;
-            ref.id = name;
-          } else {
-            // Only sources wide enough for every configuration of the sweep, so each
-            // configuration is compared on the same physical walks.
-            if (!std::all_of(c.configurations.begin(), c.configurations.end(),
-                             [&](auto t) { return datasets::sim::can_emulate(*own, t); }))
-              continue;
-            ref.source_config = *own;
-            ref.id = name + "@" + engine::config_code(target);
-          }
-          ref.path = f;
-          ref.imu = imu;
-          refs.push_back(ref);
-        }
-    }
-  }
+  for (std::size_t d = 0; d < c.datasets.size(); ++d) dataset_source(c.datasets[d].kind).list(c, d, refs);
   if (refs.empty())
     throw std::invalid_argument(c.path + ": no recordings match the configurations of this sweep");
   return refs;
 }
 
-Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
-  const auto& ds = c.datasets[ref.dataset];
-  Materialized m;
-  auto& rec = m.recording;
-  switch (ref.kind) {
-    case DatasetKind::kSimulated: m.recording = materialize_simulated(c, ref); return m;
-    case DatasetKind::kReal: {
-      datasets::LoadOptions o;
-      o.format = datasets::FileFormat::kIez;
-      o.imu = ref.imu;
-      o.config = ref.config;
-      o.true_length_m = ds.true_length_m;
-      o.strict_timestamps = ds.strict_timestamps;
-      rec = datasets::load_recording(ref.path, o);
-      break;
-    }
-    case DatasetKind::kEmulated: rec = emulate_narrower(ref.path, ref.imu, ref.source_config, ref.config); break;
-    case DatasetKind::kCatalog:
-    case DatasetKind::kFiles: {
-      datasets::LoadOptions o;
-      select_format(ds.format, o);
-      o.imu = ref.imu;
-      const auto& truth = ds.files[ref.walk_index].truth;
-      o.true_length_m = truth.length_m;
-      o.strict_timestamps = ds.strict_timestamps;
-      auto loaded = datasets::load_with_format(ref.path, o);
-      rec = std::move(loaded.recording);
-      apply_declared_truth(rec, truth);
-      m.format = std::move(loaded.format);
-      break;
-    }
-  }
-  if (ds.true_length_m) rec.true_length_m = *ds.true_length_m;
-  return m;
-}
+Materialized materialize(const SweepConfig& c, const RecordingRef& ref) { return dataset_source(ref.kind).load(c, ref); }
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
@@ -289,34 +96,7 @@ reports::SweepResults results_skeleton(const SweepConfig& c) {
   p.config_path = c.path;
   p.config_name = c.name;
   p.config_hash = fnv1a_hex(c.text);
-  for (const auto& d : c.datasets) {
-    if (d.kind == DatasetKind::kSimulated) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "simulated: %zu walks per configuration, seed %llu, regime %s, length %g m",
-                    d.walks, static_cast<unsigned long long>(d.seed), d.regime.c_str(), d.length_m);
-      p.datasets.push_back(buf);
-      p.seeds.push_back(d.seed);
-    } else if (d.kind == DatasetKind::kFiles) {
-      std::string s = "files (" + d.format + ", as " + engine::config_code(d.config) + "):";
-      for (const auto& f : d.files) s += " " + f.path;
-      p.datasets.push_back(s);
-    } else if (d.kind == DatasetKind::kCatalog) {
-      const auto& e = d.entry;
-      p.datasets.push_back("catalog " + d.catalog + ": " + std::to_string(d.files.size()) + " files (" +
-                           (e->origin.empty() ? "described in " + e->file : e->origin) + ")");
-      if (std::find(r.configurations.begin(), r.configurations.end(), d.catalog) == r.configurations.end())
-        r.configurations.push_back(d.catalog);
-      reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind, {}};
-      for (const auto& f : e->published) {
-        reports::PublishedFigure pf{f.metric, f.value, {}, f.method, f.source};
-        for (const auto& [file, v] : f.per_file) pf.per_file.emplace_back(file, v);
-        fd.published.push_back(std::move(pf));
-      }
-      r.field_datasets.push_back(std::move(fd));
-    } else {
-      p.datasets.push_back(std::string(dataset_kind_name(d.kind)) + ": " + d.path);
-    }
-  }
+  for (const auto& d : c.datasets) dataset_source(d.kind).describe(d, r);
   return r;
 }
 
@@ -345,7 +125,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
     const auto& ds = c.datasets[ref.dataset];
     Materialized mat;
     std::string load_failure;
-    if (ref.kind == DatasetKind::kCatalog) {
+    if (dataset_source(ref.kind).described()) {
       // A bad file of a catalog dataset fails its walks with the reason; the sweep goes on.
       try {
         mat = materialize(c, ref);
@@ -378,7 +158,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.algorithm_id = c.algorithms[a].id;
       w.config = ref.column;
       w.walk = load_failure.empty() ? rec.id : ref.id;
-      w.dataset = ref.kind == DatasetKind::kCatalog ? ds.catalog : dataset_kind_name(ref.kind);
+      w.dataset = dataset_source(ref.kind).name(ds);
       w.walk_id = w.dataset + "/" + w.walk;
       w.imu = load_failure.empty() ? rec.imu : ref.imu;
       if (!load_failure.empty()) {
@@ -428,7 +208,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         w.stationary_fraction = scored.stance_fraction;
         // Every walk with a truth beyond its length keeps its truth figures (the reports show each
         // such dataset); EP and ED above already cover a length.
-        if (ref.kind == DatasetKind::kCatalog || (!std::holds_alternative<datasets::LengthTruth>(rec.truth) &&
+        if (dataset_source(ref.kind).described() || (!std::holds_alternative<datasets::LengthTruth>(rec.truth) &&
                                                   !std::holds_alternative<std::monostate>(rec.truth)))
           w.truth = scored.truth;
         if (c.outputs.figures) {

@@ -11,39 +11,15 @@
 
 #include "datasets/recording.hpp"
 #include "experiments/config.hpp"
+#include "experiments/dataset_sources.hpp"
 #include "reports/sweep.hpp"
 
 namespace pdr::experiments {
 
-/// Where one recording of the sweep comes from; cheap to list, materialised inside its job.
-struct RecordingRef {
-  std::size_t dataset = 0;  ///< index into SweepConfig::datasets
-  DatasetKind kind = DatasetKind::kSimulated;
-  engine::RangeConfig config;  ///< the configuration the recording is analysed as
-  int imu = 1;
-  std::size_t walk_index = 0;  ///< simulated: 0 .. walks-1; files: index into DatasetSpec::files
-  std::string path;            ///< real and emulated: the prototype file
-  engine::RangeConfig source_config;  ///< emulated: the file's own (wider) configuration
-  std::string id;
-  std::string column;          ///< the results column: the configuration's code, or the catalog dataset's name
-};
-
 /// Deterministic: datasets in config order, then configurations in config order, then walks or
 /// files (sorted by name), then IMUs.
 std::vector<RecordingRef> list_recordings(const SweepConfig& c);
-/// The recording, and for files datasets the format it was read in (its algorithm defaults, an
-/// x-io file's 400 Hz timing, apply before the sweep's own parameters).
-struct Materialized {
-  datasets::Recording recording;
-  std::optional<datasets::CsvFormat> format;
-};
 Materialized materialize(const SweepConfig& c, const RecordingRef& ref);
-
-/// Range emulation (real walks re-quantised to a narrower configuration): counts are
-/// re-expressed in the target LSB, rounded, clipped at the int16 limits; a reading saturated in
-/// the source stays saturated. Needs target ranges <= source ranges.
-datasets::Recording emulate_narrower(const std::string& path, int imu, engine::RangeConfig source,
-                                     engine::RangeConfig target);
 
 struct Shard {
   std::size_t index = 0;  ///< 0-based
