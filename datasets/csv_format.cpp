@@ -225,7 +225,7 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
 
   Recording r;
   r.source = name;
-  r.id = std::filesystem::path(name).filename().string() + (f.imu > 0 ? "#imu" + std::to_string(f.imu) : "");
+  r.id = recording_id(name, f.imu, f.imu > 0 ? SensorNaming::kImuNumber : SensorNaming::kSingle);
   r.imu = std::max(f.imu, 1);
   r.config = config;
 

@@ -52,7 +52,7 @@ std::optional<engine::RangeConfig> config_from_filename(const std::string& path,
 Recording to_recording(const std::vector<IezRow>& rows, int imu, engine::RangeConfig config, const std::string& path) {
   Recording r;
   r.source = path;
-  r.id = std::filesystem::path(path).filename().string() + "#imu" + std::to_string(imu);
+  r.id = recording_id(path, imu, SensorNaming::kImuNumber);
   r.imu = imu;
   r.config = config;
   r.facts = recording_facts(iez_format(imu));  // the prototype's nominal 100 Hz, as its format states

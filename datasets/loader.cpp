@@ -100,7 +100,7 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
       auto t = read_gaitmap_mocap(mocap, foot);
       check_truth_covers(t, end_s, mocap);
       r.true_length_m = horizontal_path_length(t.pos_m);
-      r.id = fs::path(path).filename().string() + (imu == 2 ? "#right" : "#left");
+      r.id = recording_id(path, imu, sensor_naming("gaitmap", 2));
       r.truth = std::move(t);
       return;
     }
@@ -220,6 +220,12 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
 
 Recording load_recording(const std::string& path, const LoadOptions& o) {
   return load_with_format(path, o).recording;
+}
+
+SensorNaming sensor_naming(const std::string& format_name, std::size_t imus) {
+  if (format_name == "iez") return SensorNaming::kImuNumber;  // two IMUs in every file
+  if (format_name == "gaitmap") return SensorNaming::kFoot;   // a sensor on each foot
+  return imus > 1 ? SensorNaming::kImuNumber : SensorNaming::kSingle;
 }
 
 std::optional<FileFormat> parse_file_format(const std::string& name) {

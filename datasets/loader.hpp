@@ -46,6 +46,10 @@ struct LoadedRecording {
   Recording recording;
   CsvFormat format;
 };
+/// How recordings read in `format_name` (a built-in name or a format file) are told apart
+/// when a dataset reads `imus` sensors of each file (recording_id).
+SensorNaming sensor_naming(const std::string& format_name, std::size_t imus);
+
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& options = {});
 
 /// "iez", "si", "xio", "gdin", "gaitmap", "fgo", "pyshoe-vicon", "auto"; nullopt for anything else.

@@ -20,7 +20,7 @@ Recording read_pyshoe_vicon(const std::string& path) {
                                   std::to_string(n) + ")");
 
   Recording r;
-  r.id = std::filesystem::path(path).filename().string();
+  r.id = recording_id(path, 1, SensorNaming::kSingle);
   r.source = path;
   r.samples.resize(n);
   for (std::size_t k = 0; k < n; ++k) {

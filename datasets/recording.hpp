@@ -42,6 +42,14 @@ struct Recording {
   engine::RecordingFacts facts;
 };
 
+/// How a file holding several sensors names the one a recording was read from.
+enum class SensorNaming { kSingle, kImuNumber, kFoot };
+
+/// A recording's id: the file's name, then "#imuN" (kImuNumber) or "#left" / "#right" (kFoot:
+/// IMU 1 / 2 of a format that knows its feet). The one rule of every loader, and of the sweep's
+/// list of walks before any file is read.
+std::string recording_id(const std::string& path, int imu, SensorNaming naming);
+
 /// What an algorithm runs on for this recording: the samples, the stored stance labels, and the
 /// truth positions when the truth is a trajectory sampled with the IMU (VICON detector).
 inline engine::RunInput run_input(const Recording& r) {

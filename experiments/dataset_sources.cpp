@@ -51,7 +51,8 @@ class SimulatedSource final : public DatasetSource {
         for (int imu : ds.imus) {
           ref.walk_index = w;
           ref.imu = imu;
-          ref.id = datasets::sim::walk_file_name(target, ds.seed, static_cast<int>(w) + 1) + "#imu" + std::to_string(imu);
+          ref.id = datasets::recording_id(datasets::sim::walk_file_name(target, ds.seed, static_cast<int>(w) + 1), imu,
+                                          datasets::SensorNaming::kImuNumber);
           out.push_back(ref);
         }
     }
@@ -104,7 +105,7 @@ class PrototypeSource final : public DatasetSource {
         for (int imu : ds.imus) {
           const auto own = datasets::config_from_filename(f, imu);
           if (!own) continue;
-          const auto name = fs::path(f).filename().string() + "#imu" + std::to_string(imu);
+          const auto name = datasets::recording_id(f, imu, datasets::SensorNaming::kImuNumber);
           if (!emulated_) {
             if (!(*own == target)) continue;
             ref.id = name;
@@ -169,12 +170,7 @@ class DescribedSource final : public DatasetSource {
         ref.walk_index = i;
         ref.imu = imu;
         ref.path = ds.files[i].path;
-        const auto name = fs::path(ref.path).filename().string();
-        // The loader's recording ids (iez "#imuN", gaitmap "#left"/"#right"), known before loading.
-        ref.id = own_column_ && ds.format == "iez"       ? name + "#imu" + std::to_string(imu)
-                 : own_column_ && ds.format == "gaitmap" ? name + (imu == 2 ? "#right" : "#left")
-                 : ds.imus.size() > 1                    ? name + "#imu" + std::to_string(imu)
-                                                         : name;
+        ref.id = datasets::recording_id(ref.path, imu, datasets::sensor_naming(ds.format, ds.imus.size()));
         out.push_back(ref);
       }
   }

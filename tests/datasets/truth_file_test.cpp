@@ -86,6 +86,7 @@ TEST_CASE("Truth file: bad input names file and line", "[datasets][truth_file][b
   CHECK_THROWS_WITH(read_truth_file(one, s, 0), Catch::Contains("at least 2 rows"));
   CHECK_THROWS_AS(read_truth_file((fs::temp_directory_path() / "pdr_truth_absent.csv").string(), s, 0), InputError);
   for (const auto& p : {missing, nan, back, short_row, one}) fs::remove(p);
-  CHECK(truth_file_path(TruthFileSpec{TruthFileKind::kTrajectory, "{name}_gt_{imu}.csv"}, "/d/walk_01.txt", 2) ==
-        "/d/walk_01_gt_2.csv");
+  TruthFileSpec named_spec;
+  named_spec.pattern = "{name}_gt_{imu}.csv";
+  CHECK(truth_file_path(named_spec, "/d/walk_01.txt", 2) == "/d/walk_01_gt_2.csv");
 }

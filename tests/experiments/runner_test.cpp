@@ -241,3 +241,16 @@ TEST_CASE("runner: a user's truth file beside each walk scores as the same truth
   CHECK(from_file > 0.0);
   CHECK(from_file < 0.5);  // the filter follows the simulated foot: an ATE of decimetres on a 22 m walk
 }
+
+TEST_CASE("runner: the sweep lists each walk by the id its loader gives it", "[shared]") {
+  const auto c = parse_sweep_config("datasets: [{name: gaitmap}, {name: iez}, {name: xio}]\nalgorithms: [{id: 9IEZ}]\n",
+                                    std::string(PDR_SOURCE_DIR) + "/configs/t.yaml", std::nullopt,
+                                    pdr::test::shared_file("datasets"));
+  const auto refs = list_recordings(c);
+  REQUIRE(refs.size() == 2 + 28 + 2);  // gaitmap's two feet, 14 prototype files x 2 IMUs, 2 x-io walks
+  for (const auto& ref : refs) {
+    INFO(ref.path << " IMU " << ref.imu);
+    CHECK(materialize(c, ref).recording.id == ref.id);
+  }
+  CHECK(refs[0].id == "imu_sample.csv#left");
+}
