@@ -23,6 +23,9 @@ struct RunDiagnostics {
   std::vector<Vec3> b_gyro;          ///< gyro-bias estimate per sample [rad/s]
   std::vector<Vec3> b_accel;         ///< accelerometer-bias estimate per sample [m/s^2]
   std::vector<double> P_trace;       ///< trace of the error covariance per sample
+  /// Attitude per sample, body to navigation frame (n_v = C_nb[k] b_v), in the frame of n_pos; a
+  /// smoother's is the smoothed one, XIO's its AHRS's; the last equals RunResult::C_nb_final.
+  std::vector<Mat3> C_nb;
   std::string failure;               ///< empty when the run succeeded
 };
 
@@ -33,14 +36,15 @@ struct RunResult {
   bool ok() const { return diag.failure.empty(); }
 };
 
-/// The run contract: a successful run has a finite position (and velocity) per sample. A
+/// The run contract: a successful run has a finite position (and velocity, attitude) per sample. A
 /// smoother's backward pass can overflow where the forward pass stayed finite (a fuzz finding on
 /// a damaged trial), so each smoother checks its own output with this; `pass` names it.
 inline void fail_if_not_finite(RunResult& r, const char* pass) {
   if (!r.ok()) return;
   for (std::size_t k = 0; k < r.n_pos.size(); ++k) {
     const bool vel_bad = k < r.diag.n_vel.size() && !r.diag.n_vel[k].allFinite();
-    if (!r.n_pos[k].allFinite() || vel_bad) {
+    const bool att_bad = k < r.diag.C_nb.size() && !r.diag.C_nb[k].allFinite();
+    if (!r.n_pos[k].allFinite() || vel_bad || att_bad) {
       r.diag.failure = std::string("diverged: ") + pass + " is non-finite at sample " + std::to_string(k);
       return;
     }

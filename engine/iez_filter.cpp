@@ -135,7 +135,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
 constexpr std::size_t kRtsSegment = 64;
 
 /// Backward pass: replays each segment from its checkpoint with forward_step, then corrects
-/// n_pos, n_vel and the biases of every sample by the smoothed error (attitude, position and
+/// n_pos, n_vel, C_nb and the biases of every sample by the smoothed error (attitude, position and
 /// velocity errors are estimate minus truth, biases truth minus estimate: the signs of the
 /// forward correction, error_state.hpp).
 template <class L>
@@ -155,6 +155,7 @@ void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, Rts
       [&](std::size_t k, const VecN<N>& e) {
         out.n_pos[k] -= e.template segment<3>(L::kPos);
         diag.n_vel[k] -= e.template segment<3>(L::kVel);
+        diag.C_nb[k] = attitude_correction(diag.C_nb[k], e.template segment<3>(L::kAtt));  // as eq. (17)
         if constexpr (L::kHasBiases) {
           diag.b_gyro[k] += e.template segment<3>(L::kGyroBias);
           diag.b_accel[k] += e.template segment<3>(L::kAccelBias);
@@ -209,6 +210,8 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   out.n_pos[0] = x.nav.n_pos;
   diag.n_vel.resize(n);
   diag.n_vel[0] = x.nav.n_vel;
+  diag.C_nb.resize(n);
+  diag.C_nb[0] = x.nav.C_nb;
   diag.P_trace.resize(n);
   diag.P_trace[0] = ekf.P.trace();
   if constexpr (L::kHasBiases) {
@@ -239,6 +242,7 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
     }
     out.n_pos[k] = x.nav.n_pos;
     diag.n_vel[k] = x.nav.n_vel;
+    diag.C_nb[k] = x.nav.C_nb;
     diag.P_trace[k] = ekf.P.trace();
     if (s.smoother_rts) rts.store(k, ekf.P);
     if constexpr (L::kHasBiases) {

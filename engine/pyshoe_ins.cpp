@@ -116,7 +116,7 @@ constexpr std::size_t kPyshoeRtsSegment = 64;
 
 /// Backward pass (rts_smoother.hpp). PyShoe's error is truth minus estimate for every state (it
 /// corrects by pos += dx, vel += dx, R = (I + [dtheta]x) R), so the smoothed truth is the filtered
-/// estimate plus the smoothed error s_k; n_pos and n_vel are in the engine's frame (to_n).
+/// estimate plus the smoothed error s_k; n_pos, n_vel and C_nb are in the engine's frame (to_n).
 void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, const std::vector<std::uint8_t>& zv,
                        RtsSmoother<kPyStates>& rts, const PyshoeInsSettings& s, double q_accel, double q_gyro,
                        const Mat3& R_zupt) {
@@ -145,6 +145,11 @@ void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, co
       [&](std::size_t k, const Vec9& e) {
         out.n_pos[k] += to_n * e.segment<3>(kPyPos);
         out.diag.n_vel[k] += to_n * e.segment<3>(kPyVel);
+        // R = Exp(s_att) R (its correction, exact rotation) in its z-down frame; in the engine's
+        // frame to_n Exp(s) to_n C_nb = Exp(to_n s) C_nb (to_n a rotation, its own inverse).
+        const Vec3 n_att = to_n * e.segment<3>(kPyAtt);
+        const double angle = n_att.norm();
+        if (angle > 0.0) out.diag.C_nb[k] = Eigen::AngleAxisd(angle, n_att / angle).toRotationMatrix() * out.diag.C_nb[k];
       });
 }
 
@@ -232,10 +237,12 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
   out.n_pos[0] = Vec3(0.0, -0.0, -0.0);
   out.diag.n_vel.resize(n);
   out.diag.n_vel[0] = Vec3(0.0, -0.0, -0.0);
+  out.diag.C_nb.resize(n);
   out.diag.P_trace.resize(n);
   out.diag.P_trace[0] = P.trace();
   if (s.smoother_rts) rts.store(0, P);
   const Eigen::DiagonalMatrix<double, 3> to_n(1.0, -1.0, -1.0);  // z-down -> right-handed z-up
+  out.diag.C_nb[0] = to_n * R_prev;
   Mat3 R_k = R_prev;
   for (std::size_t k = 1; k < n; ++k) {
     const Vec3& f = imu[k].b_f;
@@ -278,6 +285,7 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
     }
     out.n_pos[k] = to_n * pos;
     out.diag.n_vel[k] = to_n * vel;
+    out.diag.C_nb[k] = to_n * R_prev;  // R(q[k]) after the update, in either branch
     out.diag.P_trace[k] = P.trace();
     if (s.smoother_rts) rts.store(k, P);
   }

@@ -17,6 +17,7 @@
 // first 20 samples is turned 180 degrees about x. gaitmap has n + 1 rows (row 0 the origin before
 // sample 0, row i + 1 the state after sample i); n_pos[0] is its row 0 (the engine's p_0 = 0) and
 // n_pos[i] its row i + 1 for i >= 1, so the last is gaitmap's final row and row 1 is left out.
+// The attitude per sample (diag.C_nb) maps the recorded body axes into that frame.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -71,6 +72,16 @@ Quat exp_rotation(const Vec3& s) {
   if (theta == 0.0) return {};
   const double c = std::sin(theta / 2.0) / theta;
   return {c * s.x(), c * s.y(), c * s.z(), std::cos(theta / 2.0)};
+}
+
+/// The smoothed orientation as an attitude matrix: Exp(x^s_ori) (x) q, gaitmap's correction
+/// (_kalman_numba_funcs.py _rts_kalman_correction_pass: the rotation vector as is, on the left),
+/// normalised here (gaitmap leaves its quaternion unnormalised), then back to the recorded body
+/// axes when the input was turned (the 180 degree turn about x, its own inverse).
+Mat3 smoothed_C_nb(const Quat& q, const Vec3& ori_error, bool turned) {
+  const Quat c = multiply(exp_rotation(ori_error), q);
+  const Mat3 C = Eigen::Quaterniond(c.w, c.x, c.y, c.z).normalized().toRotationMatrix();
+  return turned ? Mat3(C * Eigen::DiagonalMatrix<double, 3>(1.0, -1.0, -1.0)) : C;
 }
 
 }  // namespace
@@ -229,7 +240,8 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
     const std::size_t lead = std::min<std::size_t>(20, n);
     for (std::size_t k = 0; k < lead; ++k) z0 += in.imu[k].b_f.z();
     ImuSeries imu = in.imu;
-    if (z0 / static_cast<double>(lead) < 0.0)
+    const bool turned = z0 / static_cast<double>(lead) < 0.0;
+    if (turned)
       for (auto& m : imu) {
         m.b_f = Vec3(m.b_f.x(), -m.b_f.y(), -m.b_f.z());
         m.b_omega = Vec3(m.b_omega.x(), -m.b_omega.y(), -m.b_omega.z());
@@ -275,17 +287,22 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
     // G_i = P+_i F_i^T (P-_{i+1})^-1, applied as a solve with P-_{i+1} (partial-pivoting LU).
     out.n_pos.resize(n);
     out.diag.n_vel.resize(n);
+    out.diag.C_nb.resize(n);
     Vec9 xs = post.x;  // x^s_N = x+_N
     out.n_pos[n - 1] = nominal_p[n] - xs.segment<3>(kPos);
     out.diag.n_vel[n - 1] = nominal_v[n] - xs.segment<3>(kVel);
+    out.diag.C_nb[n - 1] = smoothed_C_nb(nom.q, xs.segment<3>(kOri), turned);
     std::vector<Step> steps(seg);
+    std::vector<Quat> seg_q(seg + 1);  // the replayed nominal orientation of states a .. b
     for (std::size_t c = checkpoints.size(); c-- > 0;) {
       const std::size_t a = c * seg, b = std::min(n, a + seg);
       Nominal replay = checkpoints[c].nominal;
       ErrorState p_post = checkpoints[c].posterior;
+      seg_q[0] = replay.q;
       for (std::size_t i = a; i < b; ++i) {
         steps[i - a] = fwd.step(replay, p_post, imu[i], zupt[i] != 0);
         p_post = steps[i - a].posterior;
+        seg_q[i - a + 1] = replay.q;
       }
       for (std::size_t i = b; i-- > a;) {
         const Step& next = steps[i - a];  // state i + 1
@@ -296,6 +313,7 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
           const std::size_t row = i == 0 ? 0 : i - 1;
           out.n_pos[row] = nominal_p[i] - xs.segment<3>(kPos);
           out.diag.n_vel[row] = nominal_v[i] - xs.segment<3>(kVel);
+          out.diag.C_nb[row] = smoothed_C_nb(seg_q[i - a], xs.segment<3>(kOri), turned);
         }
       }
     }
@@ -306,6 +324,7 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
     }
     out.diag.stance = std::move(detected.stance);
     for (auto st : out.diag.stance) out.diag.stance_samples += st;
+    out.C_nb_final = out.diag.C_nb.back();
     return out;
   }
 };

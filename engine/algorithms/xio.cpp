@@ -66,7 +66,10 @@ class XioGaitTracking : public AlgorithmWith<XioGaitTracking, XioSettings> {
     out.n_pos = tr.n_pos;
     out.diag.stance.resize(n);
     out.diag.b_gyro.resize(n);
+    out.diag.C_nb.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
+      const auto& q = tr.fusion.q[i];  // the AHRS's sensor-to-NWU quaternion, binary32, renormalised in double
+      out.diag.C_nb[i] = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
       out.diag.stance[i] = tr.moving[i] ? 0 : 1;
       out.diag.stance_samples += out.diag.stance[i];
       const auto& b = tr.fusion.gyro_offset_dps[i];
@@ -75,10 +78,7 @@ class XioGaitTracking : public AlgorithmWith<XioGaitTracking, XioSettings> {
         out.diag.failure = "diverged: non-finite state at sample " + std::to_string(i);
     }
     out.diag.updates = tr.periods.size();  // one velocity correction per moving period
-    if (n > 0) {
-      const auto& q = tr.fusion.q.back();
-      out.C_nb_final = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
-    }
+    if (n > 0) out.C_nb_final = out.diag.C_nb.back();
     return out;
   }
 };

@@ -54,6 +54,7 @@ class ZeroVelocityReset : public AlgorithmWith<ZeroVelocityReset, ZvrSettings> {
     nav.n_f = nav.C_nb * imu[0].b_f;
     out.n_pos.assign(imu.size(), Vec3::Zero());
     out.diag.P_trace.assign(imu.size(), 0.0);  // no covariance: nothing is estimated
+    out.diag.C_nb.assign(imu.size(), nav.C_nb);
     for (std::size_t k = 1; k < imu.size(); ++k) {
       const Vec3 n_pos_prev = nav.n_pos;
       const Mat3 C = rotation_update(nav.C_nb, imu[k].b_omega - align.b_gyro, s.dt);  // eq. (5)
@@ -69,6 +70,7 @@ class ZeroVelocityReset : public AlgorithmWith<ZeroVelocityReset, ZvrSettings> {
         return out;
       }
       out.n_pos[k] = nav.n_pos;
+      out.diag.C_nb[k] = nav.C_nb;
     }
     if (out.diag.updates == 0) out.diag.failure = "no zero-velocity update: the detector never found the foot at rest";
     out.C_nb_final = nav.C_nb;

@@ -1,7 +1,10 @@
 // The shared battery: every registered algorithm must pass these.
 #include "engine/registry.hpp"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -199,6 +202,129 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     // (docs/methods/gaitmap-rts.md).
     const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : a.id() == "GAITMAP" ? 0.179 : 0.1;  // and PYSHOE+RTS
     CHECK(abs_ed < bound);
+  });
+}
+
+namespace {
+/// Rotation angle of C_a C_b^T [rad]: how far apart two attitudes are.
+double angle_between(const Mat3& C_a, const Mat3& C_b) {
+  return std::acos(std::clamp(((C_a * C_b.transpose()).trace() - 1.0) / 2.0, -1.0, 1.0));
+}
+/// Heading change from C_a to C_b about `n_up` [rad], right-handed: the angle by which
+/// C_b C_a^T turns a horizontal direction, measured in the plane normal to n_up (the vertical
+/// in the algorithm's own frame: GAITMAP's z is the sensor's tilted z at the start).
+double heading_change(const Mat3& C_a, const Mat3& C_b, const Vec3& n_up) {
+  const Vec3 u = n_up.normalized();
+  const Vec3 h = u.unitOrthogonal();
+  const Vec3 turned = C_b * C_a.transpose() * h;
+  return std::atan2(u.dot(h.cross(turned)), h.dot(turned));
+}
+/// Samples an algorithm's attitude needs at rest before it holds: XIO's AHRS starts at the
+/// identity and tilts to gravity with its ramped gain over its 3 s initialisation
+/// (docs/methods/xio-gait-tracking.md s5); every other algorithm starts aligned (GAITMAP at its
+/// own start, the sensor frame).
+std::size_t attitude_settling_samples(const Algorithm& a) { return a.id() == "XIO" ? 300 : 0; }
+}  // namespace
+
+TEST_CASE("battery: one attitude per sample, a rotation, the last the final one", "[engine][battery]") {
+  pdr::test::WalkSpec spec;
+  spec.noise_accel = 0.03;
+  spec.noise_gyro = 0.0017;
+  const auto imu = pdr::test::make_straight_walk(spec);
+  for_each_algorithm([&](const Algorithm& a) {
+    const auto r = a.run(imu);
+    REQUIRE(r.ok());
+    REQUIRE(r.diag.C_nb.size() == r.n_pos.size());
+    double worst_orthogonality = 0.0, worst_det = 0.0;
+    for (const auto& C : r.diag.C_nb) {
+      worst_orthogonality = std::max(worst_orthogonality, (C.transpose() * C - Mat3::Identity()).cwiseAbs().maxCoeff());
+      worst_det = std::max(worst_det, std::abs(C.determinant() - 1.0));
+    }
+    // A rotation to rounding: each attitude is a Cayley/Pade rotation or a normalised quaternion's
+    // matrix, so C^T C = I within a few 1e-16 per step; 1e-9 leaves room for rounding accumulated
+    // over a walk's thousands of steps and catches any non-rotation (a sum, an unnormalised q).
+    CHECK(worst_orthogonality < 1e-9);
+    CHECK(worst_det < 1e-9);
+    CHECK(r.diag.C_nb.back() == r.C_nb_final);  // the same state, so the same bits
+  });
+}
+
+TEST_CASE("battery: a foot at rest keeps its attitude, levelled by gravity", "[engine][battery]") {
+  // The rest fixture of "a foot at rest stays put": pitched 0.4 rad, accelerometer noise 0.03
+  // m/s^2 and gyro noise 0.0017 rad/s per sample, no bias. n_f = C_nb f_b must point up: the
+  // aligned roll and pitch (alignment.hpp) are off by the noise of the mean of the alignment
+  // window, about 0.03 / 9.81 / sqrt(200) = 2e-4 rad; the filters hold them there. ZVR only
+  // integrates the gyro with the bias of the same window's mean, off by 0.0017 / sqrt(200) =
+  // 1.2e-4 rad/s per axis: 2.4e-3 rad per axis over the 20 s, 4.2e-3 rad as a 3-axis angle
+  // (1 sigma; the rate noise itself adds 7.6e-4). Bound 0.015 rad, 3.5 sigma of that (ZVR gives
+  // 5.1e-3). A transposed C_nb tilts the foot by 2 x 0.4 rad.
+  const auto imu = pdr::test::make_rest(20.0, 0.4, 0.03, 0.0017);
+  Vec3 b_f_mean = Vec3::Zero();
+  for (const auto& m : imu) b_f_mean += m.b_f / static_cast<double>(imu.size());
+  const Vec3 b_up = b_f_mean.normalized();
+  for_each_algorithm([&](const Algorithm& a) {
+    const auto r = a.run(imu);
+    REQUIRE(r.ok());
+    REQUIRE(r.diag.C_nb.size() == imu.size());
+    const std::size_t settle = attitude_settling_samples(a);
+    double worst_tilt = 0.0, worst_turn = 0.0;
+    for (std::size_t k = settle; k < imu.size(); ++k) {
+      worst_tilt = std::max(worst_tilt, std::acos(std::clamp((r.diag.C_nb[k] * b_up).z(), -1.0, 1.0)));
+      worst_turn = std::max(worst_turn, angle_between(r.diag.C_nb[k], r.diag.C_nb[settle]));
+    }
+    INFO("tilt from gravity " << worst_tilt << " rad, attitude change " << worst_turn << " rad");
+    CHECK(worst_turn < 0.015);  // rad, as the tilt: nothing turns a foot at rest
+    // GAITMAP never aligns to gravity: its attitude starts at the sensor frame and stays there
+    // (docs/methods/gaitmap-rts.md "Inputs and frames"), so the foot's 0.4 rad pitch remains.
+    if (a.id() == "GAITMAP") CHECK(worst_tilt == Approx(0.4).margin(0.015));
+    else CHECK(worst_tilt < 0.015);  // rad
+  });
+}
+
+/// Whether an algorithm takes the gyro's turn-on bias out before it walks (the IEZ filters and
+/// ZVR: the mean rate of the alignment window, alignment.hpp). PyShoe and gaitmap do not, and
+/// x-io's AHRS offset estimate moves only while still, slowly (docs/methods/xio-gait-tracking.md).
+bool removes_turn_on_bias(const Algorithm& a) {
+  const auto id = a.id();
+  return id != "XIO" && id != "GAITMAP" && id.rfind("PYSHOE", 0) != 0;
+}
+
+TEST_CASE("battery: the heading change over a simulated walk is the true one", "[engine][battery]") {
+  // The simulated walks of the test above: three clockwise corners, a heading change foot-flat
+  // to foot-flat of -272 to -279 deg (the truth's first and last foot headings). Both ends are at
+  // rest with the foot flat, so the sensor's attitude differs only by that turn about the
+  // vertical. The error budget: the gyro's scale-factor tolerance, 3 % read as 3 sigma
+  // (docs/methods/simulator.md s2), times the turn: 0.14 rad (the algorithms that remove the
+  // turn-on bias give 0.004-0.069 rad); plus, for those that leave the turn-on bias in, the drawn
+  // bias's norm times the walk's duration (they give 0.03-0.28 rad). A transposed attitude turns
+  // the other way (an error of 3.3 rad); a gyro read 10 % off, 0.48 rad.
+  pdr::datasets::sim::SimulationRequest request;
+  request.seed = 19;
+  for_each_algorithm([&](const Algorithm& given) {
+    const auto configured = given.clone();
+    if (given.id() == "GAITMAP") REQUIRE(configured->set_parameter("stance.threshold", 1e10));  // as above
+    const Algorithm& a = *configured;
+    for (int i = 1; i <= 4; ++i) {
+      const auto walk = pdr::datasets::sim::simulate_walk(request, i);
+      const auto rec = pdr::datasets::sim::to_recording(walk, 1, request.config);
+      const auto r = a.run(rec.samples);
+      REQUIRE(r.ok());
+      REQUIRE(r.diag.C_nb.size() == rec.samples.size());
+      const auto& strides = walk.path.strides;
+      const double truth = strides.back().yaw_to - strides.front().yaw_from;  // rad
+      const std::size_t k0 = attitude_settling_samples(a);
+      Vec3 b_f = Vec3::Zero();  // the vertical in the body frame: the first second of standing
+      for (std::size_t k = 0; k < 100; ++k) b_f += rec.samples[k].b_f;
+      const Vec3 n_up = r.diag.C_nb[k0] * b_f.normalized();
+      const double est = heading_change(r.diag.C_nb[k0], r.diag.C_nb.back(), n_up);
+      const double err = std::remainder(est - truth, 2.0 * 3.141592653589793);
+      double bound = 0.03 * std::abs(truth);  // rad
+      if (!removes_turn_on_bias(a))
+        bound += walk.errors[0].gyro_bias.norm() * (rec.samples.back().t_s - rec.samples[k0].t_s);
+      INFO("walk " << i << ": true heading change " << truth << " rad, estimated " << est << ", error " << err
+                   << ", bound " << bound);
+      CHECK(std::abs(err) < bound);
+    }
   });
 }
 
