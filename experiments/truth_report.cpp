@@ -84,7 +84,7 @@ TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResu
 }
 
 std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec, const engine::RunResult& run,
-                                                  TruthAlignment how) {
+                                                  TruthAlignment how, std::optional<double>* yaw_rad) {
   const auto* truth = std::get_if<datasets::TrajectoryTruth>(&rec.truth);
   if (!truth) throw std::invalid_argument(rec.source + ": no trajectory truth to align the estimate with");
   if (run.n_pos.empty()) throw std::invalid_argument(rec.source + ": the run has no positions to align");
@@ -92,6 +92,7 @@ std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec
   if (how == TruthAlignment::kAte) {
     const auto fit = ate_fit(*truth, rec, run);
     for (const auto& p : run.n_pos) out.push_back(fit.ate.alignment.apply(p));
+    if (yaw_rad) *yaw_rad = truth->left_handed ? std::nullopt : std::optional(fit.ate.alignment.yaw_rad);
     if (truth->left_handed)  // fitted in the mirrored, right-handed frame: back into the truth's own
       for (auto& p : out) p.y() = -p.y();
     return out;
@@ -102,6 +103,7 @@ std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec
                                 std::to_string(engine::kDefaultPyshoeAlign.fallback_index) + " samples");
   // x_al (already in the truth's frame, mirror included) is compared with gt_al = truth - truth[0]
   // (docs/methods/pyshoe.md s6): x_al + truth[0] lies on the truth
+  if (yaw_rad) *yaw_rad = truth->left_handed ? std::nullopt : std::optional(a->angle_rad);
   for (const auto& p : a->estimate) out.push_back(p + truth->pos_m[0]);
   return out;
 }

@@ -58,9 +58,11 @@ enum class TruthAlignment { kAte, kPyshoe };
 /// The estimate moved into the truth's own frame by that alignment, one row per sample, so it
 /// lies on TrajectoryTruth::pos_m (a left-handed truth's mirror applied). Throws
 /// std::invalid_argument naming what is missing: no trajectory truth, or kPyshoe without a
-/// per-sample truth or with too few samples.
+/// per-sample truth or with too few samples. `yaw_rad`, when given, receives the rotation about
+/// z the alignment applied (an attitude in the truth's frame is R_z(yaw) C_nb), or nullopt for a
+/// left-handed truth: through a mirror no rotation takes the body to the truth's frame.
 std::vector<engine::Vec3> estimate_in_truth_frame(const datasets::Recording& rec, const engine::RunResult& run,
-                                                  TruthAlignment how);
+                                                  TruthAlignment how, std::optional<double>* yaw_rad = nullptr);
 
 /// {"kind": ..., figure: value, ...}: what walk prints as "ground_truth".
 nlohmann::json truth_report(const datasets::Recording& rec, const engine::RunResult& run,

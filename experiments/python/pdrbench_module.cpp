@@ -3,6 +3,7 @@
 // np.asarray(x, dtype=float64) reads (float64 arrays without a copy), checked for shape and
 // finite values, then copied once into the engine's sample layout. Every engine call runs
 // without the GIL. Bad input raises ValueError with the command line's message.
+#include <Eigen/Geometry>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -54,6 +55,27 @@ struct PathTag {
 };
 struct ImuTag {
   static constexpr auto name = py::detail::const_name("int | str");
+};
+struct OptionalTextTag {
+  static constexpr auto name = py::detail::const_name("str | None");
+};
+struct FormatTag {
+  static constexpr auto name = py::detail::const_name("str | os.PathLike[str] | None");
+};
+struct OptionalNumberTag {
+  static constexpr auto name = py::detail::const_name("float | None");
+};
+struct FlagTag {
+  static constexpr auto name = py::detail::const_name("bool");
+};
+struct TextTag {
+  static constexpr auto name = py::detail::const_name("str");
+};
+struct RecordingTag {
+  static constexpr auto name = py::detail::const_name("Recording");
+};
+struct ParamsTag {
+  static constexpr auto name = py::detail::const_name("dict[str, str | bool | int | float] | None");
 };
 using ArrayLike = Any<ArrayLikeTag>;
 }  // namespace pdr::python
@@ -112,6 +134,17 @@ py::array vec3_view(const std::vector<engine::Vec3>& v, py::handle owner) {
   return view(v.empty() ? nullptr : v.data()->data(), v.size(), 3, sizeof(engine::Vec3), owner);
 }
 
+/// Attitudes as a read-only (N, 3, 3) view: [k, i, j] = C[k](i, j) (Eigen stores columns first).
+py::array mat3_view(const std::vector<engine::Mat3>& v, py::handle owner) {
+  static_assert(sizeof(engine::Mat3) == 9 * sizeof(double), "Mat3 must be 9 packed doubles");
+  static const double kNone = 0.0;
+  constexpr auto d = static_cast<py::ssize_t>(sizeof(double));
+  py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(v.size()), py::ssize_t{3}, py::ssize_t{3}},
+              {static_cast<py::ssize_t>(sizeof(engine::Mat3)), d, 3 * d}, v.empty() ? &kNone : v.data()->data(), owner);
+  a.attr("setflags")("write"_a = false);
+  return a;
+}
+
 /// Per-sample flags (1 = at rest) as a read-only bool view.
 py::array flags_view(const std::vector<std::uint8_t>& v, py::handle owner) {
   static_assert(sizeof(bool) == sizeof(std::uint8_t));
@@ -165,10 +198,64 @@ std::string exact_text(double v) {
   return buf;
 }
 
+// ---- arguments of another type: a TypeError naming the argument, what it takes and what came --
+
+std::string type_name(const py::handle& v) { return py::str(py::type::of(v).attr("__name__")); }
+
+[[noreturn]] void wrong_type(const char* name, const char* takes, const py::handle& got) {
+  throw py::type_error(std::string(name) + " takes " + takes + ", got " + type_name(got));
+}
+
+std::string text_argument(const py::object& v, const char* name, const char* takes) {
+  if (!py::isinstance<py::str>(v)) wrong_type(name, takes, v);
+  return v.cast<std::string>();
+}
+
+std::optional<std::string> optional_text(const py::object& v, const char* name, const char* takes) {
+  if (v.is_none()) return std::nullopt;
+  return text_argument(v, name, takes);
+}
+
+/// None, a str or an os.PathLike (as text).
+std::optional<std::string> optional_name_or_path(const py::object& v, const char* name, const char* takes) {
+  if (v.is_none()) return std::nullopt;
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (!py::hasattr(v, "__fspath__")) wrong_type(name, takes, v);
+  return py::str(py::module_::import("os").attr("fspath")(v)).cast<std::string>();
+}
+
+/// None or a real number (int, float, numpy's); a bool is refused, as a length or a rate is none.
+std::optional<double> optional_number(const py::object& v, const char* name, const char* takes) {
+  if (v.is_none()) return std::nullopt;
+  const bool is_bool = py::isinstance<py::bool_>(v) || type_name(v) == "bool_";
+  if (is_bool || py::isinstance<py::str>(v) || !py::hasattr(v, "__float__")) wrong_type(name, takes, v);
+  return py::float_(v).cast<double>();
+}
+
+/// True or False (numpy's bool too).
+bool flag_argument(const py::object& v, const char* name) {
+  if (!py::isinstance<py::bool_>(v) && type_name(v) != "bool_") wrong_type(name, "True or False (a bool)", v);
+  return v.cast<bool>();
+}
+
+/// None or a dict (of parameter names to values, checked by assignments_of).
+std::optional<py::dict> optional_dict(const py::object& v, const char* name, const char* takes) {
+  if (v.is_none()) return std::nullopt;
+  if (!py::isinstance<py::dict>(v)) wrong_type(name, takes, v);
+  return v.cast<py::dict>();
+}
+
+constexpr const char* kTakesParams = "a dict of parameter names to values in field units ({'stance.threshold': 1e5})";
+constexpr const char* kTakesAlgorithm = "a registered algorithm id (a str, see algorithms())";
+
 std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, std::optional<ArrayLike> accel_in,
-                                                 std::optional<ArrayLike> gyro_in, std::optional<double> rate_hz,
-                                                 const std::optional<std::string>& config, std::optional<double> true_length_m,
-                                                 const std::string& id) {
+                                                 std::optional<ArrayLike> gyro_in, const Any<OptionalNumberTag>& rate_arg,
+                                                 const Any<OptionalTextTag>& config_arg,
+                                                 const Any<OptionalNumberTag>& true_length_arg, const Any<TextTag>& id_arg) {
+  const auto rate_hz = optional_number(rate_arg.obj, "rate_hz", "a sample rate in Hz (a number) or None");
+  const auto config = optional_text(config_arg.obj, "config", "a range configuration name such as 'C33' (str) or None");
+  const auto true_length_m = optional_number(true_length_arg.obj, "true_length_m", "a length in m (a number) or None");
+  const auto id = text_argument(id_arg.obj, "id", "a name for the recording (a str)");
   std::optional<py::object> t, accel, gyro;
   if (t_in) t = t_in->obj;
   if (accel_in) accel = accel_in->obj;
@@ -355,9 +442,14 @@ std::string path_argument(const py::object& path, const char* name) {
   }
 }
 
-std::shared_ptr<Recording> load(const Any<PathTag>& path, const std::optional<std::string>& format, const Any<ImuTag>& imu,
-                                const std::optional<std::string>& config, std::optional<double> true_length_m,
-                                bool strict_time) {
+std::shared_ptr<Recording> load(const Any<PathTag>& path, const Any<FormatTag>& format_arg, const Any<ImuTag>& imu,
+                                const Any<OptionalTextTag>& config_arg, const Any<OptionalNumberTag>& true_length_arg,
+                                const Any<FlagTag>& strict_time_arg) {
+  const auto format = optional_name_or_path(format_arg.obj, "format",
+                                            "a format name or a path to a format file (str or os.PathLike) or None");
+  const auto config = optional_text(config_arg.obj, "config", "a range configuration name such as 'C33' (str) or None");
+  const auto true_length_m = optional_number(true_length_arg.obj, "true_length_m", "a length in m (a number) or None");
+  const bool strict_time = flag_argument(strict_time_arg.obj, "strict_time");
   experiments::WalkInput in{path_argument(path.obj, "path"), 1, format.value_or("auto"), config.value_or(""),
                             true_length_m, strict_time, "", {}};
   imu_argument(imu.obj, in);
@@ -371,9 +463,13 @@ std::shared_ptr<Recording> load(const Any<PathTag>& path, const std::optional<st
   return out;  // with the truth, labels and scalars the file's reader found (CSV: a format file's label columns)
 }
 
-Result run(const std::string& algorithm, const std::shared_ptr<Recording>& recording,
-           const std::optional<Any<PathTag>>& params_file, const std::optional<py::dict>& params, const py::kwargs& kwargs) {
-  if (!recording) throw py::type_error("run needs a Recording, got None");
+Result run(const Any<TextTag>& algorithm_arg, const Any<RecordingTag>& recording_arg,
+           const std::optional<Any<PathTag>>& params_file, const Any<ParamsTag>& params_arg, const py::kwargs& kwargs) {
+  const auto algorithm = text_argument(algorithm_arg.obj, "algorithm", kTakesAlgorithm);
+  if (!py::isinstance<Recording>(recording_arg.obj))
+    wrong_type("recording", "a Recording (from load(), simulate() or Recording(t, accel, gyro))", recording_arg.obj);
+  const auto recording = recording_arg.obj.cast<std::shared_ptr<Recording>>();
+  const auto params = optional_dict(params_arg.obj, "params", kTakesParams);
   const auto assignments = assignments_of({params ? &*params : nullptr, &kwargs});
   const std::string file = params_file ? path_argument(params_file->obj, "params_file") : "";
   Result r;
@@ -398,26 +494,33 @@ Result run(const std::string& algorithm, const std::shared_ptr<Recording>& recor
 
 /// The parameters `algorithm` runs with after `params` (field units), before any recording's
 /// format: raises what run would for an unknown key or a bad value.
-py::dict configured_parameters(const std::string& algorithm, const std::optional<py::dict>& params) {
+py::dict configured_parameters(const Any<TextTag>& algorithm_arg, const Any<ParamsTag>& params_arg) {
+  const auto algorithm = text_argument(algorithm_arg.obj, "algorithm", kTakesAlgorithm);
+  const auto params = optional_dict(params_arg.obj, "params", kTakesParams);
   const auto assignments = assignments_of({params ? &*params : nullptr});
   auto a = experiments::make_algorithm_or_throw(algorithm);
   experiments::configure_walk_algorithm(*a, nullptr, "", assignments);
   return parameter_dict(*a);
 }
 
-/// The estimate in the frame of the recording's trajectory truth (experiments/truth_report.hpp).
-std::vector<engine::Vec3> aligned_positions(const Result& r, const std::string& method) {
+/// The estimate in the frame of the recording's trajectory truth (experiments/truth_report.hpp);
+/// `yaw_rad` receives the rotation applied (nullopt through a mirror).
+std::vector<engine::Vec3> aligned_positions(const Result& r, const std::string& method,
+                                            std::optional<double>* yaw_rad = nullptr) {
   experiments::TruthAlignment how{};
   if (method == "ate") how = experiments::TruthAlignment::kAte;
   else if (method == "pyshoe") how = experiments::TruthAlignment::kPyshoe;
   else throw py::value_error("method must be 'ate' (the ATE's yaw and offset) or 'pyshoe' (PyShoe's ARMSE alignment), got '" + method + "'");
   py::gil_scoped_release free;
-  return experiments::estimate_in_truth_frame(r.recording->rec, r.run, how);
+  return experiments::estimate_in_truth_frame(r.recording->rec, r.run, how, yaw_rad);
 }
 
 /// A DataFrame indexed by the recording's time [s]: positions (and velocities when the run has
-/// them) as columns named with their axis and unit, and the stance flags.
-py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, bool with_velocity) {
+/// them) as columns named with their axis and unit, the attitude turned by `turn_yaw_rad` about
+/// z (none: no attitude columns) as a unit quaternion q_w, q_x, q_y, q_z (w >= 0) and its ZYX
+/// yaw, and the stance flags.
+py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, bool with_velocity,
+                      std::optional<double> turn_yaw_rad) {
   py::module_ pandas;
   try {
     pandas = py::module_::import("pandas");
@@ -438,6 +541,25 @@ py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, boo
   for (Eigen::Index i = 0; i < 3; ++i) cols[py::str(std::string("pos_") + axis[i] + "_m")] = column(pos, i);
   if (with_velocity && r.run.diag.n_vel.size() == pos.size())
     for (Eigen::Index i = 0; i < 3; ++i) cols[py::str(std::string("vel_") + axis[i] + "_mps")] = column(r.run.diag.n_vel, i);
+  const auto& C_nb = r.run.diag.C_nb;
+  if (turn_yaw_rad && C_nb.size() == pos.size()) {
+    const engine::Mat3 R = Eigen::AngleAxisd(*turn_yaw_rad, engine::Vec3::UnitZ()).toRotationMatrix();
+    py::array_t<double> q(std::vector<py::ssize_t>{static_cast<py::ssize_t>(pos.size()), 4});
+    py::array_t<double> yaw(static_cast<py::ssize_t>(pos.size()));
+    auto qm = q.mutable_unchecked<2>();
+    auto ym = yaw.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < pos.size(); ++k) {
+      const engine::Mat3 C = *turn_yaw_rad == 0.0 ? C_nb[k] : engine::Mat3(R * C_nb[k]);
+      Eigen::Quaterniond e(C);
+      if (e.w() < 0.0) e.coeffs() = -e.coeffs();
+      const auto row = static_cast<py::ssize_t>(k);
+      qm(row, 0) = e.w(), qm(row, 1) = e.x(), qm(row, 2) = e.y(), qm(row, 3) = e.z();
+      ym(row) = std::atan2(C(1, 0), C(0, 0));  // ZYX yaw: the heading of body x
+    }
+    const char* names[] = {"q_w", "q_x", "q_y", "q_z"};
+    for (py::ssize_t i = 0; i < 4; ++i) cols[names[i]] = q[py::make_tuple(py::slice(py::none(), py::none(), py::none()), i)];
+    cols["yaw_rad"] = yaw;
+  }
   py::array_t<bool> stance(static_cast<py::ssize_t>(pos.size()));
   for (std::size_t k = 0; k < pos.size(); ++k)
     stance.mutable_at(static_cast<py::ssize_t>(k)) = k < r.run.diag.stance.size() && r.run.diag.stance[k] != 0;
@@ -681,16 +803,25 @@ PYBIND11_MODULE(_core, m) {
                              "velocity N x 3 [m/s], navigation frame; 0 rows for algorithms that do not report it")
       .def_property_readonly("recording", [](const Result& r) { return std::const_pointer_cast<Recording>(r.recording); },
                              "the recording that was run")
-      .def("frame", [](const Result& r) { return data_frame(r, r.run.n_pos, true); },
+      .def("frame", [](const Result& r) { return data_frame(r, r.run.n_pos, true, 0.0); },
            "A pandas DataFrame indexed by time t_s [s]: pos_x_m, pos_y_m, pos_z_m (navigation frame),\n"
-           "vel_x_mps, vel_y_mps, vel_z_mps (when the algorithm reports velocity) and stance (True = at rest).")
-      .def("aligned", [](const Result& r, const std::string& method) { return data_frame(r, aligned_positions(r, method), false); },
-           "method"_a = "ate",
-           "The estimate in its recording's trajectory-truth frame, as a DataFrame like frame() (positions\n"
-           "and stance), by exactly the alignment the metrics use: method='ate' the least-squares yaw and\n"
-           "offset of ate_2d_m (truth interpolated to the samples), 'pyshoe' PyShoe's start and heading\n"
-           "alignment of armse_2d_m; a mirrored (left-handed) truth frame is applied. Plots on truth.position\n"
-           "with no further step. ValueError without a trajectory truth.")
+           "vel_x_mps, vel_y_mps, vel_z_mps (when the algorithm reports velocity), the attitude as the unit\n"
+           "quaternion q_w, q_x, q_y, q_z (body to navigation frame, scalar first, q_w >= 0; the rotation of\n"
+           "C_nb) and yaw_rad (its ZYX yaw, atan2(C_nb[1, 0], C_nb[0, 0]), in (-pi, pi]), and stance\n"
+           "(True = at rest).")
+      .def("aligned", [](const Result& r, const std::string& method) {
+        std::optional<double> yaw;
+        auto pos = aligned_positions(r, method, &yaw);
+        return data_frame(r, pos, false, yaw);
+      }, "method"_a = "ate",
+           "The estimate in its recording's trajectory-truth frame, as a DataFrame like frame() (positions,\n"
+           "attitude, stance; no velocity), by exactly the alignment the metrics use: method='ate' the\n"
+           "least-squares yaw and offset of ate_2d_m (truth interpolated to the samples), 'pyshoe' PyShoe's\n"
+           "start and heading alignment of armse_2d_m; a mirrored (left-handed) truth frame is applied.\n"
+           "Plots on truth.position with no further step. The attitude columns (q_w .. q_z, yaw_rad) are\n"
+           "turned by the same yaw, body to truth frame; for a mirrored truth (PyShoe's VICON) they are\n"
+           "left out: through a mirror no rotation takes the body to the truth's frame. ValueError without\n"
+           "a trajectory truth.")
       .def("aligned_position", [](py::object self, const std::string& method) {
         auto p = std::make_shared<std::vector<engine::Vec3>>(aligned_positions(self.cast<const Result&>(), method));
         py::capsule owner(new std::shared_ptr<std::vector<engine::Vec3>>(p), [](void* q) {
@@ -710,6 +841,9 @@ PYBIND11_MODULE(_core, m) {
         const auto& p = self.cast<const Result&>().run.diag.P_trace;
         return view(p.empty() ? nullptr : p.data(), p.size(), 0, sizeof(double), self);
       }, "trace of the error covariance per sample")
+      .def_property_readonly("C_nb", [](py::object self) { return mat3_view(self.cast<const Result&>().run.diag.C_nb, self); },
+                             "attitude per sample N x 3 x 3, body to navigation frame (n_v = C_nb[k] @ b_v); a smoother's\n"
+                             "is the smoothed one; C_nb[-1] equals C_nb_final")
       .def_property_readonly("C_nb_final", [](const Result& r) {
         py::array_t<double> a({3, 3});
         auto v = a.mutable_unchecked<2>();

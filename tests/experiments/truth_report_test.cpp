@@ -65,6 +65,20 @@ TEST_CASE("The estimate in the truth's frame: the metrics' own alignment, the mi
   // exact rigid image is mapped onto the truth as well
   const auto pyshoe = experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kPyshoe);
   for (std::size_t k = 0; k < 400; k += 57) CHECK((pyshoe[k] - t.pos_m[k]).norm() == Approx(0.0).margin(1e-12));
+  // Through the mirror no rotation takes an attitude into the truth's frame; without it the yaw
+  // applied is the 0.5 rad the truth was turned by, for both alignments.
+  std::optional<double> yaw = 1.0;
+  experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kAte, &yaw);
+  CHECK_FALSE(yaw);
+  for (auto& p : t.pos_m) p.y() = -p.y();
+  t.left_handed = false;
+  rec.truth = t;
+  for (auto how : {experiments::TruthAlignment::kAte, experiments::TruthAlignment::kPyshoe}) {
+    yaw.reset();
+    experiments::estimate_in_truth_frame(rec, run, how, &yaw);
+    REQUIRE(yaw);
+    CHECK(*yaw == Approx(0.5).margin(1e-12));
+  }
   rec.truth = datasets::ClosedLoopTruth{};
   CHECK_THROWS_WITH(experiments::estimate_in_truth_frame(rec, run, experiments::TruthAlignment::kAte),
                     Catch::Contains("no trajectory truth"));

@@ -119,21 +119,26 @@ class Result:
     @property
     def P_trace(self) -> Float64Array: ...  # (N,)
     @property
-    def C_nb_final(self) -> Float64Array: ...  # (3, 3)
+    def C_nb(self) -> Float64Array: ...  # (N, 3, 3) attitude per sample, body to navigation frame
+    @property
+    def C_nb_final(self) -> Float64Array: ...  # (3, 3), equals C_nb[-1]
     @property
     def metrics(self) -> dict[str, Any]: ...  # exactly what `pdrbench walk` prints
     @property
     def parameters(self) -> dict[str, ParameterValue]: ...  # field units
     @property
     def algorithm(self) -> str: ...
-    def frame(self) -> pandas.DataFrame: ...  # index t_s; pos_x_m .. pos_z_m, vel_x_mps .. vel_z_mps, stance
-    def aligned(self, method: Literal["ate", "pyshoe"] = "ate") -> pandas.DataFrame: ...  # truth's frame
+    # index t_s; pos_x_m .. pos_z_m, vel_x_mps .. vel_z_mps, q_w, q_x, q_y, q_z (body to navigation,
+    # unit, q_w >= 0), yaw_rad (ZYX yaw of C_nb), stance
+    def frame(self) -> pandas.DataFrame: ...
+    # truth's frame: positions, the attitude turned by the same yaw (left out for a mirrored truth), stance
+    def aligned(self, method: Literal["ate", "pyshoe"] = "ate") -> pandas.DataFrame: ...
     def aligned_position(self, method: Literal["ate", "pyshoe"] = "ate") -> Float64Array: ...  # (N, 3) m
 
 def algorithms() -> list[AlgorithmInfo]: ...
 def load(
     path: str | PathLike[str],
-    format: str | None = None,  # None: the format whose columns fit the header
+    format: str | PathLike[str] | None = None,  # a name or a format file; None: the format whose columns fit the header
     imu: int | Literal["left", "right"] = 1,
     *,
     config: str | None = None,

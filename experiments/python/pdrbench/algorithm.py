@@ -4,6 +4,8 @@ The settings are kept as given (so sklearn.base.clone and pickle reproduce the o
 they are checked by the engine when set and applied by run(), after the recording's format, as
 `--set` is on the command line.
 """
+import os
+
 from . import _core
 
 _KEYS = {}  # algorithm id -> its parameter keys, from the registry
@@ -47,6 +49,9 @@ class Algorithm:
     def _check(self, params):
         if not isinstance(self.algorithm, str):
             raise TypeError(f"algorithm must be a registered id (str), got {type(self.algorithm).__name__}")
+        if self.params_file is not None and not isinstance(self.params_file, (str, os.PathLike)):
+            raise TypeError("params_file takes a path to a parameter file (str or os.PathLike) or None, "
+                            f"got {type(self.params_file).__name__}")
         dotted = {_dotted(self.algorithm, k): v for k, v in {**self._given, **params}.items()}
         _core._configured_parameters(self.algorithm, dotted)  # ValueError / TypeError as run() raises them
         return dotted
@@ -62,14 +67,13 @@ class Algorithm:
         """Changes the algorithm, the parameter file or parameters (checked first); returns self."""
         algorithm = params.pop("algorithm", self.algorithm)
         params_file = params.pop("params_file", self.params_file)
-        previous = self.algorithm
-        self.algorithm = algorithm
+        previous = self.algorithm, self.params_file
+        self.algorithm, self.params_file = algorithm, params_file
         try:
             self._check(params)
         except Exception:
-            self.algorithm = previous
+            self.algorithm, self.params_file = previous
             raise
-        self.params_file = params_file
         self._given.update(params)
         return self
 
