@@ -71,6 +71,7 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
     nav.C_nb = level.C_nb;
     nav.n_f = level.C_nb * imu[0].b_f;
     out.n_pos.assign(imu.size(), Vec3::Zero());  // p_0 = 0, navigation frame (x, y level, z up)
+    out.diag.C_nb.assign(imu.size(), nav.C_nb);  // the attitude per sample, body to navigation
     for (std::size_t k = 1; k < imu.size(); ++k) {
       const Vec3 n_pos_before = nav.n_pos;
       if (const double dt = steps.dt[k]; dt > 0.0) {
@@ -91,6 +92,7 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
         return out;
       }
       out.n_pos[k] = nav.n_pos;
+      out.diag.C_nb[k] = nav.C_nb;
     }
     if (out.diag.updates == 0) out.diag.failure = "the detector never found the foot at rest";
     out.C_nb_final = nav.C_nb;
