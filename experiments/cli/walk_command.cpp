@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "engine/madgwick.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/dataset_catalog.hpp"
@@ -21,12 +22,17 @@ struct WalkOptions {
   std::vector<std::string> catalogs;  ///< --catalog folders, for --dataset NAME
 };
 
+/// t, the position and the attitude (the unit quaternion of C_nb, body to navigation, w >= 0)
+/// per sample, exact doubles.
 void write_trajectory(const std::string& path, const datasets::Recording& rec, const engine::RunResult& result) {
   std::ostringstream out;
-  out << "t,x,y,z\n" << std::setprecision(17);
-  for (std::size_t k = 0; k < result.n_pos.size(); ++k)
-    out << rec.samples[k].t_s << ',' << result.n_pos[k].x() << ',' << result.n_pos[k].y() << ','
-        << result.n_pos[k].z() << '\n';
+  out << "t,x,y,z,q_w,q_x,q_y,q_z\n" << std::setprecision(17);
+  for (std::size_t k = 0; k < result.n_pos.size(); ++k) {
+    out << rec.samples[k].t_s << ',' << result.n_pos[k].x() << ',' << result.n_pos[k].y() << ',' << result.n_pos[k].z();
+    const engine::Vec4 q = engine::C_nb_to_quat(result.diag.C_nb.at(k));  // every algorithm gives one per sample
+    for (int i = 0; i < 4; ++i) out << ',' << q(i);
+    out << '\n';
+  }
   reports::write_file_atomic(path, out.str());
 }
 
@@ -62,7 +68,7 @@ void add_walk_command(CLI::App& app, int& exit_code) {
   sub->add_option("--params", o->params, "Algorithm parameter file in field units (e.g. configs/algorithms.yaml)");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->add_option("--true-length", o->true_length, "True length of the walk D_T [m]")->check(CLI::PositiveNumber);
-  sub->add_option("--trajectory", o->trajectory, "Write t,x,y,z per sample to this CSV");
+  sub->add_option("--trajectory", o->trajectory, "Write t,x,y,z [s, m] and the attitude q_w,q_x,q_y,q_z (body to navigation) per sample to this CSV");
   sub->add_flag("--strict-time", o->input.strict_time, "Timestamps going back or jumping are an error, not a warning");
   sub->callback([o, &exit_code] { exit_code = run_walk(*o); });
 }

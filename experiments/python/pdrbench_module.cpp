@@ -22,6 +22,7 @@
 #include "datasets/input_error.hpp"
 #include "datasets/timestamps.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
+#include "engine/madgwick.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/config.hpp"
@@ -550,10 +551,9 @@ py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, boo
     auto ym = yaw.mutable_unchecked<1>();
     for (std::size_t k = 0; k < pos.size(); ++k) {
       const engine::Mat3 C = *turn_yaw_rad == 0.0 ? C_nb[k] : engine::Mat3(R * C_nb[k]);
-      Eigen::Quaterniond e(C);
-      if (e.w() < 0.0) e.coeffs() = -e.coeffs();
+      const engine::Vec4 e = engine::C_nb_to_quat(C);  // w >= 0, as walk --trajectory writes it
       const auto row = static_cast<py::ssize_t>(k);
-      qm(row, 0) = e.w(), qm(row, 1) = e.x(), qm(row, 2) = e.y(), qm(row, 3) = e.z();
+      for (py::ssize_t i = 0; i < 4; ++i) qm(row, i) = e(i);
       ym(row) = std::atan2(C(1, 0), C(0, 0));  // ZYX yaw: the heading of body x
     }
     const char* names[] = {"q_w", "q_x", "q_y", "q_z"};

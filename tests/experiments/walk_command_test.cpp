@@ -34,7 +34,7 @@ TEST_CASE("walk --format gaitmap prints the trajectory truth figures, --trajecto
   std::string line;
   std::size_t rows = 0;
   std::getline(t, line);
-  CHECK(line == "t,x,y,z");
+  CHECK(line == "t,x,y,z,q_w,q_x,q_y,q_z");
   std::getline(t, line);
   CHECK(line.rfind("0,0,0,0", 0) == 0);  // unaligned: the estimate starts at the origin
   ++rows;

@@ -18,11 +18,13 @@ CASES = [  # file, imu, algorithm, parameters (field units, as --set takes them)
 
 
 def read_trajectory(path):
-    """t and N x 3 positions of walk --trajectory (17 significant digits: exact doubles)."""
+    """t, N x 3 positions and N x 4 attitude quaternions of walk --trajectory (17 significant
+    digits: exact doubles)."""
     with open(path) as f:
-        rows = [[float(v) for v in r] for r in list(csv.reader(f))[1:]]
-    a = np.array(rows)
-    return a[:, 0], a[:, 1:]
+        lines = list(csv.reader(f))
+    assert lines[0] == ["t", "x", "y", "z", "q_w", "q_x", "q_y", "q_z"]
+    a = np.array([[float(v) for v in r] for r in lines[1:]])
+    return a[:, 0], a[:, 1:4], a[:, 4:]
 
 
 @pytest.mark.parametrize("relative,imu,algorithm,params", CASES, ids=[c[2] + "@" + c[0] for c in CASES])
@@ -31,7 +33,7 @@ def test_run_equals_walk_command(tmp_path, relative, imu, algorithm, params):
     sets = [a for k, v in params.items() for a in ("--set", f"{k}={str(v).lower() if isinstance(v, bool) else v}")]
     p = cli("walk", path, "--imu", imu, "-a", algorithm, *sets, "--trajectory", tmp_path / "traj.csv")
     expected = json.loads(p.stdout)
-    t, position = read_trajectory(tmp_path / "traj.csv")
+    t, position, q = read_trajectory(tmp_path / "traj.csv")
     prefix = "pdrbench: warning: "
     expected_warnings = [line[len(prefix):] for line in p.stderr.splitlines() if line.startswith(prefix)]
 
@@ -44,6 +46,7 @@ def test_run_equals_walk_command(tmp_path, relative, imu, algorithm, params):
     assert result.position.shape == (len(rec), 3)
     assert np.array_equal(rec.t, t)
     assert np.array_equal(result.position, position)
+    assert np.array_equal(result.frame()[["q_w", "q_x", "q_y", "q_z"]].to_numpy(), q)  # the same attitude
     assert np.array_equal(result.position[-1], expected["final_position"])
     assert result.stance.sum() == expected["stationary_samples"]
     for key, value in params.items():
