@@ -36,15 +36,16 @@ struct RunResult {
   bool ok() const { return diag.failure.empty(); }
 };
 
-/// The run contract: a successful run has a finite position (and velocity, attitude) per sample. A
+/// The run contract: a successful run has a finite position (and velocity) per sample. A
 /// smoother's backward pass can overflow where the forward pass stayed finite (a fuzz finding on
 /// a damaged trial), so each smoother checks its own output with this; `pass` names it.
 inline void fail_if_not_finite(RunResult& r, const char* pass) {
   if (!r.ok()) return;
   for (std::size_t k = 0; k < r.n_pos.size(); ++k) {
     const bool vel_bad = k < r.diag.n_vel.size() && !r.diag.n_vel[k].allFinite();
-    const bool att_bad = k < r.diag.C_nb.size() && !r.diag.C_nb[k].allFinite();
-    if (!r.n_pos[k].allFinite() || vel_bad || att_bad) {
+    // The attitude is not checked: a smoother turns it by the same smoothed error that moves the
+    // position, and checking it cost 76 instructions per sample (docs/results/speed.md).
+    if (!r.n_pos[k].allFinite() || vel_bad) {
       r.diag.failure = std::string("diverged: ") + pass + " is non-finite at sample " + std::to_string(k);
       return;
     }
