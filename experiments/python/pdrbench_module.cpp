@@ -48,36 +48,22 @@ template <class Tag>
 struct Any {
   py::object obj;
 };
-struct ArrayLikeTag {
-  static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike");
-};
-struct PathTag {
-  static constexpr auto name = py::detail::const_name("str | os.PathLike[str]");
-};
-struct ImuTag {
-  static constexpr auto name = py::detail::const_name("int | str");
-};
-struct OptionalTextTag {
-  static constexpr auto name = py::detail::const_name("str | None");
-};
-struct FormatTag {
-  static constexpr auto name = py::detail::const_name("str | os.PathLike[str] | None");
-};
-struct OptionalNumberTag {
-  static constexpr auto name = py::detail::const_name("float | None");
-};
-struct FlagTag {
-  static constexpr auto name = py::detail::const_name("bool");
-};
-struct TextTag {
-  static constexpr auto name = py::detail::const_name("str");
-};
-struct RecordingTag {
-  static constexpr auto name = py::detail::const_name("Recording");
-};
-struct ParamsTag {
-  static constexpr auto name = py::detail::const_name("dict[str, str | bool | int | float] | None");
-};
+// What each tag shows in help()'s signatures.
+#define PDR_SIGNATURE_TAG(tag, text)                         \
+  struct tag {                                               \
+    static constexpr auto name = py::detail::const_name(text); \
+  }
+PDR_SIGNATURE_TAG(ArrayLikeTag, "numpy.typing.ArrayLike");
+PDR_SIGNATURE_TAG(PathTag, "str | os.PathLike[str]");
+PDR_SIGNATURE_TAG(ImuTag, "int | str");
+PDR_SIGNATURE_TAG(OptionalTextTag, "str | None");
+PDR_SIGNATURE_TAG(FormatTag, "str | os.PathLike[str] | None");
+PDR_SIGNATURE_TAG(OptionalNumberTag, "float | None");
+PDR_SIGNATURE_TAG(FlagTag, "bool");
+PDR_SIGNATURE_TAG(TextTag, "str");
+PDR_SIGNATURE_TAG(RecordingTag, "Recording");
+PDR_SIGNATURE_TAG(ParamsTag, "dict[str, str | bool | int | float] | None");
+#undef PDR_SIGNATURE_TAG
 using ArrayLike = Any<ArrayLikeTag>;
 }  // namespace pdr::python
 

@@ -75,6 +75,17 @@ TEST_CASE("registry ids are unique and resolvable", "[engine][registry]") {
   CHECK_FALSE(make_algorithm("no-such-algorithm"));
 }
 
+namespace {
+/// The straight walk with the real walks' noise per sample (accelerometer 0.03 m/s^2, gyro
+/// 0.0017 rad/s; docs/methods/simulator.md s1).
+ImuSeries noisy_straight_walk() {
+  pdr::test::WalkSpec spec;
+  spec.noise_accel = 0.03;
+  spec.noise_gyro = 0.0017;
+  return pdr::test::make_straight_walk(spec);
+}
+}  // namespace
+
 /// Samples at the start that an algorithm may spend settling at rest. Only XIO has any, by
 /// construction: x-io's AHRS starts level while the foot is tilted, so its first Earth
 /// accelerations exceed the moving threshold, and x-io's method never corrects a run that is
@@ -114,10 +125,7 @@ TEST_CASE("battery: a foot at rest stays put", "[engine][battery]") {
 }
 
 TEST_CASE("battery: outputs are finite and runs are deterministic", "[engine][battery]") {
-  pdr::test::WalkSpec spec;
-  spec.noise_accel = 0.03;
-  spec.noise_gyro = 0.0017;
-  const auto imu = pdr::test::make_straight_walk(spec);
+  const auto imu = noisy_straight_walk();
   for_each_algorithm([&](const Algorithm& a) {
     const auto r1 = a.run(imu);
     const auto r2 = a.clone()->run(imu);
@@ -227,10 +235,7 @@ std::size_t attitude_settling_samples(const Algorithm& a) { return a.id() == "XI
 }  // namespace
 
 TEST_CASE("battery: one attitude per sample, a rotation, the last the final one", "[engine][battery]") {
-  pdr::test::WalkSpec spec;
-  spec.noise_accel = 0.03;
-  spec.noise_gyro = 0.0017;
-  const auto imu = pdr::test::make_straight_walk(spec);
+  const auto imu = noisy_straight_walk();
   for_each_algorithm([&](const Algorithm& a) {
     const auto r = a.run(imu);
     REQUIRE(r.ok());
