@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "datasets/sim/foot_motion.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "engine/stance.hpp"
@@ -331,6 +332,44 @@ TEST_CASE("battery: the heading change over a simulated walk is the true one", "
       CHECK(std::abs(err) < bound);
     }
   });
+}
+
+TEST_CASE("a smoother's attitude is nearer the truth than its forward filter's", "[engine][battery]") {
+  // Every registered "X+RTS" against "X" on the simulated walks: the true attitude is the foot's
+  // pose times the sensor's mounting (C_nb = C_nf C_fb, datasets/sim/foot_motion.hpp), compared by
+  // tilt (the body's vertical, free of the yaw each frame starts with). With every measurement
+  // behind it the smoothed tilt is the better one: its RMS error is 0.61-0.79 of the filter's here
+  // (0.021-0.065 rad against 0.032-0.098); bound 0.85. The smoothed error applied with the
+  // wrong sign makes it worse than the filter's.
+  pdr::datasets::sim::SimulationRequest request;
+  request.seed = 19;
+  for (auto make : battery_factories()) {
+    const auto smoother = for_fixtures(make);
+    const std::string id = smoother->id();
+    if (id.size() < 4 || id.compare(id.size() - 4, 4, "+RTS") != 0) continue;
+    const auto filter = make_algorithm(id.substr(0, id.size() - 4));
+    if (!filter) continue;
+    filter->set_parameter("dt", 0.01);
+    filter->set_parameter("gravity", pdr::test::kG);
+    INFO(failing(*smoother));
+    for (int i = 1; i <= 4; ++i) {
+      const auto walk = pdr::datasets::sim::simulate_walk(request, i);
+      const auto rec = pdr::datasets::sim::to_recording(walk, 1, request.config);
+      const auto rs = smoother->run(rec.samples), rf = filter->run(rec.samples);
+      REQUIRE(rs.ok());
+      REQUIRE(rf.ok());
+      double ms_s = 0.0, ms_f = 0.0;
+      for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+        const Mat3 C_true = pdr::datasets::sim::evaluate(walk.path, walk.truth.t_s[k]).C_nf * walk.errors[0].C_fb;
+        const Vec3 b_up = C_true.transpose() * Vec3::UnitZ();
+        const auto tilt = [&](const Mat3& C) { return std::acos(std::clamp((C * b_up).z(), -1.0, 1.0)); };
+        ms_s += std::pow(tilt(rs.diag.C_nb[k]), 2) / static_cast<double>(rec.samples.size());
+        ms_f += std::pow(tilt(rf.diag.C_nb[k]), 2) / static_cast<double>(rec.samples.size());
+      }
+      INFO("walk " << i << ": RMS tilt error smoothed " << std::sqrt(ms_s) << " rad, forward " << std::sqrt(ms_f));
+      CHECK(std::sqrt(ms_s) < 0.85 * std::sqrt(ms_f));
+    }
+  }
 }
 
 /// x-io's method is defined by its own moving detection (Earth acceleration with margins,
