@@ -155,7 +155,7 @@ void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, Rts
       [&](std::size_t k, const VecN<N>& e) {
         out.n_pos[k] -= e.template segment<3>(L::kPos);
         diag.n_vel[k] -= e.template segment<3>(L::kVel);
-        diag.C_nb[k] = attitude_correction(diag.C_nb[k], e.template segment<3>(L::kAtt));  // as eq. (17)
+        diag.C_nb[k] = attitude_correction(diag.C_nb[k], e.template segment<3>(L::kAtt));  // eq. (17)
         if constexpr (L::kHasBiases) {
           diag.b_gyro[k] += e.template segment<3>(L::kGyroBias);
           diag.b_accel[k] += e.template segment<3>(L::kAccelBias);

@@ -145,8 +145,8 @@ void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, co
       [&](std::size_t k, const Vec9& e) {
         out.n_pos[k] += to_n * e.segment<3>(kPyPos);
         out.diag.n_vel[k] += to_n * e.segment<3>(kPyVel);
-        // R = Exp(s_att) R (its correction, exact rotation) in its z-down frame; in the engine's
-        // frame to_n Exp(s) to_n C_nb = Exp(to_n s) C_nb (to_n a rotation, its own inverse).
+        // R = Exp(s_att) R in its z-down frame; in the engine's Exp(to_n s_att) C_nb
+        // (docs/methods/rts-smoother.md "The smoothed attitude").
         const Vec3 n_att = to_n * e.segment<3>(kPyAtt);
         const double angle = n_att.norm();
         if (angle > 0.0) out.diag.C_nb[k] = Eigen::AngleAxisd(angle, n_att / angle).toRotationMatrix() * out.diag.C_nb[k];
