@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -21,9 +22,11 @@
 #include "datasets/input_error.hpp"
 #include "datasets/loader.hpp"
 #include "datasets/plausibility.hpp"
+#include "datasets/sim/range_emulation.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
+#include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/truth_metrics.hpp"
 #include "reports/build_info.hpp"
@@ -37,10 +40,6 @@ namespace pdr::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool dominates(engine::RangeConfig wide, engine::RangeConfig narrow) {
-  return wide.accel >= narrow.accel && wide.gyro >= narrow.gyro;
-}
 
 /// Prototype files of a folder, sorted by name, with their IMUs' configurations.
 std::vector<std::string> prototype_files(const std::string& dir) {
@@ -126,23 +125,8 @@ class Progress {
 
 datasets::Recording emulate_narrower(const std::string& path, int imu, engine::RangeConfig source,
                                      engine::RangeConfig target) {
-  if (!dominates(source, target))
-    throw std::invalid_argument("range emulation needs a narrower target: " + engine::config_code(target) +
-                                " from " + engine::config_code(source));
-  auto rows = datasets::read_iez_csv(path);
-  const std::size_t off = imu == 2 ? 6 : 0;
-  const auto su = [](int r) { return static_cast<std::size_t>(r); };
-  const double accel_ratio = engine::kAccelLsbPerG[su(target.accel)] / engine::kAccelLsbPerG[su(source.accel)];
-  const double gyro_ratio = engine::kGyroLsbPerDps[su(target.gyro)] / engine::kGyroLsbPerDps[su(source.gyro)];
-  for (auto& row : rows) {
-    for (std::size_t i = 0; i < 6; ++i) {
-      auto& c = row.counts[off + i];
-      const double ratio = i < 3 ? accel_ratio : gyro_ratio;
-      // A source reading at its limit was at least that large: it saturates the narrower range too.
-      const double v = engine::is_saturated(c) ? (c > 0 ? 1e9 : -1e9) : std::round(c * ratio);
-      c = static_cast<std::int32_t>(std::clamp(v, double(engine::kCountMin), double(engine::kCountMax)));
-    }
-  }
+  // The one range emulation (datasets/sim/range_emulation.hpp) on the prototype's counts.
+  const auto rows = datasets::sim::emulate_ranges(datasets::read_iez_csv(path), source, target);
   auto rec = datasets::to_recording(rows, imu, target, path);
   rec.id += "@" + engine::config_code(target);
   rec.source = path + " (" + engine::config_code(source) + " emulated as " + engine::config_code(target) + ")";
@@ -216,7 +200,7 @@ std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
             // Only sources wide enough for every configuration of the sweep, so each
             // configuration is compared on the same physical walks.
             if (!std::all_of(c.configurations.begin(), c.configurations.end(),
-                             [&](auto t) { return dominates(*own, t); }))
+                             [&](auto t) { return datasets::sim::can_emulate(*own, t); }))
               continue;
             ref.source_config = *own;
             ref.id = name + "@" + engine::config_code(target);
@@ -353,6 +337,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   const auto t1 = clock::now();
 
   Progress progress(o.progress, end - begin);
+  std::mutex notes_mutex;  // the settings an algorithm had no parameter for, each said once
+  std::set<std::string> not_applied;
   const auto run_recording = [&](std::size_t r) {
     const auto& ref = refs[r];
     // Materialised inside the job: only a few recordings are alive at once.
@@ -413,7 +399,14 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       w.grid_value = c.algorithms[a].grid_value;
       try {
         std::unique_ptr<engine::Algorithm> mine;
-        if (own) mine = build_algorithm(c.algorithms[a], format ? &*format : nullptr, &rec.scalars);
+        if (own) {
+          SettingNotes notes;
+          mine = build_algorithm(c.algorithms[a], format ? &*format : nullptr, &rec.scalars, &notes);
+          if (!notes.empty()) {
+            const std::lock_guard lock(notes_mutex);
+            not_applied.insert(notes.begin(), notes.end());
+          }
+        }
         const auto& algorithm = own ? *mine : *algorithms[a];
         w.detector = detector_of(algorithm);
         w.stored_armse_2d_m = stored_figure(rec, w.detector);
@@ -425,20 +418,19 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
       if (!run.ok()) {
         w.failure = run.diag.failure;
       } else {
-        const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
+        TruthPaths paths;
+        const auto scored = score(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
+        const auto& m = scored.walk;
         w.EP = m.EP;  // none without a walk length (walks.csv leaves them empty)
         w.ED = m.ED;
         w.distance_m = m.D_E;
         w.displacement_m = m.D_if;
-        w.stationary_fraction = rec.samples.empty() ? 0.0
-                                                    : static_cast<double>(run.diag.stance_samples) /
-                                                          static_cast<double>(rec.samples.size());
-        TruthPaths paths;
-        // Every walk with a truth beyond its length is scored against it (the reports show each
+        w.stationary_fraction = scored.stance_fraction;
+        // Every walk with a truth beyond its length keeps its truth figures (the reports show each
         // such dataset); EP and ED above already cover a length.
         if (ref.kind == DatasetKind::kCatalog || (!std::holds_alternative<datasets::LengthTruth>(rec.truth) &&
                                                   !std::holds_alternative<std::monostate>(rec.truth)))
-          w.truth = truth_figures(rec, run, footsteps, c.outputs.figures ? &paths : nullptr);
+          w.truth = scored.truth;
         if (c.outputs.figures) {
           w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);
           w.aligned_path = downsample(paths.estimate, c.outputs.trajectory_stride);
@@ -448,9 +440,9 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         }
         // PyShoe's alignment is undefined (0/0) when the estimate is still at its start at the
         // fallback index (ZVR on the crawling trial 2018-02-09-11-16-53): no figure, not NaN.
-        if (const auto score = pyshoe_truth_score(rec, run); score && std::isfinite(score->armse_2d_m)) {
-          w.armse_2d_m = score->armse_2d_m;
-          w.armse_3d_m = score->armse_3d_m;
+        if (scored.pyshoe && std::isfinite(scored.pyshoe->armse_2d_m)) {
+          w.armse_2d_m = scored.pyshoe->armse_2d_m;
+          w.armse_3d_m = scored.pyshoe->armse_3d_m;
         }
       }
       progress.add(1);
@@ -465,6 +457,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   });
   const auto t2 = clock::now();
   auto& p = results.provenance;
+  p.settings_not_applied.assign(not_applied.begin(), not_applied.end());
+  for (const auto& note : not_applied) std::cerr << "pdrbench: warning: " << note << "\n";
   p.command_line = o.command_line;
   p.threads = static_cast<std::size_t>(arena.max_concurrency());
   p.shard = o.shard.active() ? o.shard.text() : "";

@@ -14,6 +14,7 @@
 #include "experiments/algorithm_params.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/truth_metrics.hpp"
+#include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 
 namespace pdr::experiments {
@@ -127,10 +128,14 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
   return loaded;
 }
 
-void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                              const std::vector<std::string>& assignments, const datasets::Recording* rec) {
-  if (!params_file.empty()) apply_algorithm_params(a, load_algorithm_params(params_file));
-  if (format) apply_format_settings(a, *format);  // over the file: the recording's own step (walk.hpp)
+SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
+                                      const std::vector<std::string>& assignments, const datasets::Recording* rec) {
+  SettingNotes notes;
+  if (!params_file.empty()) notes = apply_algorithm_params(a, load_algorithm_params(params_file));
+  if (format) {  // over the file: the recording's own step (walk.hpp)
+    const auto more = apply_format_settings(a, *format);
+    notes.insert(notes.end(), more.begin(), more.end());
+  }
   for (const auto& s : assignments) {
     try {
       apply_assignment(a, s, rec ? &rec->scalars : nullptr);
@@ -138,13 +143,13 @@ void configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* f
       throw datasets::InputError(rec->source, 0, e.what());
     }
   }
+  return notes;
 }
 
 namespace {
 /// PyShoe's ARMSE against a per-sample trajectory truth (docs/methods/pyshoe.md s6-s7), at the top level of
 /// the record as PyShoe reports it; the ground_truth object carries it too.
-void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const engine::RunResult& result) {
-  const auto s = pyshoe_truth_score(rec, result);
+void add_pyshoe_metric(nlohmann::json& j, const std::optional<engine::PyshoeScore>& s) {
   if (!s) return;
   j["armse_2d_m"] = s->armse_2d_m;
   j["armse_3d_m"] = s->armse_3d_m;
@@ -155,8 +160,9 @@ void add_pyshoe_metric(nlohmann::json& j, const datasets::Recording& rec, const 
 }  // namespace
 
 WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec, const std::string& file,
-                     const std::string& format_name, const std::string& truth_from) {
+                     const std::string& format_name, const std::string& truth_from, const SettingNotes& not_applied) {
   WalkOutcome out;
+  out.warnings = not_applied;
   const auto time_steps = time_report(file, rec, a, out.warnings);
   const auto plausible = datasets::assess_plausibility(rec.samples);
   for (const auto& w : plausible.warnings) out.warnings.push_back(file + ": " + w);
@@ -170,7 +176,8 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
     out.failure = file + ": " + a.id() + " failed: " + result.diag.failure;
     return out;
   }
-  const auto m = engine::compute_metrics(result.n_pos, rec.true_length_m);
+  const auto scored = score(rec, result);
+  const auto& m = scored.walk;
   auto& j = out.record;
   j["file"] = file;
   j["imu"] = rec.imu;
@@ -192,9 +199,10 @@ WalkOutcome run_walk(const engine::Algorithm& a, const datasets::Recording& rec,
   j["true_length_m"] = rec.true_length_m ? nlohmann::json(*rec.true_length_m) : nlohmann::json(nullptr);
   j["clipped"] = {{"accel", rec.clipped.accel_samples}, {"gyro", rec.clipped.gyro_samples}};
   j["time_steps"] = time_steps;
-  add_pyshoe_metric(j, rec, result);
-  j["ground_truth"] = truth_report(rec, result);
+  add_pyshoe_metric(j, scored.pyshoe);
+  j["ground_truth"] = truth_report(rec, scored.truth);
   if (!truth_from.empty()) j["ground_truth"]["from"] = truth_from;
+  j["settings_not_applied"] = not_applied;
   return out;
 }
 
