@@ -23,6 +23,9 @@ struct RunDiagnostics {
   std::vector<Vec3> b_gyro;          ///< gyro-bias estimate per sample [rad/s]
   std::vector<Vec3> b_accel;         ///< accelerometer-bias estimate per sample [m/s^2]
   std::vector<double> P_trace;       ///< trace of the error covariance per sample
+  /// Attitude per sample, body to navigation frame (n_v = C_nb[k] b_v), in the frame of n_pos; a
+  /// smoother's is the smoothed one, XIO's its AHRS's; the last equals RunResult::C_nb_final.
+  std::vector<Mat3> C_nb;
   std::string failure;               ///< empty when the run succeeded
 };
 
@@ -40,6 +43,8 @@ inline void fail_if_not_finite(RunResult& r, const char* pass) {
   if (!r.ok()) return;
   for (std::size_t k = 0; k < r.n_pos.size(); ++k) {
     const bool vel_bad = k < r.diag.n_vel.size() && !r.diag.n_vel[k].allFinite();
+    // The attitude is not checked: a smoother turns it by the same smoothed error that moves the
+    // position, and checking it cost 76 instructions per sample (docs/results/speed.md).
     if (!r.n_pos[k].allFinite() || vel_bad) {
       r.diag.failure = std::string("diverged: ") + pass + " is non-finite at sample " + std::to_string(k);
       return;
