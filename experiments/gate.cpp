@@ -187,12 +187,14 @@ GateVerdict judge_gate(const reports::SweepResults& now, const reports::SweepRes
     for (std::size_t k = 0; k < qs.size(); ++k) {
       const auto& q = qs[k];
       const bool summarized = !q.metric || (b.of(*q.metric).summary && c.of(*q.metric).summary);
-      if (summarized && !wn.kept[k].empty() && !wb.kept[k].empty())
+      if (summarized && !wn.kept[k].empty() && !wb.kept[k].empty()) {
         v.checks.push_back(judge_mean(b.algorithm, b.config, q.title(), wn.kept[k], wb.kept[k], paired));
-      else
+      } else {
+        const bool in_run = wn.kept[k].empty() || (q.metric && !c.of(*q.metric).summary);
         v.unguarded.push_back(b.algorithm + " " + b.config + " " + q.title() + ": " +
                               (!summarized ? "no summary statistics" : "no walk kept") + " in " +
-                              (wn.kept[k].empty() || (q.metric && !c.of(*q.metric).summary) ? "the run" : "the baseline"));
+                              (in_run ? "the run" : "the baseline"));
+      }
       auto& pool = pools[{b.algorithm, q.title()}];
       pool.paired = pool.paired && paired;
       pool.now.insert(wn.kept[k].begin(), wn.kept[k].end());

@@ -73,7 +73,8 @@ int check(const CheckCli& o) {
               << " walks fail than in the baseline (" << f.first << ")\n";
   const bool strict = o.gate.require_all;
   if (!v.unguarded.empty()) {
-    std::cout << "Not compared (" << v.unguarded.size() << "; nothing guards them" << (strict ? ", --require-all: a failure" : "") << "):\n";
+    std::cout << "Not compared (" << v.unguarded.size() << "; nothing guards them"
+              << (strict ? ", --require-all: a failure" : "") << "):\n";
     for (const auto& u : v.unguarded) std::cout << (strict ? "UNGUARDED  " : "  ") << u << "\n";
   }
   std::cout << "pdrbench check: " << v.cell_checks << " cell means compared and " << v.checks.size() - v.cell_checks
@@ -83,8 +84,9 @@ int check(const CheckCli& o) {
                                           ? "same walks as the baseline: paired on per-walk differences"
                                           : "some cells paired, the others Welch")
             << "), " << v.moved << " moved by more than " << reports::fixed(100.0 * o.gate.tolerance, 1) << " %, "
-            << v.regressions << " significantly worse (alpha " << reports::fixed(o.gate.alpha, 3) << ", Holm across the "
-            << v.tested << " tested)" << (v.failures.empty() ? "" : ", " + std::to_string(v.failures.size()) + " cells with walks failing")
+            << v.regressions << " significantly worse (alpha " << reports::fixed(o.gate.alpha, 3)
+            << ", Holm across the " << v.tested << " tested)"
+            << (v.failures.empty() ? "" : ", " + std::to_string(v.failures.size()) + " cells with walks failing")
             << (v.unguarded.empty() ? "" : ", " + std::to_string(v.unguarded.size()) + " not compared") << "\n";
   return v.passed() ? 0 : 1;
 }

@@ -12,10 +12,8 @@
 
 #include "experiments/results.hpp"
 
-using pdr::experiments::GateCheck;
 using pdr::experiments::GateSettings;
 using pdr::experiments::GateTest;
-using pdr::experiments::GateVerdict;
 using pdr::experiments::judge_gate;
 using pdr::reports::SweepResults;
 
@@ -54,7 +52,8 @@ SweepResults sweep(const std::vector<CellValues>& cells, const std::string& pref
   return r;
 }
 
-const GateCheck& check_of(const GateVerdict& v, const std::string& config, const std::string& quantity) {
+const pdr::experiments::GateCheck& check_of(const pdr::experiments::GateVerdict& v, const std::string& config,
+                                           const std::string& quantity) {
   for (const auto& x : v.checks)
     if (x.config == config && x.quantity == quantity) return x;
   FAIL("no check of " << config << " " << quantity);
@@ -171,7 +170,9 @@ TEST_CASE("gate: Holm's adjustment across the means turns a lone p < alpha into 
   const std::vector<double> n2{0.0151, 0.0128, 0.0121, 0.0142, 0.0156, 0.0109, 0.0173, 0.0138, 0.0100, 0.0149};
   const std::vector<double> b3{0.051, 0.047, 0.055, 0.049, 0.053, 0.046, 0.052, 0.050, 0.048, 0.054};
   const std::vector<double> n3{0.0531, 0.0453, 0.0558, 0.0464, 0.0543, 0.0492, 0.0511, 0.0504, 0.0465, 0.0559};
-  const auto v = judge_gate(sweep({{"C1", kWorse}, {"C2", n2}, {"C3", n3}}), sweep({{"C1", kBase}, {"C2", b2}, {"C3", b3}}));
+  const auto now = sweep({{"C1", kWorse}, {"C2", n2}, {"C3", n3}});
+  const auto base = sweep({{"C1", kBase}, {"C2", b2}, {"C3", b3}});
+  const auto v = judge_gate(now, base);
   CHECK(v.tested == 4);
   CHECK(v.cell_checks == 6);
   const auto& c1 = check_of(v, "C1", "EP");
@@ -197,7 +198,7 @@ TEST_CASE("gate: Holm's adjustment across the means turns a lone p < alpha into 
   // A looser alpha lets C2 through Holm: 0.0573 < 0.06.
   GateSettings loose;
   loose.alpha = 0.06;
-  const auto l = judge_gate(sweep({{"C1", kWorse}, {"C2", n2}, {"C3", n3}}), sweep({{"C1", kBase}, {"C2", b2}, {"C3", b3}}), loose);
+  const auto l = judge_gate(now, base, loose);
   CHECK(check_of(l, "C2", "EP").worse);
   CHECK(l.regressions == 2);
 }
@@ -236,7 +237,8 @@ TEST_CASE("gate: an improvement is moved but not worse") {
 
 TEST_CASE("gate: a constant shift is certain, fewer than 3 pairs are not tested") {
   // Binary fractions, so that every difference is exactly 0.125.
-  const auto v = judge_gate(sweep({{"C1", {0.625, 0.75, 0.875, 1.0, 1.125}}}), sweep({{"C1", {0.5, 0.625, 0.75, 0.875, 1.0}}}));
+  const auto v =
+      judge_gate(sweep({{"C1", {0.625, 0.75, 0.875, 1.0, 1.125}}}), sweep({{"C1", {0.5, 0.625, 0.75, 0.875, 1.0}}}));
   const auto& x = check_of(v, "C1", "EP");
   // Shapiro-Wilk and the t-test are undefined for equal differences: normal by convention, p 0.
   CHECK(x.test == GateTest::kPairedT);
