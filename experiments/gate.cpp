@@ -1,6 +1,9 @@
 #include "experiments/gate.hpp"
 
 #include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -14,6 +17,29 @@
 namespace pdr::experiments {
 
 namespace {
+/// What the gate compares in a cell: EP and abs(ED) (kept after the sweep's outlier removal)
+/// where walks are judged on a length, else the figure of the dataset's own ground truth
+/// (gated_truth_figure: ATE, footstep error, loop closure), which EP and ED of a walk without
+/// a true length are not.
+struct GateQuantity {
+  std::string key;                        ///< "EP", "abs_ED" or a truth figure ("ate_2d_m")
+  std::optional<reports::Metric> metric;  ///< EP or abs(ED); none: the truth figure `key`
+  std::string title() const { return metric ? reports::metric_title(*metric) : key; }
+};
+
+/// One quantity's kept values, by walk ("<dataset>/<walk>", as the same walk of another run
+/// names it).
+using WalkValues = std::map<std::string, double>;
+
+/// The walks of one cell: every walk id, the dataset kinds, the walks that failed, and per
+/// quantity the kept values by walk.
+struct CellWalks {
+  std::set<std::string> ids;
+  std::set<std::string> kinds;
+  std::map<std::string, std::string> failed;  ///< walk -> reason
+  std::vector<WalkValues> kept;               ///< indexed like the cell's quantities
+};
+
 /// The walk as the same walk of another run names it.
 std::string walk_key(const reports::WalkRecord& x) { return x.dataset + "/" + x.walk; }
 
@@ -27,6 +53,50 @@ double mean_of(const WalkValues& kept) {
   std::vector<double> v;
   for (const auto& [walk, x] : kept) v.push_back(x);
   return stats::mean(v);
+}
+
+/// The cell's quantities, from the baseline's walks: their truth figure when every walk that ran
+/// holds it (a catalog dataset), else EP and abs(ED).
+std::vector<GateQuantity> gate_quantities(const reports::SweepResults& base, const reports::Cell& c) {
+  std::optional<std::string> figure;
+  bool all = true, any = false;
+  for (const auto& x : base.walks) {
+    if (x.algorithm != c.algorithm || x.config != c.config || !x.ok()) continue;
+    const auto f = gated_truth_figure(x.truth_kind);
+    any = true;
+    all = all && f && x.truth_value(*f) && (!figure || *figure == *f);
+    if (f) figure = f;
+  }
+  if (any && all) return {GateQuantity{*figure, std::nullopt}};
+  std::vector<GateQuantity> q;
+  for (auto m : reports::kMetrics) q.push_back(GateQuantity{reports::metric_key(m), m});
+  return q;
+}
+
+/// The walks of cell `c` in `r`, the kept values of each of its quantities `qs`.
+CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c, const std::vector<GateQuantity>& qs) {
+  CellWalks w;
+  w.kept.resize(qs.size());
+  for (const auto& x : r.walks) {
+    if (x.algorithm != c.algorithm || x.config != c.config) continue;
+    const auto id = walk_key(x);
+    w.ids.insert(id);
+    w.kinds.insert(x.dataset);
+    if (!x.ok()) {
+      w.failed[id] = x.failure;
+      continue;
+    }
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      if (const auto m = qs[i].metric) {
+        const auto& removed = c.of(*m).removed_walks;
+        if (std::find(removed.begin(), removed.end(), x.walk) != removed.end()) continue;
+        if (const auto v = reports::metric_of(x, *m)) w.kept[i][id] = *v;
+      } else if (const auto v = x.truth_value(qs[i].key); v && std::isfinite(*v)) {
+        w.kept[i][id] = *v;  // the owners score every walk: no outlier removal
+      }
+    }
+  }
+  return w;
 }
 
 /// Paired test on the per-walk differences now - base over the walks kept in both.
@@ -74,59 +144,9 @@ void welch_test(const WalkValues& now, const WalkValues& base, GateCheck& c) {
     c.not_computable = e.what();
   }
 }
-}  // namespace
 
-const char* gate_test_name(GateTest t) {
-  switch (t) {
-    case GateTest::kPaired: return "paired";
-    case GateTest::kPairedT: return "paired t";
-    case GateTest::kWilcoxon: return "Wilcoxon";
-    case GateTest::kWelch: return "Welch";
-  }
-  return "?";
-}
-
-std::vector<GateQuantity> gate_quantities(const reports::SweepResults& base, const reports::Cell& c) {
-  std::optional<std::string> figure;
-  bool all = true, any = false;
-  for (const auto& x : base.walks) {
-    if (x.algorithm != c.algorithm || x.config != c.config || !x.ok()) continue;
-    const auto f = gated_truth_figure(x.truth_kind);
-    any = true;
-    all = all && f && x.truth_value(*f) && (!figure || *figure == *f);
-    if (f) figure = f;
-  }
-  if (any && all) return {GateQuantity{*figure, std::nullopt}};
-  std::vector<GateQuantity> q;
-  for (auto m : reports::kMetrics) q.push_back(GateQuantity{reports::metric_key(m), m});
-  return q;
-}
-
-CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c, const std::vector<GateQuantity>& qs) {
-  CellWalks w;
-  w.kept.resize(qs.size());
-  for (const auto& x : r.walks) {
-    if (x.algorithm != c.algorithm || x.config != c.config) continue;
-    const auto id = walk_key(x);
-    w.ids.insert(id);
-    w.kinds.insert(x.dataset);
-    if (!x.ok()) {
-      w.failed[id] = x.failure;
-      continue;
-    }
-    for (std::size_t i = 0; i < qs.size(); ++i) {
-      if (const auto m = qs[i].metric) {
-        const auto& removed = c.of(*m).removed_walks;
-        if (std::find(removed.begin(), removed.end(), x.walk) != removed.end()) continue;
-        if (const auto v = reports::metric_of(x, *m)) w.kept[i][id] = *v;
-      } else if (const auto v = x.truth_value(qs[i].key); v && std::isfinite(*v)) {
-        w.kept[i][id] = *v;  // the owners score every walk: no outlier removal
-      }
-    }
-  }
-  return w;
-}
-
+/// The paired test of `now` against `base` on the walks held in both (now - base), or Welch's
+/// test on all values when `paired` is false; Holm and the verdict are judge_gate's.
 GateCheck judge_mean(const std::string& algorithm, const std::string& config, const std::string& quantity,
                      const WalkValues& now, const WalkValues& base, bool paired) {
   GateCheck x;
@@ -140,10 +160,26 @@ GateCheck judge_mean(const std::string& algorithm, const std::string& config, co
   return x;
 }
 
+}  // namespace
+
+const char* gate_test_name(GateTest t) {
+  switch (t) {
+    case GateTest::kPaired: return "paired";
+    case GateTest::kPairedT: return "paired t";
+    case GateTest::kWilcoxon: return "Wilcoxon";
+    case GateTest::kWelch: return "Welch";
+  }
+  return "?";
+}
+
+void check_gate_settings(const GateSettings& s) {
+  if (!(s.tolerance >= 0.0)) throw std::invalid_argument("tolerance must not be negative");
+  if (!(s.alpha > 0.0 && s.alpha < 1.0)) throw std::invalid_argument("alpha must lie in (0, 1)");
+}
+
 GateVerdict judge_gate(const reports::SweepResults& now, const reports::SweepResults& base,
                        const GateSettings& settings, const std::string& run_name) {
-  if (!(settings.tolerance >= 0.0)) throw std::invalid_argument("gate: the tolerance must not be negative");
-  if (!(settings.alpha > 0.0 && settings.alpha < 1.0)) throw std::invalid_argument("gate: alpha must lie in (0, 1)");
+  check_gate_settings(settings);
   GateVerdict v;
   v.require_all = settings.require_all;
   v.baseline_cells = base.cells.size();

@@ -20,9 +20,6 @@
 // Pure: results in, verdict out; `pdrbench check` reads the files and prints it.
 #include <cmath>
 #include <cstddef>
-#include <map>
-#include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -37,38 +34,13 @@ struct GateSettings {
 };
 inline constexpr GateSettings kDefaultGate{};
 
+/// Throws std::invalid_argument naming the setting ("tolerance must not be negative", "alpha
+/// must lie in (0, 1)"): the CLI's options carry the same names.
+void check_gate_settings(const GateSettings& s);
+
 /// Shapiro-Wilk on the paired differences: below this p the Wilcoxon signed-rank test judges
 /// instead of the paired t-test (docs/ci-gate.md).
 inline constexpr double kGateNormalityAlpha = 0.05;
-
-/// What the gate compares in a cell: EP and abs(ED) (kept after the sweep's outlier removal)
-/// where walks are judged on a length, else the figure of the dataset's own ground truth
-/// (gated_truth_figure: ATE, footstep error, loop closure), which EP and ED of a walk without
-/// a true length are not.
-struct GateQuantity {
-  std::string key;                        ///< "EP", "abs_ED" or a truth figure ("ate_2d_m")
-  std::optional<reports::Metric> metric;  ///< EP or abs(ED); none: the truth figure `key`
-  std::string title() const { return metric ? reports::metric_title(*metric) : key; }
-};
-
-/// The cell's quantities, from the baseline's walks: their truth figure when every walk that ran
-/// holds it (a catalog dataset), else EP and abs(ED).
-std::vector<GateQuantity> gate_quantities(const reports::SweepResults& base, const reports::Cell& c);
-
-/// One quantity's kept values, by walk ("<dataset>/<walk>", as the same walk of another run
-/// names it).
-using WalkValues = std::map<std::string, double>;
-
-/// The walks of one cell: every walk id, the dataset kinds, the walks that failed, and per
-/// quantity the kept values by walk.
-struct CellWalks {
-  std::set<std::string> ids;
-  std::set<std::string> kinds;
-  std::map<std::string, std::string> failed;  ///< walk -> reason
-  std::vector<WalkValues> kept;               ///< indexed like the cell's quantities
-};
-
-CellWalks cell_walks(const reports::SweepResults& r, const reports::Cell& c, const std::vector<GateQuantity>& qs);
 
 enum class GateTest {
   kPaired,    ///< same walks, but identical values or fewer than 3 pairs: no test
@@ -81,7 +53,7 @@ const char* gate_test_name(GateTest t);  ///< "paired", "paired t", "Wilcoxon", 
 /// One mean (a cell's, or an algorithm's over all configurations: config "all") and the test
 /// that judged it.
 struct GateCheck {
-  std::string algorithm, config, quantity;  ///< quantity: GateQuantity::title()
+  std::string algorithm, config, quantity;  ///< quantity: "EP", "|ED|" or the truth figure's key
   double mean_base = 0.0, mean_now = 0.0;
   double rel = 0.0;  ///< (now - base) / |base|
   GateTest test = GateTest::kPaired;
@@ -98,12 +70,6 @@ struct GateCheck {
   bool significant = false;    ///< p_holm < alpha
   bool worse = false;          ///< moved, up and significant: a regression
 };
-
-/// The paired test of `now` against `base` on the walks held in both (now - base), or Welch's
-/// test on all values when `paired` is false. The p-values only: Holm and the verdict are
-/// judge_gate's.
-GateCheck judge_mean(const std::string& algorithm, const std::string& config, const std::string& quantity,
-                     const WalkValues& now, const WalkValues& base, bool paired);
 
 /// Walks that ran in the baseline and fail now: a regression whatever the means say.
 struct GateFailure {
@@ -130,7 +96,8 @@ struct GateVerdict {
 /// The run against the baseline. Throws std::invalid_argument (naming `run_name`, e.g. the
 /// run's file) for results that cannot be compared: a cell of the baseline missing from the run,
 /// walks of another dataset kind in a cell, or a cell sharing some walks with the baseline but
-/// not all; and for settings out of range. Both results need compute_statistics first.
+/// not all; and for settings out of range (check_gate_settings). Both results need
+/// compute_statistics first (the cells' outlier removal and summaries).
 GateVerdict judge_gate(const reports::SweepResults& now, const reports::SweepResults& base,
                        const GateSettings& settings = kDefaultGate, const std::string& run_name = "run");
 

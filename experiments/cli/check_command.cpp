@@ -54,8 +54,11 @@ std::string detail(const experiments::GateCheck& x) {
 }
 
 int check(const CheckCli& o) {
-  if (!(o.gate.tolerance >= 0.0)) throw std::invalid_argument("--tolerance must not be negative");
-  if (!(o.gate.alpha > 0.0 && o.gate.alpha < 1.0)) throw std::invalid_argument("--alpha must lie in (0, 1)");
+  try {  // before reading: a bad option is named as the user wrote it
+    experiments::check_gate_settings(o.gate);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--") + e.what());
+  }
   const auto now = read_results(o.results);
   const auto base = read_results(o.baseline);
   const auto v = experiments::judge_gate(now, base, o.gate, o.results);

@@ -298,8 +298,8 @@ TEST_CASE("gate: results that cannot be compared, and settings out of range, thr
                     Catch::Contains("run.json: cell A C1 shares 5 of its 10 walks with the baseline's 10"));
   GateSettings negative;
   negative.tolerance = -0.1;
-  CHECK_THROWS_AS(judge_gate(base, base, negative), std::invalid_argument);
+  CHECK_THROWS_WITH(judge_gate(base, base, negative), "tolerance must not be negative");
   GateSettings one;
   one.alpha = 1.0;
-  CHECK_THROWS_AS(judge_gate(base, base, one), std::invalid_argument);
+  CHECK_THROWS_WITH(judge_gate(base, base, one), "alpha must lie in (0, 1)");
 }
