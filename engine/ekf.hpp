@@ -61,8 +61,11 @@ struct SelectionFactors {
 };
 
 /// The factors of the update of a symmetric P by m into f (ErrorStateEkf::update's first half).
+/// Forced inline: GCC kept it out of line, and the factors then went through memory on every
+/// update (docs/results/speed.md, "Inlining in the IEZ step").
 template <int N, int M>
-void selection_factors(const MatN<N>& P, const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>& f) {
+[[gnu::always_inline]] inline void selection_factors(const MatN<N>& P, const SelectionMeasurement<N, M>& m,
+                                                     SelectionFactors<N, M>& f) {
   auto& Wt = f.Wt;  // (H P)^T, then W^T
   for (int j = 0; j < M; ++j) Wt.col(j) = P.col(m.index[static_cast<std::size_t>(j)]);
   MatN<M> S;
@@ -139,11 +142,17 @@ struct ErrorStateEkf {
   /// The same for a selection H and a symmetric P: H P H^T = P(sel, sel), (H P)^T = P(:, sel).
   /// With S = L D L^T (L unit lower triangular, no square roots) and W = L^-1 H P:
   /// K H P = W^T D^-1 W and dx = K z = W^T D^-1 L^-1 z: no K, no inverse; P stays symmetric
-  /// by construction. `factors` (optional) receives the factorisation (the RTS smoother's record).
+  /// by construction.
   template <int M>
-  VecN<N> update(const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>* factors = nullptr) {
-    SelectionFactors<N, M> local;
-    SelectionFactors<N, M>& f = factors ? *factors : local;
+  VecN<N> update(const SelectionMeasurement<N, M>& m) {
+    SelectionFactors<N, M> f;
+    return update(m, f);
+  }
+
+  /// The same, keeping the factorisation in `f` (the RTS smoother's record). Forced inline, so
+  /// that in the update above f is a local the compiler keeps out of memory where it can.
+  template <int M>
+  [[gnu::always_inline]] VecN<N> update(const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>& f) {
     selection_factors(P, m, f);
     // P -= W^T D^-1 W on the lower triangle (from an even row, which vectorises), then mirrored.
     for (int col = 0; col < N; ++col)

@@ -29,9 +29,13 @@ struct ErrorState15 {
 };
 
 /// Eqs. (11)-(12) for 9 states, eq. (19) for 15, as F = I + 3x3 blocks: S = skew(f^n) with
-/// gravity still in f^n (as the reference), C = C_nb of this step.
+/// gravity still in f^n (as the reference), C = C_nb of this step. Forced inline into the
+/// filter's step: returned out of line, its blocks were copied through memory
+/// (docs/results/speed.md, "Inlining in the IEZ step").
 template <class L>
-BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> transition_blocks(const Vec3& n_f, const Mat3& C_nb, double dt) {
+[[gnu::always_inline]] inline BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> transition_blocks(const Vec3& n_f,
+                                                                                                 const Mat3& C_nb,
+                                                                                                 double dt) {
   BlockTransition<L::kSize, L::kHasBiases ? 4 : 2> F;
   F.blocks[0] = {L::kPos, L::kVel, dt * Mat3::Identity(), true};
   F.blocks[1] = {L::kVel, L::kAtt, -dt * skew(n_f), false};

@@ -64,11 +64,14 @@ struct IezContext {
   bool q_ahead;
 };
 
-/// Forward step k-1 -> k on x and ekf (the filter). With `rec`, also records F and the updates
-/// of the step as the smoother needs them. Returns the number of stance updates applied (0 or 1).
-template <class L>
-std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size_t k, const IezContext& c,
-                         RtsStep<L::kSize>* rec) {
+/// Forward step k-1 -> k on x and ekf (the filter). With kRecord (the smoother's replay), also
+/// records F and the updates of the step into `rec` as the smoother needs them; the forward pass
+/// (kRecord false, rec unused) compiles without the record's branches and stores. Forced inline
+/// into its two loops (docs/results/speed.md, "Inlining in the IEZ step"). Returns the number of
+/// stance updates applied (0 or 1).
+template <class L, bool kRecord>
+[[gnu::always_inline]] inline std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size_t k,
+                                                       const IezContext& c, RtsStep<L::kSize>* rec) {
   const IezSettings& s = c.s;
   const ImuSeries& imu = c.imu;
   const double step_scale = 1.0 + s.fault.step_error;  // 1 unless a fault is injected
@@ -77,7 +80,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
     x.q_diag = process_noise<L>(s, x.dt);
   }
   const double dt = x.dt;
-  if (rec) rec->F.setIdentity();  // a dropped sample: F = I, no noise, no update
+  if constexpr (kRecord) rec->F.setIdentity();  // a dropped sample: F = I, no noise, no update
   if (dt == 0.0) return 0;       // a dropped sample (time_step.hpp): the state carries over unchanged
   NavState& nav = x.nav;
   const Vec3 w = imu[k].b_omega - x.b_gyro;
@@ -95,7 +98,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
   if (s.fault.velocity_bias != 0.0) nav.n_pos.x() += s.fault.velocity_bias * dt;  // an injected fault only
   const auto F = transition_blocks<L>(n_f, nav.C_nb, dt);
   ekf.predict(F, x.q_diag);  // blockwise F P F^T
-  if (rec) rec->F = F.dense();
+  if constexpr (kRecord) rec->F = F.dense();
   if (!c.stance[k]) return 0;
   StanceResidual<L> z;  // H selects states: the update works on sub-blocks of P
   if constexpr (L::kHasBiases)
@@ -112,9 +115,13 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
     }
   };
   const auto update = [&](const auto& m) {  // with the smoother's record of the update's factors
-    SelectionFactors<L::kSize, std::decay_t<decltype(m)>::kRows> factors;
-    correct(ekf.update(m, rec ? &factors : nullptr));
-    if (rec) rec->add(m, factors);
+    if constexpr (kRecord) {
+      SelectionFactors<L::kSize, std::decay_t<decltype(m)>::kRows> factors;
+      correct(ekf.update(m, factors));
+      rec->add(m, factors);
+    } else {
+      correct(ekf.update(m));
+    }
   };
   update(stance_measurement<L>(z, s));
   if (s.floor_level) {  // then the level floor, a second update on the corrected state
@@ -149,7 +156,7 @@ void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, Rts
       [&](std::size_t k, const MatN<N>& P_prev, RtsStep<N>& st) {
         if ((k - 1) % kRtsSegment == 0) x = checkpoints[(k - 1) / kRtsSegment];  // a segment starts
         ekf.P = P_prev;  // the forward pass's P (checkpoint or the replay's previous step)
-        forward_step<L>(x, ekf, k, c, &st);
+        forward_step<L, true>(x, ekf, k, c, &st);
         st.P_post = ekf.P;
       },
       [&](std::size_t k, const VecN<N>& e) {
@@ -160,6 +167,32 @@ void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, Rts
           diag.b_accel[k] += e.template segment<3>(L::kAccelBias);
         }
       });
+}
+
+/// The forward pass over samples 1 .. n-1: each step, then what the run records of it. Returns
+/// the first sample with a non-finite state, or n. A function of its own: inlined into
+/// run_layout, the 15-state step outgrew GCC's inlining budget (docs/results/speed.md,
+/// "Inlining in the IEZ step").
+template <class L>
+std::size_t forward_pass(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, const IezContext& c, RunResult& out,
+                         RtsSmoother<L::kSize>& rts, std::vector<IezState<L>>& checkpoints) {
+  auto& diag = out.diag;
+  const bool smoother = c.s.smoother_rts;
+  const std::size_t n = c.imu.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    if (smoother && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
+    diag.updates += forward_step<L, false>(x, ekf, k, c, nullptr);
+    if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) return k;
+    out.n_pos[k] = x.nav.n_pos;
+    diag.n_vel[k] = x.nav.n_vel;
+    diag.P_trace[k] = ekf.P.trace();
+    if (smoother) rts.store(k, ekf.P);
+    if constexpr (L::kHasBiases) {
+      diag.b_gyro[k] = x.b_gyro;
+      diag.b_accel[k] = x.b_accel;
+    }
+  }
+  return n;
 }
 
 template <class L>
@@ -229,22 +262,10 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   const IezContext c{imu, s, orientation, steps, diag.stance, q_ahead};
 
   if (s.smoother_rts) rts.store(0, ekf.P);
-  for (std::size_t k = 1; k < n; ++k) {
-    if (s.smoother_rts && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
-    diag.updates += forward_step<L>(x, ekf, k, c, nullptr);
-    if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) {
-      diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
-      out.n_pos.resize(k);
-      return out;
-    }
-    out.n_pos[k] = x.nav.n_pos;
-    diag.n_vel[k] = x.nav.n_vel;
-    diag.P_trace[k] = ekf.P.trace();
-    if (s.smoother_rts) rts.store(k, ekf.P);
-    if constexpr (L::kHasBiases) {
-      diag.b_gyro[k] = x.b_gyro;
-      diag.b_accel[k] = x.b_accel;
-    }
+  if (const std::size_t k = forward_pass<L>(x, ekf, c, out, rts, checkpoints); k < n) {
+    diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
+    out.n_pos.resize(k);
+    return out;
   }
   if (diag.updates == 0) diag.failure = "no zero-velocity update: the detector never found the foot at rest";
   out.C_nb_final = x.nav.C_nb;  // the last smoothed state is the filtered one

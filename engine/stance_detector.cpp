@@ -5,8 +5,6 @@
 
 namespace pdr::engine {
 
-double round4(double x) { return std::nearbyint(x * 1e4) / 1e4; }
-
 namespace {
 // numpy evaluates sqrt(x**2 + y**2 + z**2) left to right.
 double norm_lr(const Vec3& v) { return std::sqrt((v.x() * v.x() + v.y() * v.y()) + v.z() * v.z()); }

@@ -1,5 +1,6 @@
 #pragma once
 // Zero-velocity (stance) detector, paper eqs. (27)-(28), reference semantics (docs/methods/iez-filters.md s3).
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -25,8 +26,9 @@ void visit_parameters(StanceDetectorSettings& s, F&& f) {
   f(ParameterInfo{"stance.window", "samples", 1.0, "window W of the two in-place passes"}, s.window);
 }
 
-/// numpy's around(x, 4): rint(x * 1e4) / 1e4 with round-half-to-even.
-double round4(double x);
+/// numpy's around(x, 4): rint(x * 1e4) / 1e4 with round-half-to-even. Inline, so that raw_stance
+/// inlines it (docs/results/speed.md, "Inlining in the IEZ step").
+inline double round4(double x) { return std::nearbyint(x * 1e4) / 1e4; }
 
 /// Per-sample threshold test before the window passes.
 std::vector<std::uint8_t> raw_stance(const ImuSeries& imu, const StanceDetectorSettings& s);

@@ -52,7 +52,7 @@ std::vector<ToyVec> smooth_toy(const Toy& m, const std::vector<double>& y, const
       sel.r_diag = r;
       sel.z = z[k];
       SelectionFactors<kToyN, 1> f;
-      const ToyVec dx = ekf.update(sel, &f);
+      const ToyVec dx = ekf.update(sel, f);
       st.add(sel, f);
       if (x_k) *x_k -= dx;
     }
@@ -63,7 +63,7 @@ std::vector<ToyVec> smooth_toy(const Toy& m, const std::vector<double>& y, const
       sel.r_diag.setConstant(m.r);
       sel.z = z2[k];
       SelectionFactors<kToyN, 2> f;
-      const ToyVec dx = ekf.update(sel, &f);
+      const ToyVec dx = ekf.update(sel, f);
       st.add(sel, f);
       if (x_k) *x_k -= dx;
     }
