@@ -57,6 +57,7 @@ struct IezState {
 /// The inputs of every step, fixed for the run.
 struct IezContext {
   const ImuSeries& imu;
+  std::size_t n;  ///< imu.size(), read once: through the reference each step would re-read it
   const IezSettings& s;
   Orientation orientation;
   const TimeSteps& steps;
@@ -88,7 +89,7 @@ template <class L, bool kRecord>
   Mat3 C_new;
   if (c.orientation == Orientation::kMadgwick) {
     x.q = c.q_ahead ? x.q_next : madgwick_update(x.q, w, f, s.madgwick.beta, dt);  // eq. (26)
-    if (c.q_ahead && k + 1 < imu.size())
+    if (c.q_ahead && k + 1 < c.n)
       x.q_next = madgwick_update(x.q, imu[k + 1].b_omega - x.b_gyro, imu[k + 1].b_f - x.b_accel, s.madgwick.beta, dt);
     C_new = quat_to_C_nb(x.q);  // eq. (25)
   } else {
@@ -178,8 +179,7 @@ std::size_t forward_pass(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, const Iez
                          RtsSmoother<L::kSize>& rts, std::vector<IezState<L>>& checkpoints) {
   auto& diag = out.diag;
   const bool smoother = c.s.smoother_rts;
-  const std::size_t n = c.imu.size();
-  for (std::size_t k = 1; k < n; ++k) {
+  for (std::size_t k = 1; k < c.n; ++k) {
     if (smoother && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
     diag.updates += forward_step<L, false>(x, ekf, k, c, nullptr);
     if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) return k;
@@ -192,7 +192,7 @@ std::size_t forward_pass(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, const Iez
       diag.b_accel[k] = x.b_accel;
     }
   }
-  return n;
+  return c.n;
 }
 
 template <class L>
@@ -259,7 +259,7 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
                        !s.time.use_timestamps;
   x.q_next = x.q;
   if (q_ahead) x.q_next = madgwick_update(x.q, imu[1].b_omega - x.b_gyro, imu[1].b_f - x.b_accel, s.madgwick.beta, x.dt);
-  const IezContext c{imu, s, orientation, steps, diag.stance, q_ahead};
+  const IezContext c{imu, n, s, orientation, steps, diag.stance, q_ahead};
 
   if (s.smoother_rts) rts.store(0, ekf.P);
   if (const std::size_t k = forward_pass<L>(x, ekf, c, out, rts, checkpoints); k < n) {
