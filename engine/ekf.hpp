@@ -73,7 +73,7 @@ template <int N, int M>
   S.diagonal() += m.r_diag;
   auto& L = f.L;  // S = L D L^T
   auto& D = f.D;
-  L.setIdentity();
+  L = MatN<M>::Identity();  // not setIdentity(): its memset became a rep stos (docs/results/speed.md)
   for (int j = 0; j < M; ++j) {
     double d = S(j, j);
     for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D(k);

@@ -81,8 +81,10 @@ template <class L, bool kRecord>
     x.q_diag = process_noise<L>(s, x.dt);
   }
   const double dt = x.dt;
-  if constexpr (kRecord) rec->F.setIdentity();  // a dropped sample: F = I, no noise, no update
-  if (dt == 0.0) return 0;       // a dropped sample (time_step.hpp): the state carries over unchanged
+  if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
+    if constexpr (kRecord) rec->F.setIdentity();  // F = I, no noise, no update
+    return 0;
+  }
   NavState& nav = x.nav;
   const Vec3 w = imu[k].b_omega - x.b_gyro;
   const Vec3 f = imu[k].b_f - x.b_accel;

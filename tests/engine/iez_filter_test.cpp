@@ -177,6 +177,43 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
   }
 }
 
+TEST_CASE("RTS smoothing over a dropped sample: a repeated timestamp leaves the smoothed walk of the recording without it",
+          "[engine][iez][rts]") {
+  // A dropped sample is a step with F = I, no noise and no update (time_step.hpp): the filter
+  // carries its state over and the smoother's adjoint passes through it unchanged, so the
+  // smoothed positions are those without the copy, bit for bit, the copy repeating its original.
+  pdr::test::WalkSpec spec;
+  spec.noise_accel = 0.02;
+  spec.noise_gyro = 0.0017;
+  const auto imu = pdr::test::make_straight_walk(spec);  // 100 Hz
+  constexpr std::size_t kCopied = 780;  // t = 7.8 s, the middle of the fourth swing
+  auto with_copy = imu;
+  with_copy.insert(with_copy.begin() + static_cast<std::ptrdiff_t>(kCopied) + 1, imu[kCopied]);
+  IezSettings s = kDefaultIez;
+  s.time.use_timestamps = true;  // the copy's step is 0: dropped (time.bad_step_policy = drop)
+  s.smoother_rts = true;
+  for (const int states : {9, 15}) {
+    INFO(states << " states");
+    const auto plain = run_iez(imu, s, states, Orientation::kIntegration);
+    const auto copied = run_iez(with_copy, s, states, Orientation::kIntegration);
+    REQUIRE(plain.ok());
+    REQUIRE(copied.ok());
+    REQUIRE(copied.n_pos.size() == plain.n_pos.size() + 1);
+    for (std::size_t k = 0; k < plain.n_pos.size(); ++k) {
+      const std::size_t j = k <= kCopied ? k : k + 1;
+      INFO("sample " << k);
+      REQUIRE(copied.n_pos[j] == plain.n_pos[k]);
+    }
+    CHECK(copied.n_pos[kCopied + 1] == copied.n_pos[kCopied]);
+    // And the smoother does move this walk: positions before the copy differ from the filter's.
+    IezSettings filtered = s;
+    filtered.smoother_rts = false;
+    const auto f = run_iez(imu, filtered, states, Orientation::kIntegration);
+    REQUIRE(f.ok());
+    CHECK((f.n_pos[kCopied] - plain.n_pos[kCopied]).norm() > 1e-3);  // m
+  }
+}
+
 TEST_CASE("level floor on simulated flat-floor walks: the final height error shrinks, the horizontal one does not grow",
           "[engine][iez][floor]") {
   pdr::datasets::sim::SimulationRequest req;  // the course is flat and the loop closes: truth end = start
