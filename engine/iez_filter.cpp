@@ -67,12 +67,12 @@ struct IezContext {
 
 /// Forward step k-1 -> k on x and ekf (the filter). With kRecord (the smoother's replay), also
 /// records F and the updates of the step into `rec` as the smoother needs them; the forward pass
-/// (kRecord false, rec unused) compiles without the record's branches and stores. Forced inline
-/// into its two loops (docs/results/speed.md, "Inlining in the IEZ step"). Returns the number of
-/// stance updates applied (0 or 1).
+/// (kRecord false, rec unused) compiles without the record's branches and stores, and its
+/// update's factors stay a local of the update (docs/results/speed.md, "Inlining in the IEZ
+/// step"). Returns the number of stance updates applied (0 or 1).
 template <class L, bool kRecord>
-[[gnu::always_inline]] inline std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size_t k,
-                                                       const IezContext& c, RtsStep<L::kSize>* rec) {
+std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size_t k, const IezContext& c,
+                         RtsStep<L::kSize>* rec) {
   const IezSettings& s = c.s;
   const ImuSeries& imu = c.imu;
   const double step_scale = 1.0 + s.fault.step_error;  // 1 unless a fault is injected
@@ -172,31 +172,6 @@ void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, Rts
       });
 }
 
-/// The forward pass over samples 1 .. n-1: each step, then what the run records of it. Returns
-/// the first sample with a non-finite state, or n. A function of its own: inlined into
-/// run_layout, the 15-state step outgrew GCC's inlining budget (docs/results/speed.md,
-/// "Inlining in the IEZ step").
-template <class L>
-std::size_t forward_pass(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, const IezContext& c, RunResult& out,
-                         RtsSmoother<L::kSize>& rts, std::vector<IezState<L>>& checkpoints) {
-  auto& diag = out.diag;
-  const bool smoother = c.s.smoother_rts;
-  for (std::size_t k = 1; k < c.n; ++k) {
-    if (smoother && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
-    diag.updates += forward_step<L, false>(x, ekf, k, c, nullptr);
-    if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) return k;
-    out.n_pos[k] = x.nav.n_pos;
-    diag.n_vel[k] = x.nav.n_vel;
-    diag.P_trace[k] = ekf.P.trace();
-    if (smoother) rts.store(k, ekf.P);
-    if constexpr (L::kHasBiases) {
-      diag.b_gyro[k] = x.b_gyro;
-      diag.b_accel[k] = x.b_accel;
-    }
-  }
-  return c.n;
-}
-
 template <class L>
 RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orientation) {
   const ImuSeries& imu = in.imu;
@@ -264,10 +239,22 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   const IezContext c{imu, n, s, orientation, steps, diag.stance, q_ahead};
 
   if (s.smoother_rts) rts.store(0, ekf.P);
-  if (const std::size_t k = forward_pass<L>(x, ekf, c, out, rts, checkpoints); k < n) {
-    diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
-    out.n_pos.resize(k);
-    return out;
+  for (std::size_t k = 1; k < n; ++k) {
+    if (s.smoother_rts && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
+    diag.updates += forward_step<L, false>(x, ekf, k, c, nullptr);
+    if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) {
+      diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
+      out.n_pos.resize(k);
+      return out;
+    }
+    out.n_pos[k] = x.nav.n_pos;
+    diag.n_vel[k] = x.nav.n_vel;
+    diag.P_trace[k] = ekf.P.trace();
+    if (s.smoother_rts) rts.store(k, ekf.P);
+    if constexpr (L::kHasBiases) {
+      diag.b_gyro[k] = x.b_gyro;
+      diag.b_accel[k] = x.b_accel;
+    }
   }
   if (diag.updates == 0) diag.failure = "no zero-velocity update: the detector never found the foot at rest";
   out.C_nb_final = x.nav.C_nb;  // the last smoothed state is the filtered one
