@@ -61,11 +61,8 @@ struct SelectionFactors {
 };
 
 /// The factors of the update of a symmetric P by m into f (ErrorStateEkf::update's first half).
-/// Forced inline: GCC kept it out of line, and the factors then went through memory on every
-/// update (docs/results/speed.md, "Inlining in the IEZ step").
 template <int N, int M>
-[[gnu::always_inline]] inline void selection_factors(const MatN<N>& P, const SelectionMeasurement<N, M>& m,
-                                                     SelectionFactors<N, M>& f) {
+void selection_factors(const MatN<N>& P, const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>& f) {
   auto& Wt = f.Wt;  // (H P)^T, then W^T
   for (int j = 0; j < M; ++j) Wt.col(j) = P.col(m.index[static_cast<std::size_t>(j)]);
   MatN<M> S;
@@ -150,7 +147,8 @@ struct ErrorStateEkf {
   }
 
   /// The same, keeping the factorisation in `f` (the RTS smoother's record). Forced inline, so
-  /// that in the update above f is a local the compiler keeps out of memory where it can.
+  /// that the update above is one function with f its local (docs/results/speed.md, "Inlining in
+  /// the IEZ step").
   template <int M>
   [[gnu::always_inline]] VecN<N> update(const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>& f) {
     selection_factors(P, m, f);
