@@ -70,7 +70,7 @@ void selection_factors(const MatN<N>& P, const SelectionMeasurement<N, M>& m, Se
   S.diagonal() += m.r_diag;
   auto& L = f.L;  // S = L D L^T
   auto& D = f.D;
-  L.setIdentity();
+  L = MatN<M>::Identity();  // not setIdentity(): its memset became a rep stos (docs/results/speed.md)
   for (int j = 0; j < M; ++j) {
     double d = S(j, j);
     for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D(k);
@@ -139,11 +139,18 @@ struct ErrorStateEkf {
   /// The same for a selection H and a symmetric P: H P H^T = P(sel, sel), (H P)^T = P(:, sel).
   /// With S = L D L^T (L unit lower triangular, no square roots) and W = L^-1 H P:
   /// K H P = W^T D^-1 W and dx = K z = W^T D^-1 L^-1 z: no K, no inverse; P stays symmetric
-  /// by construction. `factors` (optional) receives the factorisation (the RTS smoother's record).
+  /// by construction.
   template <int M>
-  VecN<N> update(const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>* factors = nullptr) {
-    SelectionFactors<N, M> local;
-    SelectionFactors<N, M>& f = factors ? *factors : local;
+  VecN<N> update(const SelectionMeasurement<N, M>& m) {
+    SelectionFactors<N, M> f;
+    return update(m, f);
+  }
+
+  /// The same, keeping the factorisation in `f` (the RTS smoother's record). Forced inline, so
+  /// that the update above is one function with f its local (docs/results/speed.md, "Inlining in
+  /// the IEZ step").
+  template <int M>
+  [[gnu::always_inline]] VecN<N> update(const SelectionMeasurement<N, M>& m, SelectionFactors<N, M>& f) {
     selection_factors(P, m, f);
     // P -= W^T D^-1 W on the lower triangle (from an even row, which vectorises), then mirrored.
     for (int col = 0; col < N; ++col)

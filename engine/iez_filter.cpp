@@ -57,6 +57,7 @@ struct IezState {
 /// The inputs of every step, fixed for the run.
 struct IezContext {
   const ImuSeries& imu;
+  std::size_t n;  ///< imu.size(), read once: through the reference each step would re-read it
   const IezSettings& s;
   Orientation orientation;
   const TimeSteps& steps;
@@ -64,9 +65,12 @@ struct IezContext {
   bool q_ahead;
 };
 
-/// Forward step k-1 -> k on x and ekf (the filter). With `rec`, also records F and the updates
-/// of the step as the smoother needs them. Returns the number of stance updates applied (0 or 1).
-template <class L>
+/// Forward step k-1 -> k on x and ekf (the filter). With kRecord (the smoother's replay), also
+/// records F and the updates of the step into `rec` as the smoother needs them; the forward pass
+/// (kRecord false, rec unused) compiles without the record's branches and stores, and its
+/// update's factors stay a local of the update (docs/results/speed.md, "Inlining in the IEZ
+/// step"). Returns the number of stance updates applied (0 or 1).
+template <class L, bool kRecord>
 std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size_t k, const IezContext& c,
                          RtsStep<L::kSize>* rec) {
   const IezSettings& s = c.s;
@@ -77,15 +81,17 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
     x.q_diag = process_noise<L>(s, x.dt);
   }
   const double dt = x.dt;
-  if (rec) rec->F.setIdentity();  // a dropped sample: F = I, no noise, no update
-  if (dt == 0.0) return 0;       // a dropped sample (time_step.hpp): the state carries over unchanged
+  if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
+    if constexpr (kRecord) rec->F.setIdentity();  // F = I, no noise, no update
+    return 0;
+  }
   NavState& nav = x.nav;
   const Vec3 w = imu[k].b_omega - x.b_gyro;
   const Vec3 f = imu[k].b_f - x.b_accel;
   Mat3 C_new;
   if (c.orientation == Orientation::kMadgwick) {
     x.q = c.q_ahead ? x.q_next : madgwick_update(x.q, w, f, s.madgwick.beta, dt);  // eq. (26)
-    if (c.q_ahead && k + 1 < imu.size())
+    if (c.q_ahead && k + 1 < c.n)
       x.q_next = madgwick_update(x.q, imu[k + 1].b_omega - x.b_gyro, imu[k + 1].b_f - x.b_accel, s.madgwick.beta, dt);
     C_new = quat_to_C_nb(x.q);  // eq. (25)
   } else {
@@ -95,7 +101,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
   if (s.fault.velocity_bias != 0.0) nav.n_pos.x() += s.fault.velocity_bias * dt;  // an injected fault only
   const auto F = transition_blocks<L>(n_f, nav.C_nb, dt);
   ekf.predict(F, x.q_diag);  // blockwise F P F^T
-  if (rec) rec->F = F.dense();
+  if constexpr (kRecord) rec->F = F.dense();
   if (!c.stance[k]) return 0;
   StanceResidual<L> z;  // H selects states: the update works on sub-blocks of P
   if constexpr (L::kHasBiases)
@@ -112,9 +118,13 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
     }
   };
   const auto update = [&](const auto& m) {  // with the smoother's record of the update's factors
-    SelectionFactors<L::kSize, std::decay_t<decltype(m)>::kRows> factors;
-    correct(ekf.update(m, rec ? &factors : nullptr));
-    if (rec) rec->add(m, factors);
+    if constexpr (kRecord) {
+      SelectionFactors<L::kSize, std::decay_t<decltype(m)>::kRows> factors;
+      correct(ekf.update(m, factors));
+      rec->add(m, factors);
+    } else {
+      correct(ekf.update(m));
+    }
   };
   update(stance_measurement<L>(z, s));
   if (s.floor_level) {  // then the level floor, a second update on the corrected state
@@ -149,7 +159,7 @@ void rts_smooth(RunResult& out, const std::vector<IezState<L>>& checkpoints, Rts
       [&](std::size_t k, const MatN<N>& P_prev, RtsStep<N>& st) {
         if ((k - 1) % kRtsSegment == 0) x = checkpoints[(k - 1) / kRtsSegment];  // a segment starts
         ekf.P = P_prev;  // the forward pass's P (checkpoint or the replay's previous step)
-        forward_step<L>(x, ekf, k, c, &st);
+        forward_step<L, true>(x, ekf, k, c, &st);
         st.P_post = ekf.P;
       },
       [&](std::size_t k, const VecN<N>& e) {
@@ -229,12 +239,12 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
                        !s.time.use_timestamps;
   x.q_next = x.q;
   if (q_ahead) x.q_next = madgwick_update(x.q, imu[1].b_omega - x.b_gyro, imu[1].b_f - x.b_accel, s.madgwick.beta, x.dt);
-  const IezContext c{imu, s, orientation, steps, diag.stance, q_ahead};
+  const IezContext c{imu, n, s, orientation, steps, diag.stance, q_ahead};
 
   if (s.smoother_rts) rts.store(0, ekf.P);
   for (std::size_t k = 1; k < n; ++k) {
     if (s.smoother_rts && (k - 1) % kRtsSegment == 0) checkpoints.push_back(x);
-    diag.updates += forward_step<L>(x, ekf, k, c, nullptr);
+    diag.updates += forward_step<L, false>(x, ekf, k, c, nullptr);
     if (!x.nav.n_pos.allFinite() || !x.nav.n_vel.allFinite()) {
       diag.failure = "diverged: non-finite state at sample " + std::to_string(k);
       out.n_pos.resize(k);
