@@ -97,7 +97,7 @@ SettingNotes apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFi
   for (const auto& p : file.common) {
     if (has_key(a, p.key)) apply(a, p, file.path);
     else  // a recording fact included: the recording's own value reaches an algorithm that reads facts
-      notes.push_back(file.path + ":" + std::to_string(p.line) + ": common " + p.key + " = " + p.value +
+      notes.push_back("parameter file " + file.path + ":" + std::to_string(p.line) + ": " + p.key + " = " + p.value +
                       " not applied: " + a.id() + " has no such parameter");
   }
   if (auto it = file.per_algorithm.find(a.id()); it != file.per_algorithm.end())

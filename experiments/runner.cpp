@@ -25,6 +25,7 @@
 #include "experiments/truth_report.hpp"
 #include "experiments/truth_metrics.hpp"
 #include "reports/build_info.hpp"
+#include "reports/tables.hpp"
 
 #ifndef PDR_VERSION
 #define PDR_VERSION "unknown"
@@ -238,7 +239,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
   const auto t2 = clock::now();
   auto& p = results.provenance;
   p.settings_not_applied.assign(not_applied.begin(), not_applied.end());
-  for (const auto& note : not_applied) std::cerr << "pdrbench: warning: " << note << "\n";
+  for (const auto& note : reports::grouped_setting_notes(p.settings_not_applied))
+    std::cerr << "pdrbench: warning: " << note << "\n";
   p.command_line = o.command_line;
   p.threads = static_cast<std::size_t>(arena.max_concurrency());
   p.shard = o.shard.active() ? o.shard.text() : "";

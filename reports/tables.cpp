@@ -5,7 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <regex>
+#include <set>
 #include <tuple>
+#include <utility>
 
 #include "reports/armse_tables.hpp"
 #include "reports/paper_tables.hpp"
@@ -528,13 +532,43 @@ std::string welch_tables_note(const SweepResults& r) {
          "holds them all.";
 }
 
+std::vector<std::string> grouped_setting_notes(const std::vector<std::string>& notes) {
+  // "<source>: <key> = <value> not applied: <ALGORITHM> has no such parameter" (apply_format_settings)
+  static const std::regex note(R"(^(.+): (\S+) = (.+) not applied: (\S+) has no such parameter$)");
+  std::map<std::string, std::map<std::string, std::set<std::string>>> sources;  // key -> source -> algorithms
+  std::vector<std::string> out;
+  for (const auto& n : notes) {
+    std::smatch m;
+    if (!std::regex_match(n, m, note)) {
+      out.push_back(n);
+      continue;
+    }
+    sources[m[2].str()][m[1].str() + " " + m[3].str()].insert(m[4].str());
+  }
+  for (const auto& [key, by_source] : sources) {
+    std::map<std::set<std::string>, std::vector<std::string>> by_algorithms;  // the same algorithms: one line
+    for (const auto& [source, algorithms] : by_source) by_algorithms[algorithms].push_back(source);
+    for (const auto& [algorithms, from] : by_algorithms) {
+      std::string line = key + ": not applied to ";
+      std::string sep;
+      for (const auto& a : algorithms) line += std::exchange(sep, ", ") + a;
+      line += " (";
+      sep.clear();
+      for (const auto& f : from) line += std::exchange(sep, "; ") + f;
+      out.push_back(line + "): no such parameter");
+    }
+  }
+  return out;
+}
+
 std::string tables_markdown(const SweepResults& r) {
   const bool paper = !paper_columns(r).empty();
   std::string s = "# " + r.provenance.config_name + (paper ? ": Tables III and IV" : ": results") + "\n\n" +
                   summary_paragraph(r) + "\n\n";
   if (const auto& notes = r.provenance.settings_not_applied; !notes.empty()) {
-    s += "Settings not applied (the algorithm named has no such parameter and ran without it):\n\n";
-    for (const auto& n : notes) s += "- " + n + "\n";
+    s += "Settings not applied (the algorithms named have no such parameter and ran without it; each note in "
+         "results.json):\n\n";
+    for (const auto& n : grouped_setting_notes(notes)) s += "- " + n + "\n";
     s += "\n";
   }
   s += to_markdown(summary_table(r));

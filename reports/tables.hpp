@@ -72,6 +72,12 @@ std::string field_tables_markdown(const SweepResults& r);
 /// walk of the paper's kind.
 std::string main_tables_markdown(const SweepResults& r);
 /// The whole tables.md.
+/// The settings-not-applied notes (Provenance::settings_not_applied) grouped for reading: one
+/// line per key and set of algorithms, naming the sources and values ("alignment.seconds: not
+/// applied to PYSHOE, XIO (format fgo 1, format xio 2): no such parameter"). A note in another
+/// wording is kept as it is.
+std::vector<std::string> grouped_setting_notes(const std::vector<std::string>& notes);
+
 std::string tables_markdown(const SweepResults& r);
 
 /// Fixed-point text with `decimals` digits, "-" for NaN.

@@ -212,7 +212,23 @@ TEST_CASE("tables: the settings no algorithm applied are listed before the table
   CHECK_THAT(tables_markdown(r), !Catch::Contains("Settings not applied"));
   r.provenance.settings_not_applied = {"format xio: alignment.seconds = 2 not applied: XIO has no such parameter"};
   const auto md = tables_markdown(r);
-  const auto at = md.find("- format xio: alignment.seconds = 2 not applied: XIO has no such parameter");
+  const auto at = md.find("- alignment.seconds: not applied to XIO (format xio 2): no such parameter");
   REQUIRE(at != std::string::npos);
   CHECK(at < md.find("### Summary"));
+}
+
+TEST_CASE("tables: setting notes grouped by key and by the algorithms that lack it") {
+  const std::vector<std::string> notes{
+      "format fgo: alignment.seconds = 1 not applied: PYSHOE has no such parameter",
+      "format fgo: alignment.seconds = 1 not applied: XIO has no such parameter",
+      "format xio: alignment.seconds = 2 not applied: PYSHOE has no such parameter",
+      "format xio: alignment.seconds = 2 not applied: XIO has no such parameter",
+      "format xio: stance.window_s = 0.1 not applied: XIO has no such parameter",
+      "parameter file p.yaml:3: gravity = 9.8 not applied: XIO has no such parameter",
+      "something else"};
+  CHECK(grouped_setting_notes(notes) ==
+        std::vector<std::string>{"something else",
+                                 "alignment.seconds: not applied to PYSHOE, XIO (format fgo 1; format xio 2): no such parameter",
+                                 "gravity: not applied to XIO (parameter file p.yaml:3 9.8): no such parameter",
+                                 "stance.window_s: not applied to XIO (format xio 0.1): no such parameter"});
 }
