@@ -1,7 +1,7 @@
 # Parameters of the registered algorithms, in field units (the unit is beside each value).
 # `pdrbench walk FILE --params configs/algorithms.yaml` applies them; `--set key=value` overrides
 # one. Converted to SI in exactly one place (experiments/algorithm_config.cpp). The values below
-# are the compiled defaults (engine/iez_filter.hpp); tests/experiments/algorithm_params_test.cpp
+# are the compiled defaults (engine/filters/iez_filter.hpp); tests/experiments/algorithm_params_test.cpp
 # checks that they agree and that every unit written here is the parameter's unit.
 # `pdrbench algorithms --parameters` lists every key with its unit and meaning.
 

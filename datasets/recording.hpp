@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "datasets/ground_truth.hpp"
-#include "engine/mpu6050.hpp"
+#include "engine/ins/mpu6050.hpp"
 #include "engine/run_input.hpp"
 #include "engine/types.hpp"
 

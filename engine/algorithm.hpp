@@ -84,7 +84,7 @@ class Algorithm {
 /// Implements the parameter plumbing for an algorithm whose settings struct has a
 /// `visit_parameters(Settings&, F)` overload calling F(ParameterInfo, field&) for each tunable
 /// field: double, int or bool (numbers), or a type with parameter_text/parse_parameter_text
-/// overloads (an enumeration, a ParameterText: engine/stance.hpp); Derived only writes id,
+/// overloads (an enumeration, a ParameterText: engine/stance/stance.hpp); Derived only writes id,
 /// description and run.
 template <class Derived, class Settings>
 class AlgorithmWith : public Algorithm {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "datasets/csv_format.hpp"
+#include "datasets/formats/csv_format.hpp"
 #include "engine/algorithm.hpp"
 
 namespace pdr::experiments {

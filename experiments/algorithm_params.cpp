@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "datasets/csv_text.hpp"
+#include "datasets/formats/csv_text.hpp"
 #include "datasets/input_error.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"

@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
-#include "datasets/csv_text.hpp"
+#include "datasets/formats/csv_text.hpp"
 #include "datasets/input_error.hpp"
 #include "experiments/yaml_reader.hpp"
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/dataset_catalog.hpp"

@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "datasets/csv_format.hpp"
+#include "datasets/formats/csv_format.hpp"
 #include "engine/algorithm.hpp"
 #include "experiments/algorithm_config.hpp"
-#include "engine/mpu6050.hpp"
+#include "engine/ins/mpu6050.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "reports/sweep.hpp"
 

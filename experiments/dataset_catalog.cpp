@@ -15,10 +15,10 @@
 #include <string_view>
 #include <utility>
 
-#include "datasets/csv_text.hpp"
+#include "datasets/formats/csv_text.hpp"
 #include "datasets/file_digest.hpp"
 #include "datasets/input_error.hpp"
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "experiments/format_file.hpp"
 #include "experiments/yaml_reader.hpp"
 

@@ -48,7 +48,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "datasets/recording.hpp"
-#include "datasets/truth_file.hpp"
+#include "datasets/formats/truth_file.hpp"
 
 namespace pdr::experiments {
 

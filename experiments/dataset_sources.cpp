@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "datasets/iez_csv.hpp"
+#include "datasets/formats/iez_csv.hpp"
 #include "datasets/input_error.hpp"
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "datasets/sim/range_emulation.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "experiments/dataset_catalog.hpp"

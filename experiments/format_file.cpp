@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "datasets/csv_text.hpp"
+#include "datasets/formats/csv_text.hpp"
 #include "datasets/input_error.hpp"
 #include "experiments/yaml_reader.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// A CSV layout described in YAML (datasets/csv_format.hpp is the description; this is its one
+// A CSV layout described in YAML (datasets/formats/csv_format.hpp is the description; this is its one
 // reader, so datasets/ stays free of yaml-cpp). Every key:
 //
 //   name: my_logger            # optional; the file name otherwise
@@ -27,8 +27,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "datasets/csv_format.hpp"
-#include "datasets/loader.hpp"
+#include "datasets/formats/csv_format.hpp"
+#include "datasets/formats/loader.hpp"
 
 namespace pdr::experiments {
 

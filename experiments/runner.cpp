@@ -15,9 +15,9 @@
 #include <stdexcept>
 
 #include "datasets/input_error.hpp"
-#include "datasets/loader.hpp"
-#include "datasets/plausibility.hpp"
-#include "engine/metrics.hpp"
+#include "datasets/formats/loader.hpp"
+#include "datasets/formats/plausibility.hpp"
+#include "engine/metrics/walk_metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "experiments/dataset_sources.hpp"
 #include "experiments/progress.hpp"

@@ -6,9 +6,9 @@
 
 #include "datasets/recording.hpp"
 #include "engine/algorithm.hpp"
-#include "engine/metrics.hpp"
-#include "engine/pyshoe_metrics.hpp"
-#include "engine/trajectory_metrics.hpp"
+#include "engine/metrics/walk_metrics.hpp"
+#include "engine/metrics/pyshoe_metrics.hpp"
+#include "engine/metrics/trajectory_metrics.hpp"
 #include "experiments/truth_report.hpp"
 
 namespace pdr::experiments {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/alignment.hpp"
-#include "engine/metrics.hpp"
+#include "engine/ins/alignment.hpp"
+#include "engine/metrics/walk_metrics.hpp"
 #include "engine/registry.hpp"
-#include "engine/strapdown.hpp"
+#include "engine/ins/strapdown.hpp"
 #include "stats/descriptive.hpp"
 
 namespace pdr::experiments {

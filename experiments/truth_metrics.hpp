@@ -6,7 +6,7 @@
 
 #include "datasets/recording.hpp"
 #include "engine/algorithm.hpp"
-#include "engine/pyshoe_metrics.hpp"
+#include "engine/metrics/pyshoe_metrics.hpp"
 
 namespace pdr::experiments {
 

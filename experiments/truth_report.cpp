@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <variant>
 
-#include "engine/metrics.hpp"
+#include "engine/metrics/walk_metrics.hpp"
 #include "experiments/truth_metrics.hpp"
 
 namespace pdr::experiments {

@@ -1,7 +1,7 @@
 #pragma once
 // The estimate against the recording's ground truth (datasets/ground_truth.hpp), as walk prints
 // it under "ground_truth" and the sweep stores it per walk: named figures in metres, computed by
-// the pure functions of engine/trajectory_metrics.hpp. Kinds and their figures:
+// the pure functions of engine/metrics/trajectory_metrics.hpp. Kinds and their figures:
 //   trajectory:  ate_2d_m, ate_3d_m, h_err_mean_m (mean horizontal error after the same
 //                alignment), max_dist_error_m (gaitmap's score), truth_samples; with truth per
 //                sample also armse_2d_m, armse_3d_m (PyShoe's alignment and metric) and
@@ -21,8 +21,8 @@
 
 #include "datasets/recording.hpp"
 #include "engine/algorithm.hpp"
-#include "engine/pyshoe_metrics.hpp"
-#include "engine/trajectory_metrics.hpp"
+#include "engine/metrics/pyshoe_metrics.hpp"
+#include "engine/metrics/trajectory_metrics.hpp"
 
 namespace pdr::experiments {
 

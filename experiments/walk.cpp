@@ -6,10 +6,10 @@
 #include "datasets/input_error.hpp"
 #include <filesystem>
 
-#include "datasets/plausibility.hpp"
-#include "engine/metrics.hpp"
+#include "datasets/formats/plausibility.hpp"
+#include "engine/metrics/walk_metrics.hpp"
 #include "experiments/dataset_catalog.hpp"
-#include "engine/time_step.hpp"
+#include "engine/ins/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/algorithm_params.hpp"
 #include "experiments/format_file.hpp"

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "engine/algorithm.hpp"
 #include "experiments/algorithm_config.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "datasets/sim/gait_template.hpp"
 #include "datasets/sim/jet.hpp"
-#include "engine/mpu6050.hpp"
+#include "engine/ins/mpu6050.hpp"
 
 namespace pdr::datasets::sim {
 

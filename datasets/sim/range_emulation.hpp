@@ -5,7 +5,7 @@
 // range's physical resolution (coarser than a real narrow-range recording) and its noise.
 #include <vector>
 
-#include "datasets/iez_csv.hpp"
+#include "datasets/formats/iez_csv.hpp"
 #include "datasets/recording.hpp"
 
 namespace pdr::datasets::sim {

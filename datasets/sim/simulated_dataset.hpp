@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "datasets/iez_csv.hpp"
+#include "datasets/formats/iez_csv.hpp"
 #include "datasets/recording.hpp"
 #include "datasets/sim/mpu6050_model.hpp"
 #include "datasets/sim/walk_plan.hpp"

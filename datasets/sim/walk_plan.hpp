@@ -5,7 +5,7 @@
 
 #include "datasets/sim/foot_motion.hpp"
 #include "datasets/sim/prng.hpp"
-#include "engine/mpu6050.hpp"
+#include "engine/ins/mpu6050.hpp"
 
 namespace pdr::datasets::sim {
 

@@ -6,11 +6,11 @@
 #include <utility>
 
 #include "engine/algorithm.hpp"
-#include "engine/alignment.hpp"
-#include "engine/mpu6050.hpp"
-#include "engine/stance.hpp"
-#include "engine/strapdown.hpp"
-#include "engine/time_step.hpp"
+#include "engine/ins/alignment.hpp"
+#include "engine/ins/mpu6050.hpp"
+#include "engine/stance/stance.hpp"
+#include "engine/ins/strapdown.hpp"
+#include "engine/ins/time_step.hpp"
 
 namespace pdr::engine {
 
@@ -79,8 +79,8 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
         integrate_step(nav, C_nb, imu[k].b_f, dt, settings_.gravity);                   // eqs. (6)-(8)
       }
       // The measurement: at rest the foot does not move. A filter would form the ZUPT residual
-      // here (zupt_selection, engine/measurements.hpp) and feed dx back with the error-state
-      // signs of engine/error_state.hpp; this template takes the measurement as exact.
+      // here (zupt_selection, engine/filters/measurements.hpp) and feed dx back with the error-state
+      // signs of engine/filters/error_state.hpp; this template takes the measurement as exact.
       if (out.diag.stance[k]) {
         nav.n_vel.setZero();
         nav.n_pos = n_pos_before;

@@ -27,8 +27,8 @@
 #include <vector>
 
 #include "engine/algorithm.hpp"
-#include "engine/ekf.hpp"
-#include "engine/stance.hpp"
+#include "engine/filters/ekf.hpp"
+#include "engine/stance/stance.hpp"
 
 namespace pdr::engine {
 

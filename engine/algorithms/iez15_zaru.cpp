@@ -1,5 +1,5 @@
 // 15IEZ+ZARU (Table I): 15-state EKF with gyro and accel biases, ZUPT+ZARU (eq. 29), eq. (5).
-#include "engine/iez_filter.hpp"
+#include "engine/filters/iez_filter.hpp"
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_15iez_zaru() {

@@ -1,5 +1,5 @@
 // 15IEZ+ZARU+MAD (Table I): 15-state EKF, ZUPT+ZARU, Madgwick orientation on bias-corrected rates.
-#include "engine/iez_filter.hpp"
+#include "engine/filters/iez_filter.hpp"
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_15iez_zaru_mad() {

@@ -1,5 +1,5 @@
 // 15IEZ+ZARU+RTS: 15IEZ+ZARU with the fixed-interval RTS smoother after the forward pass (offline).
-#include "engine/iez_filter.hpp"
+#include "engine/filters/iez_filter.hpp"
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_15iez_zaru_rts() {

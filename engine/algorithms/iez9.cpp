@@ -1,5 +1,5 @@
 // 9IEZ (Table I): 9-state EKF, ZUPT, orientation by eq. (5). Reference-exact (docs/methods/iez-filters.md s5).
-#include "engine/iez_filter.hpp"
+#include "engine/filters/iez_filter.hpp"
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_9iez() {

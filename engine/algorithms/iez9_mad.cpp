@@ -1,5 +1,5 @@
 // 9IEZ+MAD (Table I): 9-state EKF, ZUPT, Madgwick orientation (eq. 26, docs/methods/madgwick.md s2).
-#include "engine/iez_filter.hpp"
+#include "engine/filters/iez_filter.hpp"
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_9iez_mad() {

@@ -1,5 +1,5 @@
 // 9IEZ+RTS: 9IEZ with the fixed-interval RTS smoother after the forward pass (offline).
-#include "engine/iez_filter.hpp"
+#include "engine/filters/iez_filter.hpp"
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_9iez_rts() {

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "engine/algorithm.hpp"
-#include "engine/pyshoe_ins.hpp"
-#include "engine/stance.hpp"
+#include "engine/filters/pyshoe_ins.hpp"
+#include "engine/stance/stance.hpp"
 
 namespace pdr::engine {
 

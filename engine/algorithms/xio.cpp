@@ -1,13 +1,13 @@
 // XIO: x-io Technologies' Gait-Tracking method (AHRS with acceleration rejection, moving
 // detection from the Earth acceleration with margins, per-period linear velocity drift removal),
-// exactly as docs/methods/xio-gait-tracking.md describes it (engine/xio_gait_tracking.hpp). Positions are in
+// exactly as docs/methods/xio-gait-tracking.md describes it (engine/filters/xio_gait_tracking.hpp). Positions are in
 // the AHRS's NWU frame (x North, y West, z Up, heading 0 at the end of initialisation).
 #include <Eigen/Geometry>
 #include <cmath>
 
 #include "engine/algorithm.hpp"
-#include "engine/mpu6050.hpp"
-#include "engine/xio_gait_tracking.hpp"
+#include "engine/ins/mpu6050.hpp"
+#include "engine/filters/xio_gait_tracking.hpp"
 
 namespace pdr::engine {
 

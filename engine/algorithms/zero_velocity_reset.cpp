@@ -3,11 +3,11 @@
 // docs/adding-an-algorithm.md: one file like this plus one line in engine/registry.cpp.
 #include <string>
 
-#include "engine/alignment.hpp"
+#include "engine/ins/alignment.hpp"
 #include "engine/algorithm.hpp"
-#include "engine/mpu6050.hpp"
-#include "engine/stance.hpp"
-#include "engine/strapdown.hpp"
+#include "engine/ins/mpu6050.hpp"
+#include "engine/stance/stance.hpp"
+#include "engine/ins/strapdown.hpp"
 
 namespace pdr::engine {
 

@@ -18,11 +18,11 @@
 #include <optional>
 #include <string>
 
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
-#include "engine/zv_detectors.hpp"
+#include "engine/stance/zv_detectors.hpp"
 #include "experiments/config.hpp"
 #include "experiments/heap.hpp"
 #include "experiments/results.hpp"

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "datasets/loader.hpp"
-#include "datasets/plausibility.hpp"
+#include "datasets/formats/loader.hpp"
+#include "datasets/formats/plausibility.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/format_file.hpp"
@@ -42,7 +42,7 @@ int run_bench(const BenchOptions& o) {
     std::cerr << "pdrbench: warning: " << note << "\n";
   for (const auto& s : o.settings) experiments::apply_assignment(*algorithm, s, &rec.scalars);
   const auto input = datasets::run_input(rec);
-  // The same plausibility check as walk and the sweep (datasets/plausibility.hpp): the cause
+  // The same plausibility check as walk and the sweep (datasets/formats/plausibility.hpp): the cause
   // (no gravity, a unit mix-up) rather than the filter's symptom.
   const auto plausible = datasets::assess_plausibility(rec.samples);
   for (const auto& w : plausible.warnings) std::cerr << "pdrbench: warning: " << o.file << ": " << w << "\n";

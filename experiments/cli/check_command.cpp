@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "datasets/csv_text.hpp"
+#include "datasets/formats/csv_text.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/gate.hpp"
 #include "experiments/results.hpp"

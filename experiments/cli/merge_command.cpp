@@ -3,7 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "datasets/csv_text.hpp"
+#include "datasets/formats/csv_text.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/results.hpp"
 #include "reports/atomic_file.hpp"

@@ -5,7 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "experiments/signature.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"

@@ -1,7 +1,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "datasets/iez_csv.hpp"
+#include "datasets/formats/iez_csv.hpp"
 #include "datasets/sim/sim_writer.hpp"
 #include "reports/atomic_file.hpp"
 #include "experiments/cli/commands.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "datasets/input_error.hpp"
-#include "datasets/number_list.hpp"
+#include "datasets/formats/number_list.hpp"
 #include "experiments/cli/commands.hpp"
 #include "stats/nonparametric.hpp"
 #include "stats/shapiro_wilk.hpp"

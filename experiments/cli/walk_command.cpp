@@ -2,7 +2,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "engine/madgwick.hpp"
+#include "engine/ins/madgwick.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/dataset_catalog.hpp"

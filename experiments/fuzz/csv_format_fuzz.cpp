@@ -1,10 +1,10 @@
-// libFuzzer target: the generic column-mapping reader (datasets/csv_format.hpp) with the SI and
+// libFuzzer target: the generic column-mapping reader (datasets/formats/csv_format.hpp) with the SI and
 // x-io layouts and with format detection; every algorithm runs on what parses, with the
 // recorded timestamps and with the fixed step.
 #include <cstdint>
 #include <string>
 
-#include "datasets/csv_format.hpp"
+#include "datasets/formats/csv_format.hpp"
 #include "datasets/input_error.hpp"
 #include "experiments/fuzz/fuzz_support.hpp"
 

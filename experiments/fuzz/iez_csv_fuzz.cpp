@@ -1,10 +1,10 @@
-// libFuzzer target: the prototype's CSV, read both ways (datasets/iez_csv.hpp rows of counts and
+// libFuzzer target: the prototype's CSV, read both ways (datasets/formats/iez_csv.hpp rows of counts and
 // the loader's iez_format); the two must agree, and every algorithm runs on what parses.
 #include <cstdint>
 #include <string>
 
-#include "datasets/csv_format.hpp"
-#include "datasets/iez_csv.hpp"
+#include "datasets/formats/csv_format.hpp"
+#include "datasets/formats/iez_csv.hpp"
 #include "datasets/input_error.hpp"
 #include "experiments/fuzz/fuzz_support.hpp"
 

@@ -1,5 +1,5 @@
-// libFuzzer target: MAT v5 bytes through libmatio (datasets/mat_file.hpp) and the PyShoe trial
-// loader (datasets/pyshoe_vicon.hpp). libmatio reads files, so each input is written to one
+// libFuzzer target: MAT v5 bytes through libmatio (datasets/formats/mat_file.hpp) and the PyShoe trial
+// loader (datasets/formats/pyshoe_vicon.hpp). libmatio reads files, so each input is written to one
 // temporary file first. Anything refused must be an InputError; anything accepted must satisfy
 // the loader's contract and run every algorithm, PYSHOE also on its stored labels.
 #include <unistd.h>
@@ -9,8 +9,8 @@
 #include <string>
 
 #include "datasets/input_error.hpp"
-#include "datasets/mat_file.hpp"
-#include "datasets/pyshoe_vicon.hpp"
+#include "datasets/formats/mat_file.hpp"
+#include "datasets/formats/pyshoe_vicon.hpp"
 #include "engine/registry.hpp"
 #include "experiments/fuzz/fuzz_support.hpp"
 

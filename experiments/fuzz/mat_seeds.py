@@ -6,7 +6,7 @@ repository (the trials are not the project's to commit):
 
 Each trial is shortened to its first 400 samples (every per-sample variable sliced, the others
 kept) so one run of every algorithm stays fast, and written as MAT v5 plain and compressed
-(MathWorks' "MAT-File Format", the layout datasets/mat_layout.hpp checks). From
+(MathWorks' "MAT-File Format", the layout datasets/formats/mat_layout.hpp checks). From
 each file: truncations (60 %, inside the last variables, 8 bytes short, inside a tag), the
 header of `imu` claiming one more row, and single-byte flips at random offsets.
 """

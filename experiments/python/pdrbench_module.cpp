@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "datasets/input_error.hpp"
-#include "datasets/timestamps.hpp"
+#include "datasets/formats/timestamps.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
-#include "engine/madgwick.hpp"
+#include "engine/ins/madgwick.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/config.hpp"

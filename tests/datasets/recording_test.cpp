@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 
 using namespace pdr::datasets;
 

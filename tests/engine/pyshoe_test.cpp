@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "datasets/pyshoe_vicon.hpp"
+#include "datasets/formats/pyshoe_vicon.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
-#include "engine/pyshoe_ins.hpp"
-#include "engine/pyshoe_metrics.hpp"
+#include "engine/filters/pyshoe_ins.hpp"
+#include "engine/metrics/pyshoe_metrics.hpp"
 #include "engine/registry.hpp"
-#include "engine/stance.hpp"
+#include "engine/stance/stance.hpp"
 #include "tests/support/shared_data.hpp"
 #include "tests/support/truth_errors.hpp"
 

@@ -11,8 +11,8 @@
 
 #include "datasets/sim/foot_motion.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
-#include "engine/metrics.hpp"
-#include "engine/stance.hpp"
+#include "engine/metrics/walk_metrics.hpp"
+#include "engine/stance/stance.hpp"
 #include "support/synthetic_walk.hpp"
 
 using namespace pdr::engine;

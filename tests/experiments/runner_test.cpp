@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/walk.hpp"

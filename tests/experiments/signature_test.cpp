@@ -4,7 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "datasets/loader.hpp"
+#include "datasets/formats/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
 #include "support/shared_data.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/xio_gait_tracking.hpp"
+#include "engine/filters/xio_gait_tracking.hpp"
 #include "support/shared_data.hpp"
 
 namespace pdr::test {

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "datasets/sim/sim_writer.hpp"
-#include "engine/metrics.hpp"
+#include "engine/metrics/walk_metrics.hpp"
 #include "engine/registry.hpp"
 
 using namespace pdr::datasets::sim;

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "datasets/loader.hpp"
-#include "engine/gaitmap_zupt_detector.hpp"
+#include "datasets/formats/loader.hpp"
+#include "engine/stance/gaitmap_detector.hpp"
 #include "engine/registry.hpp"
 #include "tests/support/shared_data.hpp"
 #include "tests/support/synthetic_walk.hpp"

@@ -3,8 +3,8 @@
 // sample), so its trajectory is the reference method's bit for bit.
 #include <catch2/catch.hpp>
 
-#include "datasets/loader.hpp"
-#include "engine/mpu6050.hpp"
+#include "datasets/formats/loader.hpp"
+#include "engine/ins/mpu6050.hpp"
 #include "engine/registry.hpp"
 #include "support/xio_walk.hpp"
 

@@ -79,7 +79,7 @@ def test_gaitmap_arrays_run_at_their_own_204_8_hz():
     arrays = pdrbench.Recording(walk.t, walk.accel, walk.gyro)
     # t = sample / 204.8 Hz, so every step is 1 / 204.8 s = 5 / 1024 s, exact in binary
     assert arrays.rate_hz == 204.8
-    # with the format's own alignment span and window (datasets/field_datasets.cpp), the same walk
+    # with the format's own alignment span and window (datasets/formats/catalog_formats.cpp), the same walk
     spans = {"alignment.seconds": 0.6, "stance.window_s": 0.1}
     a, b = pdrbench.run("15IEZ+ZARU+RTS", walk), pdrbench.run("15IEZ+ZARU+RTS", arrays, **spans)
     assert b.parameters["dt"] == 1 / 204.8
