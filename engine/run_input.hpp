@@ -21,7 +21,7 @@ using StanceLabelSet = std::map<std::string, std::vector<std::uint8_t>>;
 struct RecordingFacts {
   std::optional<double> nominal_dt_s;   ///< the nominal (or fixed) step [s]
   std::optional<bool> use_timestamps;   ///< integrate over the recorded steps imu[k].t_s
-  std::optional<double> alignment_s;    ///< the leading rest to level the attitude on [s]
+  std::optional<double> alignment_seconds;    ///< the leading rest to level the attitude on [s]
   bool operator==(const RecordingFacts&) const = default;
 };
 

@@ -354,7 +354,7 @@ engine::RecordingFacts recording_facts(const CsvFormat& f) {
       facts.nominal_dt_s = seconds(key, value);
       if (!(*facts.nominal_dt_s > 0.0)) throw bad(key, value, "a step > 0 s");
     } else if (key == "alignment.seconds") {
-      facts.alignment_s = seconds(key, value);
+      facts.alignment_seconds = seconds(key, value);
     } else if (key == "time.use_timestamps") {
       if (value == "true" || value == "1") facts.use_timestamps = true;
       else if (value == "false" || value == "0") facts.use_timestamps = false;

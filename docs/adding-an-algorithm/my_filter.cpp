@@ -47,7 +47,7 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
     TimeStepSettings time = kDefaultTimeSteps;
     time.use_timestamps = in.facts.use_timestamps.value_or(time.use_timestamps);
     AlignmentSettings alignment = settings_.alignment;
-    if (in.facts.alignment_s) alignment.samples = samples_in(*in.facts.alignment_s, dt_s);
+    if (in.facts.alignment_seconds) alignment.samples = samples_in(*in.facts.alignment_seconds, dt_s);
     if (alignment.samples < 1 || imu.size() <= static_cast<std::size_t>(alignment.samples)) {
       out.diag.failure = "too few samples for an alignment of " + std::to_string(alignment.samples) + " samples";
       return out;

@@ -131,7 +131,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
     if (std::isnan(x.floor_height)) {
       x.floor_height = nav.n_pos.z();  // the first stance defines the floor
     } else {
-      update(level_floor_selection<L>(nav.n_pos.z() - x.floor_height, s.sigma_floor));
+      update(level_floor_selection<L>(nav.n_pos.z() - x.floor_height, s.floor_sigma));
     }
   }
   if (c.orientation == Orientation::kMadgwick && s.madgwick.feedback) x.q = C_nb_to_quat(nav.C_nb);
@@ -273,7 +273,7 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
 
 RunResult run_iez(const RunInput& in, const IezSettings& given, int states, Orientation orientation) {
   IezSettings s = given;  // durations in seconds become samples at the nominal rate
-  if (s.alignment_s > 0.0) s.alignment.samples = samples_in(s.alignment_s, s.dt);
+  if (s.alignment_seconds > 0.0) s.alignment.samples = samples_in(s.alignment_seconds, s.dt);
   if (s.fault.alignment_shortfall != 0.0) {
     s.alignment.samples -= samples_in(s.fault.alignment_shortfall, s.dt);
     if (s.alignment.samples < 1) {

@@ -19,7 +19,7 @@ struct IezSettings {
   StanceSettings stance = kDefaultStance;  ///< the detector component (engine/stance/stance.hpp)
   double dt = 0.01;               ///< fixed integration step [s] (reference semantics); the nominal step with time.use_timestamps
   TimeStepSettings time = kDefaultTimeSteps;  ///< integrate with the recorded timestamps (time_step.hpp)
-  double alignment_s = 0.0;       ///< alignment length [s] when > 0, replaces alignment.samples at the nominal rate
+  double alignment_seconds = 0.0;       ///< alignment length [s] when > 0, replaces alignment.samples at the nominal rate
   double gravity = kReferenceGravity;  ///< [m/s^2]
   double sigma_gyro = 0.01;       ///< attitude process noise, Q = (sigma dt)^2 [rad/s]
   double sigma_accel = 0.1;       ///< velocity process noise, Q = (sigma dt)^2 [m/s^2]
@@ -34,7 +34,7 @@ struct IezSettings {
   MadgwickSettings madgwick = kDefaultMadgwick;
   bool smoother_rts = false;  ///< offline: fixed-interval RTS smoothing after the forward pass (rts_smoother.hpp)
   bool floor_level = false;   ///< level floor: at every stance the height equals the first stance's (measurements.hpp)
-  double sigma_floor = 0.01;  ///< level-floor noise [m] (a centimetre of foot-flat height repeatability; not tuned)
+  double floor_sigma = 0.01;  ///< level-floor noise [m] (a centimetre of foot-flat height repeatability; not tuned)
   FaultSettings fault = kNoFaults;  ///< injected faults for testing the CI gate (fault_injection.hpp); none by default
 };
 inline constexpr IezSettings kDefaultIez{};
@@ -47,7 +47,7 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"alignment.gyro_bias_from_rest", "bool", 1.0, "initial gyro bias = mean rate at rest"}, s.alignment.gyro_bias_from_rest);
   visit_parameters(s.stance, f);
   f(ParameterInfo{"dt", "s", 1.0, "fixed integration step (nominal step with time.use_timestamps)"}, s.dt);
-  f(ParameterInfo{"alignment.seconds", "s", 1.0, "alignment length when > 0 (replaces alignment.samples)"}, s.alignment_s);
+  f(ParameterInfo{"alignment.seconds", "s", 1.0, "alignment length when > 0 (replaces alignment.samples)"}, s.alignment_seconds);
   f(ParameterInfo{"time.use_timestamps", "bool", 1.0, "integrate over the recorded steps instead of dt"}, s.time.use_timestamps);
   f(ParameterInfo{"time.bad_step_policy", "code", 1.0, "step <= 0: 0 drop sample, 1 nominal dt, 2 fail"}, s.time.bad_step_policy);
   f(ParameterInfo{"time.gap_steps", "steps", 1.0, "a step longer than this many nominal steps is a gap"}, s.time.gap_steps);
@@ -65,7 +65,7 @@ void visit_parameters(IezSettings& s, F&& f) {
   f(ParameterInfo{"madgwick.feedback", "bool", 1.0, "feed EKF attitude corrections into Madgwick"}, s.madgwick.feedback);
   f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"}, s.smoother_rts);
   f(ParameterInfo{"floor.level", "bool", 1.0, "level floor: stance height = first stance height (flat floors only)"}, s.floor_level);
-  f(ParameterInfo{"floor.sigma", "m", 1.0, "level-floor measurement noise"}, s.sigma_floor);
+  f(ParameterInfo{"floor.sigma", "m", 1.0, "level-floor measurement noise"}, s.floor_sigma);
   visit_parameters(s.fault, f);
 }
 

@@ -45,7 +45,7 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
   switch (s.detector) {
     case StanceDetectorKind::kPaper: {
       StanceDetectorSettings p = s.paper;
-      if (s.paper_window_s > 0.0) p.window = samples_in(s.paper_window_s, dt);
+      if (s.window_s > 0.0) p.window = samples_in(s.window_s, dt);
       out.stance = detect_stance(in.imu, p);
       break;
     }

@@ -42,7 +42,7 @@ struct ParameterText {
 struct StanceSettings {
   StanceDetectorKind detector = StanceDetectorKind::kPaper;
   StanceDetectorSettings paper = kDefaultStanceDetector;  ///< eqs. (27)-(28)
-  double paper_window_s = 0.0;  ///< paper window [s] when > 0, replaces paper.window at the step dt
+  double window_s = 0.0;  ///< paper window [s] when > 0, replaces paper.window at the step dt
   int lrt_window = 5;           ///< W of PyShoe's detectors [samples] (docs/methods/pyshoe.md s5)
   double threshold = 0.0;       ///< G in the detector's unit (kStanceThresholdUnits); 0 = default
   double shoe_sigma_a = 0.00098;       ///< SHOE accelerometer noise [m/s^2] (docs/methods/pyshoe.md s4.1)
@@ -70,7 +70,7 @@ void visit_parameters(StanceSettings& s, F&& f) {
   det.choices = names;
   f(det, s.detector);
   visit_parameters(s.paper, f);
-  f(ParameterInfo{"stance.window_s", "s", 1.0, "paper detector window when > 0 (replaces stance.window)"}, s.paper_window_s);
+  f(ParameterInfo{"stance.window_s", "s", 1.0, "paper detector window when > 0 (replaces stance.window)"}, s.window_s);
   f(ParameterInfo{"stance.lrt_window", "samples", 1.0, "window W of shoe, ared, amvd, mbgtd, vicon"}, s.lrt_window);
   ParameterInfo g{"stance.threshold", "detector unit", 1.0,
                   "G of shoe [1], ared [rad^2/s^2], amvd [m^2/s^4], mbgtd [m/s^2], vicon [m/s], gaitmap [1] (its inactive_signal_threshold, default 2310129700); stance if below; 0 = default; or a recording value (e.g. G_shoe_opt)"};

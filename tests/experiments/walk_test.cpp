@@ -157,5 +157,5 @@ TEST_CASE("walk: a new algorithm gets the recording's step, timestamps and align
   REQUIRE(experiments::run_walk(a, rec, "rest.csv", "xio").failure.empty());
   CHECK(a.seen.nominal_dt_s == std::optional<double>(0.0025));
   CHECK(a.seen.use_timestamps == std::optional<bool>(true));
-  CHECK(a.seen.alignment_s == std::optional<double>(2.0));
+  CHECK(a.seen.alignment_seconds == std::optional<double>(2.0));
 }

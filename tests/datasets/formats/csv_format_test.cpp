@@ -200,11 +200,11 @@ TEST_CASE("A format's step, timestamps and alignment become the recording's fact
   REQUIRE(xio.nominal_dt_s);
   CHECK(*xio.nominal_dt_s == 0.0025);  // its settings' dt, the 400 Hz of the NGIMU
   CHECK(xio.use_timestamps == std::optional<bool>(true));
-  CHECK(xio.alignment_s == std::optional<double>(2.0));
+  CHECK(xio.alignment_seconds == std::optional<double>(2.0));
   const auto iez = recording_facts(iez_format(1));  // no settings: the nominal rate's step, nothing else said
   CHECK(iez.nominal_dt_s == std::optional<double>(1.0 / 100.0));
   CHECK_FALSE(iez.use_timestamps);
-  CHECK_FALSE(iez.alignment_s);
+  CHECK_FALSE(iez.alignment_seconds);
   CsvFormat bad = si_format();
   bad.name = "mine";
   bad.algorithm_settings = {{"time.use_timestamps", "yes"}};
