@@ -23,7 +23,7 @@
 #include "experiments/progress.hpp"
 #include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
-#include "experiments/truth_metrics.hpp"
+#include "experiments/pyshoe_truth.hpp"
 #include "reports/build_info.hpp"
 #include "reports/tables.hpp"
 

@@ -39,7 +39,7 @@ struct RunOptions {
 };
 
 /// Runs the jobs of the shard and returns their walk records (with downsampled trajectories)
-/// and provenance; statistics are left to compute_statistics (experiments/results.hpp).
+/// and provenance; statistics are left to compute_statistics (experiments/sweep_statistics.hpp).
 reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o);
 
 /// The parts of SweepResults that come from the config alone (algorithms, configurations,

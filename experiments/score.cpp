@@ -1,6 +1,6 @@
 #include "experiments/score.hpp"
 
-#include "experiments/truth_metrics.hpp"
+#include "experiments/pyshoe_truth.hpp"
 
 namespace pdr::experiments {
 

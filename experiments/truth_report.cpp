@@ -5,7 +5,7 @@
 #include <variant>
 
 #include "engine/metrics/walk_metrics.hpp"
-#include "experiments/truth_metrics.hpp"
+#include "experiments/pyshoe_truth.hpp"
 
 namespace pdr::experiments {
 

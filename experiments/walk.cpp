@@ -13,7 +13,7 @@
 #include "experiments/algorithm_config.hpp"
 #include "experiments/algorithm_params.hpp"
 #include "experiments/format_file.hpp"
-#include "experiments/truth_metrics.hpp"
+#include "experiments/pyshoe_truth.hpp"
 #include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 

@@ -25,7 +25,7 @@
 #include "engine/stance/zv_detectors.hpp"
 #include "experiments/config.hpp"
 #include "experiments/heap.hpp"
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 #include "experiments/runner.hpp"
 #include "reports/outputs.hpp"
 

@@ -11,7 +11,7 @@
 #include "datasets/formats/csv_text.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/gate.hpp"
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 #include "reports/results_json.hpp"
 #include "reports/tables.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "datasets/formats/csv_text.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 #include "reports/atomic_file.hpp"
 #include "reports/outputs.hpp"
 #include "reports/results_json.hpp"

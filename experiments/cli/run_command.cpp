@@ -8,7 +8,7 @@
 #include "experiments/config.hpp"
 #include "experiments/dataset_catalog.hpp"
 #include "experiments/interrupt.hpp"
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/shipped_configs.hpp"
 #include "reports/atomic_file.hpp"

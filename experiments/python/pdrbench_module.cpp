@@ -26,7 +26,7 @@
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/config.hpp"
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/walk.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 
 using pdr::experiments::GateSettings;
 using pdr::experiments::GateTest;

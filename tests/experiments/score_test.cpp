@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "experiments/truth_metrics.hpp"
+#include "experiments/pyshoe_truth.hpp"
 
 using namespace pdr;
 

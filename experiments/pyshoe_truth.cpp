@@ -1,4 +1,4 @@
-#include "experiments/truth_metrics.hpp"
+#include "experiments/pyshoe_truth.hpp"
 
 namespace pdr::experiments {
 

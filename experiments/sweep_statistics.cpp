@@ -1,4 +1,4 @@
-#include "experiments/results.hpp"
+#include "experiments/sweep_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
