@@ -38,7 +38,8 @@ void update(EVP_MD_CTX* ctx, const void* data, std::size_t n) {
 std::string finish(EVP_MD_CTX* ctx) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
   unsigned int len = 0;
-  if (EVP_DigestFinal_ex(ctx, md.data(), &len) != 1 || len != 32) throw std::runtime_error("OpenSSL: SHA-256 final failed");
+  if (EVP_DigestFinal_ex(ctx, md.data(), &len) != 1 || len != 32)
+    throw std::runtime_error("OpenSSL: SHA-256 final failed");
   static const char* const kHex = "0123456789abcdef";
   std::string out;
   out.reserve(64);
@@ -72,7 +73,8 @@ FileDigest sha256_file(const std::string& path) {
   struct stat st {};
   if (::fstat(f.fd, &st) != 0) throw InputError(path, 0, std::string("cannot stat: ") + std::strerror(errno));
   // Only regular files: a folder's read() fails, a FIFO or device never ends.
-  if (!S_ISREG(st.st_mode)) throw InputError(path, 0, S_ISDIR(st.st_mode) ? "is a folder, not a file" : "is not a regular file");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path, 0, S_ISDIR(st.st_mode) ? "is a folder, not a file" : "is not a regular file");
   const auto ctx = start();
   std::vector<char> chunk(std::size_t{1} << 20);  // 1 MiB: few system calls, little memory
   FileDigest out;

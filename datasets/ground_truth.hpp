@@ -13,18 +13,18 @@ namespace pdr::datasets {
 
 /// Motion capture or similar: positions with their own timestamps.
 struct TrajectoryTruth {
-  std::vector<double> t_s;            ///< [s], on the IMU's clock
-  std::vector<engine::Vec3> pos_m;    ///< [m], the truth's own frame
-  bool per_imu_sample = false;        ///< sample k belongs to IMU sample k (same length)
-  bool z_up = true;                   ///< the frame's z axis points up
-  bool left_handed = false;           ///< mirror image of a right-handed frame (PyShoe's VICON: negate y to compare)
-  std::string frame;                  ///< e.g. "VICON room frame, z up"
+  std::vector<double> t_s;          ///< [s], on the IMU's clock
+  std::vector<engine::Vec3> pos_m;  ///< [m], the truth's own frame
+  bool per_imu_sample = false;      ///< sample k belongs to IMU sample k (same length)
+  bool z_up = true;                 ///< the frame's z axis points up
+  bool left_handed = false;         ///< mirror image of a right-handed frame (PyShoe's VICON: negate y to compare)
+  std::string frame;                ///< e.g. "VICON room frame, z up"
 };
 
 /// Measured floor positions of the instrumented foot's footfalls, one per stride number.
 struct FootstepTruth {
-  std::vector<int> stride;            ///< stride numbers, consecutive from the first
-  std::vector<engine::Vec3> pos_m;    ///< [m] (z 0 on a flat floor)
+  std::vector<int> stride;          ///< stride numbers, consecutive from the first
+  std::vector<engine::Vec3> pos_m;  ///< [m] (z 0 on a flat floor)
   std::string frame;
 };
 

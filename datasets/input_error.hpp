@@ -8,7 +8,9 @@ namespace pdr::datasets {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::size_t line, std::string problem)
-      : std::runtime_error(format(file, line, problem)), file_(std::move(file)), line_(line),
+      : std::runtime_error(format(file, line, problem)),
+        file_(std::move(file)),
+        line_(line),
         problem_(std::move(problem)) {}
   const std::string& file() const { return file_; }
   std::size_t line() const { return line_; }  ///< 1-based; 0 when the problem is the whole file

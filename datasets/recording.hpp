@@ -31,7 +31,7 @@ struct Recording {
   engine::ImuSeries samples;                  ///< SI, timestamps kept [s]
   ClipCounts clipped;
   std::optional<double> true_length_m;  ///< D_T of eq. (30)-(31), when the truth gives one
-  GroundTruth truth;            ///< what the dataset knows of the true motion (monostate: nothing)
+  GroundTruth truth;                    ///< what the dataset knows of the true motion (monostate: nothing)
   /// Per-sample stance labels stored with the recording, by variable name (e.g. PyShoe's
   /// `zv_shoe_opt`, a CSV column), 1 = at rest; each as long as `samples`.
   std::map<std::string, std::vector<std::uint8_t>> labels;
@@ -56,7 +56,8 @@ inline engine::RunInput run_input(const Recording& r) {
   engine::RunInput in(r.samples);
   in.labels = &r.labels;
   in.facts = r.facts;
-  if (const auto* t = std::get_if<TrajectoryTruth>(&r.truth); t && t->per_imu_sample && t->pos_m.size() == r.samples.size())
+  if (const auto* t = std::get_if<TrajectoryTruth>(&r.truth);
+      t && t->per_imu_sample && t->pos_m.size() == r.samples.size())
     in.truth_pos = &t->pos_m;
   return in;
 }

@@ -18,19 +18,19 @@ namespace pdr::engine {
 struct RunDiagnostics {
   std::vector<std::uint8_t> stance;  ///< detector output per sample (1 = at rest)
   std::size_t stance_samples = 0;
-  std::size_t updates = 0;           ///< measurement updates applied
-  std::vector<Vec3> n_vel;           ///< velocity per sample, navigation frame [m/s] (IEZ filters)
-  std::vector<Vec3> b_gyro;          ///< gyro-bias estimate per sample [rad/s]
-  std::vector<Vec3> b_accel;         ///< accelerometer-bias estimate per sample [m/s^2]
-  std::vector<double> P_trace;       ///< trace of the error covariance per sample
+  std::size_t updates = 0;      ///< measurement updates applied
+  std::vector<Vec3> n_vel;      ///< velocity per sample, navigation frame [m/s] (IEZ filters)
+  std::vector<Vec3> b_gyro;     ///< gyro-bias estimate per sample [rad/s]
+  std::vector<Vec3> b_accel;    ///< accelerometer-bias estimate per sample [m/s^2]
+  std::vector<double> P_trace;  ///< trace of the error covariance per sample
   /// Attitude per sample, body to navigation frame (n_v = C_nb[k] b_v), in the frame of n_pos; a
   /// smoother's is the smoothed one, XIO's its AHRS's; the last equals RunResult::C_nb_final.
   std::vector<Mat3> C_nb;
-  std::string failure;               ///< empty when the run succeeded
+  std::string failure;  ///< empty when the run succeeded
 };
 
 struct RunResult {
-  std::vector<Vec3> n_pos;           ///< position per sample, navigation frame [m], p_0 = 0
+  std::vector<Vec3> n_pos;  ///< position per sample, navigation frame [m], p_0 = 0
   Mat3 C_nb_final = Mat3::Identity();
   RunDiagnostics diag;
   bool ok() const { return diag.failure.empty(); }
@@ -95,8 +95,10 @@ class AlgorithmWith : public Algorithm {
     Settings copy = settings_;
     visit_parameters(copy, [&](ParameterInfo info, auto& value) {
       using T = std::decay_t<decltype(value)>;
-      if constexpr (std::is_arithmetic_v<T>) info.value_si = static_cast<double>(value);
-      else info.text = parameter_text(value);
+      if constexpr (std::is_arithmetic_v<T>)
+        info.value_si = static_cast<double>(value);
+      else
+        info.text = parameter_text(value);
       out.push_back(std::move(info));
     });
     return out;
@@ -116,9 +118,12 @@ class AlgorithmWith : public Algorithm {
     visit_parameters(settings_, [&](const ParameterInfo& info, auto& value) {
       if (info.key == key) {
         using T = std::decay_t<decltype(value)>;
-        if constexpr (std::is_same_v<T, bool>) value = value_si != 0.0;
-        else if constexpr (std::is_integral_v<T>) value = static_cast<T>(std::lround(value_si));
-        else if constexpr (std::is_floating_point_v<T>) value = value_si;
+        if constexpr (std::is_same_v<T, bool>)
+          value = value_si != 0.0;
+        else if constexpr (std::is_integral_v<T>)
+          value = static_cast<T>(std::lround(value_si));
+        else if constexpr (std::is_floating_point_v<T>)
+          value = value_si;
         found = std::is_arithmetic_v<T>;
       }
     });

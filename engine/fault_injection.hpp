@@ -17,9 +17,16 @@ inline constexpr FaultSettings kNoFaults{};
 
 template <class F>
 void visit_parameters(FaultSettings& s, F&& f) {
-  f(ParameterInfo{"fault.velocity_bias", "m/s", 1.0, "FAULT INJECTION (gate testing; 0 = off): constant error on the navigation-x velocity integrated into position"}, s.velocity_bias);
-  f(ParameterInfo{"fault.step_error", "1", 1.0, "FAULT INJECTION (gate testing; 0 = off): every integration step dt (1 + e), timestamps included"}, s.step_error);
-  f(ParameterInfo{"fault.alignment_shortfall", "s", 1.0, "FAULT INJECTION (gate testing; 0 = off): the alignment window this much shorter than configured"}, s.alignment_shortfall);
+  f(ParameterInfo{"fault.velocity_bias", "m/s", 1.0,
+                  "FAULT INJECTION (gate testing; 0 = off): constant error on the navigation-x velocity integrated "
+                  "into position"},
+    s.velocity_bias);
+  f(ParameterInfo{"fault.step_error", "1", 1.0,
+                  "FAULT INJECTION (gate testing; 0 = off): every integration step dt (1 + e), timestamps included"},
+    s.step_error);
+  f(ParameterInfo{"fault.alignment_shortfall", "s", 1.0,
+                  "FAULT INJECTION (gate testing; 0 = off): the alignment window this much shorter than configured"},
+    s.alignment_shortfall);
 }
 
 }  // namespace pdr::engine

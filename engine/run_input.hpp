@@ -19,9 +19,9 @@ using StanceLabelSet = std::map<std::string, std::vector<std::uint8_t>>;
 /// algorithm reads them whether or not it declares those parameters (docs/adding-an-algorithm.md
 /// s3). Unset: the recording does not say.
 struct RecordingFacts {
-  std::optional<double> nominal_dt_s;   ///< the nominal (or fixed) step [s]
-  std::optional<bool> use_timestamps;   ///< integrate over the recorded steps imu[k].t_s
-  std::optional<double> alignment_seconds;    ///< the leading rest to level the attitude on [s]
+  std::optional<double> nominal_dt_s;       ///< the nominal (or fixed) step [s]
+  std::optional<bool> use_timestamps;       ///< integrate over the recorded steps imu[k].t_s
+  std::optional<double> alignment_seconds;  ///< the leading rest to level the attitude on [s]
   bool operator==(const RecordingFacts&) const = default;
 };
 

@@ -20,7 +20,8 @@ std::unique_ptr<engine::Algorithm> make_algorithm_or_throw(std::string_view id) 
 
 bool names_a_value(std::string_view value) {
   if (value.empty() || !(std::isalpha(static_cast<unsigned char>(value[0])) || value[0] == '_')) return false;
-  return std::all_of(value.begin(), value.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(value.begin(), value.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string_view value,
@@ -30,13 +31,17 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
     if (p.type == engine::ParameterType::kChoice) {
       std::string names;
       for (const auto& c : p.choices) names += (names.empty() ? "" : ", ") + c;
-      if (std::find(p.choices.begin(), p.choices.end(), value) == p.choices.end() || !a.set_text_parameter(p.key, value))
-        throw std::invalid_argument("parameter " + p.key + " is one of " + names + ", got '" + std::string(value) + "'");
+      if (std::find(p.choices.begin(), p.choices.end(), value) == p.choices.end() ||
+          !a.set_text_parameter(p.key, value))
+        throw std::invalid_argument("parameter " + p.key + " is one of " + names + ", got '" + std::string(value) +
+                                    "'");
       return;
     }
     if (p.type == engine::ParameterType::kName) {
       if (!names_a_value(value) || !a.set_text_parameter(p.key, value))
-        throw std::invalid_argument("parameter " + p.key + " needs a variable name (letters, digits, _; at most 63), got '" + std::string(value) + "'");
+        throw std::invalid_argument("parameter " + p.key +
+                                    " needs a variable name (letters, digits, _; at most 63), got '" +
+                                    std::string(value) + "'");
       return;
     }
     double v = 0.0;
@@ -47,21 +52,30 @@ void set_field_parameter(engine::Algorithm& a, std::string_view key, std::string
         std::string have;
         for (const auto& [name, x] : *recording) have += (have.empty() ? "" : ", ") + name;
         throw MissingRecordingValue("parameter " + p.key + " names the recording value '" + std::string(value) +
-                                    "', which the recording does not have (it has: " + (have.empty() ? "none" : have) + ")");
+                                    "', which the recording does not have (it has: " + (have.empty() ? "none" : have) +
+                                    ")");
       }
       v = it->second;
-      if (!(v > 0.0)) throw std::invalid_argument("parameter " + p.key + " from the recording value " + std::string(value) + " must be positive, got " + std::to_string(v));
+      if (!(v > 0.0))
+        throw std::invalid_argument("parameter " + p.key + " from the recording value " + std::string(value) +
+                                    " must be positive, got " + std::to_string(v));
     } else if (p.unit == "bool") {
-      if (value == "true" || value == "1") v = 1.0;
-      else if (value == "false" || value == "0") v = 0.0;
-      else throw std::invalid_argument("parameter " + p.key + " takes true or false, got '" + std::string(value) + "'");
+      if (value == "true" || value == "1")
+        v = 1.0;
+      else if (value == "false" || value == "0")
+        v = 0.0;
+      else
+        throw std::invalid_argument("parameter " + p.key + " takes true or false, got '" + std::string(value) + "'");
     } else {
       const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
       if (ec != std::errc() || ptr != value.data() + value.size() || !std::isfinite(v))
-        throw std::invalid_argument("parameter " + p.key + " needs a number in " + p.unit + ", got '" + std::string(value) + "'");
-      if (v < 0.0) throw std::invalid_argument("parameter " + p.key + " must not be negative, got " + std::string(value));
+        throw std::invalid_argument("parameter " + p.key + " needs a number in " + p.unit + ", got '" +
+                                    std::string(value) + "'");
+      if (v < 0.0)
+        throw std::invalid_argument("parameter " + p.key + " must not be negative, got " + std::string(value));
       if (p.unit == "samples" && (v < 1.0 || v != std::floor(v)))
-        throw std::invalid_argument("parameter " + p.key + " needs a whole number of samples >= 1, got " + std::string(value));
+        throw std::invalid_argument("parameter " + p.key + " needs a whole number of samples >= 1, got " +
+                                    std::string(value));
     }
     a.set_parameter(p.key, v * p.to_si);
     return;
@@ -103,8 +117,8 @@ SettingNotes apply_format_settings(engine::Algorithm& a, const datasets::CsvForm
     // is a typo.
     if (!declares(a, key) && (some_algorithm_declares(key) || is_recording_fact(key))) {
       if (!(is_recording_fact(key) && a.reads_recording_facts()))
-        notes.push_back((format.name.empty() ? std::string("the recording's settings") : "format " + format.name) + ": " + key + " = " + value + " not applied: " + a.id() +
-                        " has no such parameter");
+        notes.push_back((format.name.empty() ? std::string("the recording's settings") : "format " + format.name) +
+                        ": " + key + " = " + value + " not applied: " + a.id() + " has no such parameter");
       continue;
     }
     try {

@@ -95,7 +95,8 @@ AlgorithmParamFile load_algorithm_params(const std::string& path) {
 SettingNotes apply_algorithm_params(engine::Algorithm& a, const AlgorithmParamFile& file) {
   SettingNotes notes;
   for (const auto& p : file.common) {
-    if (has_key(a, p.key)) apply(a, p, file.path);
+    if (has_key(a, p.key))
+      apply(a, p, file.path);
     else  // a recording fact included: the recording's own value reaches an algorithm that reads facts
       notes.push_back("parameter file " + file.path + ":" + std::to_string(p.line) + ": " + p.key + " = " + p.value +
                       " not applied: " + a.id() + " has no such parameter");

@@ -24,11 +24,16 @@ namespace fs = std::filesystem;
 
 const char* dataset_kind_name(DatasetKind k) {
   switch (k) {
-    case DatasetKind::kSimulated: return "simulated";
-    case DatasetKind::kReal: return "real";
-    case DatasetKind::kEmulated: return "emulated";
-    case DatasetKind::kFiles: return "files";
-    case DatasetKind::kCatalog: return "catalog";
+    case DatasetKind::kSimulated:
+      return "simulated";
+    case DatasetKind::kReal:
+      return "real";
+    case DatasetKind::kEmulated:
+      return "emulated";
+    case DatasetKind::kFiles:
+      return "files";
+    case DatasetKind::kCatalog:
+      return "catalog";
   }
   return "?";
 }
@@ -73,9 +78,13 @@ void add_described_files(DatasetSpec& d, const DatasetEntry& e, const std::strin
   const auto found = find_dataset_files(e, data_root);
   if (!found.problems.empty()) {
     const auto& p = found.problems.front();
-    throw datasets::InputError(e.file, p.line, p.text +
-                                                   (e.folder.empty() ? "" : " (the data root is " + data_root +
-                                                       ": set it with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)"));
+    throw datasets::InputError(
+        e.file, p.line,
+        p.text +
+            (e.folder.empty()
+                 ? ""
+                 : " (the data root is " + data_root +
+                       ": set it with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)"));
   }
   for (const auto& f : found.files) d.files.push_back({f.path, f.truth});
 }
@@ -109,8 +118,9 @@ DatasetSpec read_catalog_dataset(const Reader& r, const YAML::Node& n, const std
   auto d = described_dataset(n, std::make_shared<const DatasetEntry>(*e));
   const auto found = find_dataset_files(*e, data_root);
   if (found.files.empty())
-    r.fail(n["name"], "no files of dataset " + name + " in " + found.dir +
-                          " (set the data root with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)");
+    r.fail(n["name"],
+           "no files of dataset " + name + " in " + found.dir +
+               " (set the data root with --data-root DIR or PDR_DATA_ROOT; `pdrbench datasets` lists what is found)");
   add_described_files(d, *e, data_root);
   return d;
 }
@@ -121,7 +131,8 @@ DatasetSpec read_description_dataset(const Reader& r, const YAML::Node& n, const
   auto path = r.as<std::string>(n["description"], "description");
   if (!fs::path(path).is_absolute()) path = (fs::path(r.file()).parent_path() / path).lexically_normal().string();
   std::error_code ec;
-  if (fs::is_directory(path, ec)) r.fail(n["description"], path + " is a folder; description names a dataset description (YAML) file");
+  if (fs::is_directory(path, ec))
+    r.fail(n["description"], path + " is a folder; description names a dataset description (YAML) file");
   if (!fs::is_regular_file(path, ec)) r.fail(n["description"], "dataset description " + path + " does not exist");
   auto e = std::make_shared<const DatasetEntry>(read_dataset_description(path));
   auto d = described_dataset(n, e);
@@ -135,7 +146,10 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
   if (n.IsMap() && n["description"] && !n["kind"]) return read_description_dataset(r, n, data_root);
   DatasetSpec d;
   d.line = Reader::line_of(n);
-  if (!n.IsMap() || !n["kind"]) r.fail(n, "each dataset needs a kind (simulated, real, emulated, files), the name of a catalog dataset or a description file ({description: FILE})");
+  if (!n.IsMap() || !n["kind"])
+    r.fail(n,
+           "each dataset needs a kind (simulated, real, emulated, files), the name of a catalog dataset or a "
+           "description file ({description: FILE})");
   const auto kind = r.as<std::string>(n["kind"], "kind");
   if (kind == "simulated") {
     d.kind = DatasetKind::kSimulated;
@@ -167,7 +181,8 @@ DatasetSpec read_dataset(const Reader& r, const YAML::Node& n, const fs::path& r
                                             (data_dir ? " (from --data)" : " (use --data DIR to point elsewhere)"));
     if (n["true_length"]) d.true_length_m = r.positive(n["true_length"], "true_length [m]");
     // The prototype's walks: the course of the paper's own description (configs/datasets/iez.yaml).
-    else if (const auto* iez = find_dataset("iez")) d.true_length_m = iez->truth.length_m;
+    else if (const auto* iez = find_dataset("iez"))
+      d.true_length_m = iez->truth.length_m;
   } else if (kind == "files") {
     // The keys of a dataset description (dataset_catalog.hpp), relative to the project root, plus
     // `config`: the configuration column its walks appear in; without, a column of its own.
@@ -203,7 +218,8 @@ std::string grid_number(double x) {
 /// `grid: {KEY: [v1, v2, ...]}` or `grid: {KEY: {from: a, to: b, count: n, scale: linear|log}}`:
 /// the values of one parameter, as written (field unit), in order.
 std::pair<std::string, std::vector<std::string>> read_grid(const Reader& r, const YAML::Node& g) {
-  if (!g.IsMap() || g.size() != 1) r.fail(g, "grid must map one parameter to its values: {KEY: [v1, v2]} or {KEY: {from, to, count, scale}}");
+  if (!g.IsMap() || g.size() != 1)
+    r.fail(g, "grid must map one parameter to its values: {KEY: [v1, v2]} or {KEY: {from, to, count, scale}}");
   const auto& kv = *g.begin();
   const auto key = r.as<std::string>(kv.first, "grid: a parameter name");
   std::vector<std::string> values;
@@ -347,7 +363,8 @@ void read_statistics(const Reader& r, const YAML::Node& n, SweepConfig& c) {
       if (e.IsScalar()) {
         const auto set = e.Scalar();
         if (set != "same_algorithm" && set != "same_configuration")
-          r.fail(e, "unknown comparison set '" + set + "' (same_algorithm, same_configuration, or {a: LABEL@CODE, b: LABEL@CODE})");
+          r.fail(e, "unknown comparison set '" + set +
+                        "' (same_algorithm, same_configuration, or {a: LABEL@CODE, b: LABEL@CODE})");
         s.comparison_sets.push_back(set);
         continue;
       }
@@ -376,7 +393,8 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   const Reader r(path, text);
   const YAML::Node root = r.load(text);
   if (!root.IsMap()) r.fail_line(1, "a sweep config is a map with datasets, algorithms, configurations, ...");
-  r.keys(root, "the sweep config", {"name", "description", "datasets", "algorithms", "configurations", "statistics", "outputs"});
+  r.keys(root, "the sweep config",
+         {"name", "description", "datasets", "algorithms", "configurations", "statistics", "outputs"});
   SweepConfig c;
   c.path = path;
   c.text = text;
@@ -385,9 +403,11 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
 
   const auto& confs = root["configurations"];
   const auto& ds = root["datasets"];
-  const bool catalog_only = ds && ds.IsSequence() && std::all_of(ds.begin(), ds.end(), [](const YAML::Node& d) {
-    return d.IsMap() && (((d["name"] || d["description"]) && !d["kind"]) || (d["kind"] && !d["config"] && d["kind"].IsScalar() && d["kind"].Scalar() == "files"));
-  });
+  const bool catalog_only =
+      ds && ds.IsSequence() && std::all_of(ds.begin(), ds.end(), [](const YAML::Node& d) {
+        return d.IsMap() && (((d["name"] || d["description"]) && !d["kind"]) ||
+                             (d["kind"] && !d["config"] && d["kind"].IsScalar() && d["kind"].Scalar() == "files"));
+      });
   if (!confs && !catalog_only) r.fail_line(1, "missing configurations (a list of codes C00 .. C33, or all)");
   if (!confs) {
     // described datasets only: each forms its own column
@@ -395,7 +415,8 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
     for (int a = 0; a < 4; ++a)
       for (int g = 0; g < 4; ++g) c.configurations.push_back({a, g});
   } else {
-    if (!confs.IsSequence() || confs.size() == 0) r.fail(confs, "configurations must be a list of codes C00 .. C33, or all");
+    if (!confs.IsSequence() || confs.size() == 0)
+      r.fail(confs, "configurations must be a list of codes C00 .. C33, or all");
     for (const auto& x : confs) {
       const auto code = r.as<std::string>(x, "configuration");
       const auto rc = engine::parse_config_code(code);
@@ -412,7 +433,8 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
   for (const auto& d : ds) c.datasets.push_back(read_dataset(r, d, proj, data_dir, catalog_root));
 
   const auto& algs = root["algorithms"];
-  if (!algs || !algs.IsSequence() || algs.size() == 0) r.fail(algs ? algs : root, "algorithms must be a non-empty list");
+  if (!algs || !algs.IsSequence() || algs.size() == 0)
+    r.fail(algs ? algs : root, "algorithms must be a non-empty list");
   std::set<std::string> labels;
   for (const auto& a : algs)
     for (auto& spec : read_algorithm(r, a)) {

@@ -25,15 +25,15 @@ const char* dataset_kind_name(DatasetKind k);
 
 struct DatasetSpec {
   DatasetKind kind = DatasetKind::kSimulated;
-  std::size_t line = 0;           ///< where it was declared (for messages)
-  std::vector<int> imus{1};       ///< which IMU of each two-IMU walk
+  std::size_t line = 0;      ///< where it was declared (for messages)
+  std::vector<int> imus{1};  ///< which IMU of each two-IMU walk
   // simulated
-  std::size_t walks = 30;         ///< per configuration
+  std::size_t walks = 30;  ///< per configuration
   std::uint64_t seed = 1;
-  std::string regime = "seed";    ///< "seed" (0.82-0.98 m/s) or "normal" (1.2-1.4 m/s)
-  double length_m = 22.1;         ///< true circuit length D_T [m]
+  std::string regime = "seed";  ///< "seed" (0.82-0.98 m/s) or "normal" (1.2-1.4 m/s)
+  double length_m = 22.1;       ///< true circuit length D_T [m]
   // real and emulated: a folder of prototype files conf-<a1><g1><a2><g2>-*.csv
-  std::string path;               ///< resolved (absolute or relative to the working folder)
+  std::string path;                     ///< resolved (absolute or relative to the working folder)
   std::optional<double> true_length_m;  ///< D_T; else the iez description's course
   bool strict_timestamps = false;       ///< time going back or jumping is an error (run --strict-time)
   // files: listed recordings in any --format layout (e.g. the x-io walks), in the column
@@ -44,16 +44,16 @@ struct DatasetSpec {
     DeclaredTruth truth;  ///< what its description says of its truth (dataset_catalog.hpp)
   };
   std::vector<File> files;
-  std::string format = "auto";            ///< iez, xio, si, auto or a resolved description file
-  engine::RangeConfig config;             ///< files: the configuration column these walks appear in
-  std::string catalog;                    ///< catalog: the dataset's name (its column)
+  std::string format = "auto";                ///< iez, xio, si, auto or a resolved description file
+  engine::RangeConfig config;                 ///< files: the configuration column these walks appear in
+  std::string catalog;                        ///< catalog: the dataset's name (its column)
   std::shared_ptr<const DatasetEntry> entry;  ///< files and catalog: the description
-  int align_stride = 3;                   ///< footstep truth: heading aligned on this stride
+  int align_stride = 3;                       ///< footstep truth: heading aligned on this stride
 };
 
 struct AlgorithmSpec {
-  std::string label;  ///< unique; the table row
-  std::string id;     ///< registered algorithm id
+  std::string label;                                            ///< unique; the table row
+  std::string id;                                               ///< registered algorithm id
   std::vector<std::pair<std::string, std::string>> parameters;  ///< key, value in field units
   std::size_t line = 0;
   std::string grid_base;   ///< expanded from a `grid:`: the entry's own label
@@ -62,14 +62,14 @@ struct AlgorithmSpec {
 };
 
 struct OutputSpec {
-  std::string dir;                     ///< default output folder (relative to the working folder)
+  std::string dir;  ///< default output folder (relative to the working folder)
   bool figures = true;
-  std::size_t trajectory_stride = 5;   ///< keep every n-th sample of each walk for the figures
+  std::size_t trajectory_stride = 5;  ///< keep every n-th sample of each walk for the figures
 };
 
 struct SweepConfig {
-  std::string path;   ///< the YAML file
-  std::string text;   ///< its content (hashed into the provenance)
+  std::string path;  ///< the YAML file
+  std::string text;  ///< its content (hashed into the provenance)
   std::string name;
   std::string description;
   std::vector<DatasetSpec> datasets;
@@ -96,7 +96,8 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& path,
 /// `recording`: the values a parameter may name (stance.threshold: G_shoe_opt); without, such
 /// parameters stay at their defaults. `not_applied`, when given, receives the format's settings
 /// the algorithm has no parameter for (apply_format_settings).
-std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec, const datasets::CsvFormat* format = nullptr,
+std::unique_ptr<engine::Algorithm> build_algorithm(const AlgorithmSpec& spec,
+                                                   const datasets::CsvFormat* format = nullptr,
                                                    const std::map<std::string, double>* recording = nullptr,
                                                    SettingNotes* not_applied = nullptr);
 

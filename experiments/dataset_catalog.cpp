@@ -50,17 +50,21 @@ std::string where(const YamlReader& r, const YAML::Node& n) {
 /// `truth.file`: where each recording's truth file is and how to read it, units converted to SI
 /// factors here (the one place).
 datasets::TruthFileSpec read_truth_file_spec(const YamlReader& r, const YAML::Node& n, bool footsteps) {
-  r.keys(n, "truth.file", {"path", "columns", "time_unit", "time_offset", "position_unit", "delimiter", "skip_lines",
-                           "header", "frame", "left_handed", "z_up"});
+  r.keys(n, "truth.file",
+         {"path", "columns", "time_unit", "time_offset", "position_unit", "delimiter", "skip_lines", "header", "frame",
+          "left_handed", "z_up"});
   datasets::TruthFileSpec s;
   s.kind = footsteps ? datasets::TruthFileKind::kFootsteps : datasets::TruthFileKind::kTrajectory;
   s.pattern = text_of(r, n, "path");
   if (s.pattern.empty() || s.pattern.find('/') != std::string::npos)
     r.fail(n["path"], "truth.file.path is a file name beside each recording, e.g. \"{name}_gt.csv\"");
   const auto& c = n["columns"];
-  if (!c) r.fail(n, footsteps ? "truth.file needs columns: {stride, x, y[, z]}" : "truth.file needs columns: {[t,] x, y, z}");
-  if (footsteps) r.keys(c, "truth.file.columns", {"stride", "x", "y", "z"});
-  else r.keys(c, "truth.file.columns", {"t", "x", "y", "z"});
+  if (!c)
+    r.fail(n, footsteps ? "truth.file needs columns: {stride, x, y[, z]}" : "truth.file needs columns: {[t,] x, y, z}");
+  if (footsteps)
+    r.keys(c, "truth.file.columns", {"stride", "x", "y", "z"});
+  else
+    r.keys(c, "truth.file.columns", {"t", "x", "y", "z"});
   for (const char* axis : {"x", "y"})
     if (!c[axis]) r.fail(c, std::string("truth.file.columns needs ") + axis);
   if (!footsteps && !c["z"]) r.fail(c, "truth.file.columns needs z");
@@ -73,23 +77,32 @@ datasets::TruthFileSpec read_truth_file_spec(const YamlReader& r, const YAML::No
   if (const auto& u = n["time_unit"]) {
     if (!s.time) r.fail(u, "truth.file.time_unit without a time column (columns.t)");
     const auto unit = r.as<std::string>(u, "truth.file.time_unit");
-    if (unit == "s") s.time_scale_s = 1.0;
-    else if (unit == "ms") s.time_scale_s = 1e-3;
-    else if (unit == "us") s.time_scale_s = 1e-6;
-    else r.fail(u, "truth.file.time_unit: unknown unit '" + unit + "' (s, ms, us)");
+    if (unit == "s")
+      s.time_scale_s = 1.0;
+    else if (unit == "ms")
+      s.time_scale_s = 1e-3;
+    else if (unit == "us")
+      s.time_scale_s = 1e-6;
+    else
+      r.fail(u, "truth.file.time_unit: unknown unit '" + unit + "' (s, ms, us)");
   }
   if (const auto& o = n["time_offset"]) {
     if (!s.time) r.fail(o, "truth.file.time_offset without a time column (columns.t)");
     s.time_offset_s = r.as<double>(o, "truth.file.time_offset [s]");
     if (!std::isfinite(s.time_offset_s)) r.fail(o, "truth.file.time_offset must be a finite number of s");
-    if (const auto u = r.unit_comment(o); !u.empty() && u != "s") r.fail(o, "truth.file.time_offset is in s, but the comment says " + u);
+    if (const auto u = r.unit_comment(o); !u.empty() && u != "s")
+      r.fail(o, "truth.file.time_offset is in s, but the comment says " + u);
   }
   if (const auto& u = n["position_unit"]) {
     const auto unit = r.as<std::string>(u, "truth.file.position_unit");
-    if (unit == "m") s.position_scale_m = 1.0;
-    else if (unit == "cm") s.position_scale_m = 1e-2;
-    else if (unit == "mm") s.position_scale_m = 1e-3;
-    else r.fail(u, "truth.file.position_unit: unknown unit '" + unit + "' (m, cm, mm)");
+    if (unit == "m")
+      s.position_scale_m = 1.0;
+    else if (unit == "cm")
+      s.position_scale_m = 1e-2;
+    else if (unit == "mm")
+      s.position_scale_m = 1e-3;
+    else
+      r.fail(u, "truth.file.position_unit: unknown unit '" + unit + "' (m, cm, mm)");
   }
   if (const auto& d = n["delimiter"]) {
     const auto text = r.as<std::string>(d, "truth.file.delimiter");
@@ -110,14 +123,17 @@ datasets::TruthFileSpec read_truth_file_spec(const YamlReader& r, const YAML::No
 
 /// `truth:` of the dataset (`file_level` false) or of one file, over `base`.
 DeclaredTruth read_truth(const YamlReader& r, const YAML::Node& n, DeclaredTruth t, bool file_level) {
-  if (file_level) r.keys(n, "a file's truth", {"closed_loop", "length_m", "source"});
-  else r.keys(n, "truth", {"kind", "source", "align_stride", "closed_loop", "length_m", "file"});
+  if (file_level)
+    r.keys(n, "a file's truth", {"closed_loop", "length_m", "source"});
+  else
+    r.keys(n, "truth", {"kind", "source", "align_stride", "closed_loop", "length_m", "file"});
   t.from = where(r, n);
   if (n["source"]) t.source = r.as<std::string>(n["source"], "truth.source");
   if (n["closed_loop"]) t.closed_loop = r.as<bool>(n["closed_loop"], "truth.closed_loop (true or false)");
   if (const auto& l = n["length_m"]) {
     t.length_m = r.positive(l, "truth.length_m [m]");
-    if (const auto u = r.unit_comment(l); !u.empty() && u != "m") r.fail(l, "truth.length_m is in m, but the comment says " + u);
+    if (const auto u = r.unit_comment(l); !u.empty() && u != "m")
+      r.fail(l, "truth.length_m is in m, but the comment says " + u);
   }
   if (n["kind"]) {
     t.kind = r.as<std::string>(n["kind"], "truth.kind");
@@ -129,7 +145,8 @@ DeclaredTruth read_truth(const YamlReader& r, const YAML::Node& n, DeclaredTruth
   if (t.kind == "length" && !t.length_m) r.fail(n, "a length truth needs length_m (m)");
   if (t.kind == "closed_loop" && !t.closed_loop) t.closed_loop = true;
   if (const auto& f = n["file"]) {
-    if (t.kind != "trajectory" && t.kind != "footsteps") r.fail(f, "truth.file needs kind: trajectory or kind: footsteps");
+    if (t.kind != "trajectory" && t.kind != "footsteps")
+      r.fail(f, "truth.file needs kind: trajectory or kind: footsteps");
     t.file = read_truth_file_spec(r, f, t.kind == "footsteps");
   }
   if (n["align_stride"]) {
@@ -157,7 +174,9 @@ const CatalogFile* pattern_for(const DatasetEntry& e, const std::string& path) {
 /// `checksums:`: each file once, relative to the folder, with its size and a 64-digit SHA-256.
 std::vector<FileChecksum> read_checksums(const YamlReader& r, const YAML::Node& n) {
   if (!n.IsSequence() || n.size() == 0)
-    r.fail(n, "checksums must be a non-empty list of {file, bytes, sha256} (pdrbench datasets --checksums NAME writes it)");
+    r.fail(
+        n,
+        "checksums must be a non-empty list of {file, bytes, sha256} (pdrbench datasets --checksums NAME writes it)");
   std::vector<FileChecksum> out;
   std::map<std::string, std::size_t> first_line;
   for (const auto& c : n) {
@@ -170,16 +189,16 @@ std::vector<FileChecksum> read_checksums(const YamlReader& r, const YAML::Node& 
     const fs::path p(f.file);
     if (f.file.empty() || p.is_absolute() || has_glob(f.file) ||
         std::any_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; }))
-      r.fail(c["file"], "checksums.file '" + f.file + "' must be a path relative to the dataset's folder (no glob, no ..)");
+      r.fail(c["file"],
+             "checksums.file '" + f.file + "' must be a path relative to the dataset's folder (no glob, no ..)");
     f.file = p.lexically_normal().string();
     f.bytes = r.count(c["bytes"], "checksums.bytes (the file's size in bytes)");
     f.sha256 = r.as<std::string>(c["sha256"], "checksums.sha256");
     if (!datasets::is_sha256_hex(f.sha256))
-      r.fail(c["sha256"], "checksums.sha256 of " + f.file + " must be 64 hex digits, got " + std::to_string(f.sha256.size()) +
-                              " characters");
-    std::transform(f.sha256.begin(), f.sha256.end(), f.sha256.begin(), [](char ch) {
-      return static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    });
+      r.fail(c["sha256"], "checksums.sha256 of " + f.file + " must be 64 hex digits, got " +
+                              std::to_string(f.sha256.size()) + " characters");
+    std::transform(f.sha256.begin(), f.sha256.end(), f.sha256.begin(),
+                   [](char ch) { return static_cast<char>(std::tolower(static_cast<unsigned char>(ch))); });
     if (const auto [it, fresh] = first_line.emplace(f.file, f.line); !fresh)
       r.fail(c, "checksums list " + f.file + " twice (first at line " + std::to_string(it->second) + ")");
     out.push_back(std::move(f));
@@ -191,8 +210,8 @@ std::vector<FileChecksum> read_checksums(const YamlReader& r, const YAML::Node& 
 
 DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& root, const std::string& base_dir,
                                    std::initializer_list<const char*> extra) {
-  std::vector<const char*> allowed{"name", "title", "origin", "url", "licence", "citation", "folder", "files", "format",
-                                   "imus", "rate", "floor", "truth", "published", "checksums"};
+  std::vector<const char*> allowed{"name",   "title", "origin", "url",   "licence", "citation",  "folder",   "files",
+                                   "format", "imus",  "rate",   "floor", "truth",   "published", "checksums"};
   allowed.insert(allowed.end(), extra.begin(), extra.end());
   if (!root.IsMap()) r.fail(root, "a dataset description is a map with name, files, format, truth, ...");
   for (const auto& kv : root) {
@@ -254,7 +273,8 @@ DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& root, 
     for (const auto& i : imus) {
       const int v = r.as<int>(i, "imus");
       if (v != 1 && v != 2) r.fail(i, "imus: an IMU is 1 or 2, got " + i.Scalar());
-      if (std::find(e.imus.begin(), e.imus.end(), v) != e.imus.end()) r.fail(i, "imus: IMU " + i.Scalar() + " listed twice");
+      if (std::find(e.imus.begin(), e.imus.end(), v) != e.imus.end())
+        r.fail(i, "imus: IMU " + i.Scalar() + " listed twice");
       e.imus.push_back(v);
     }
   }
@@ -279,7 +299,8 @@ DatasetEntry read_description_node(const YamlReader& r, const YAML::Node& root, 
       if (p["value"]) f.value = r.as<double>(p["value"], "value");
       if (const auto& pf = p["per_file"]) {
         if (!pf.IsMap()) r.fail(pf, "per_file is a map of file name: value");
-        for (const auto& kv : pf) f.per_file[r.as<std::string>(kv.first, "a file name")] = r.as<double>(kv.second, "value");
+        for (const auto& kv : pf)
+          f.per_file[r.as<std::string>(kv.first, "a file name")] = r.as<double>(kv.second, "value");
       }
       if (f.value.has_value() == !f.per_file.empty()) r.fail(p, "a published figure has either value or per_file");
       e.published.push_back(std::move(f));
@@ -357,12 +378,14 @@ const std::vector<DatasetEntry>& dataset_catalog() {
     std::error_code ec;
     if (!fs::is_directory(dirs[i], ec)) {
       const bool cli = i < cli_dirs.size();
-      throw datasets::InputError(dirs[i], 0, std::string(fs::exists(dirs[i], ec) ? "is not a folder" : "does not exist") +
-                                                  (cli ? " (from --catalog)" : " (from PDR_CATALOG)"));
+      throw datasets::InputError(dirs[i], 0,
+                                 std::string(fs::exists(dirs[i], ec) ? "is not a folder" : "does not exist") +
+                                     (cli ? " (from --catalog)" : " (from PDR_CATALOG)"));
     }
     std::vector<fs::path> files;
     for (const auto& f : fs::directory_iterator(dirs[i], ec))
-      if (f.is_regular_file() && (f.path().extension() == ".yaml" || f.path().extension() == ".yml")) files.push_back(f.path());
+      if (f.is_regular_file() && (f.path().extension() == ".yaml" || f.path().extension() == ".yml"))
+        files.push_back(f.path());
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
       auto e = read_dataset_description(f.string());
@@ -388,7 +411,8 @@ std::string resolve_data_root(const std::optional<std::string>& cli) {
     std::error_code ec;
     if (!fs::exists(dir, ec)) throw std::invalid_argument("data root " + dir + " (" + how + ") does not exist");
     if (!fs::is_directory(dir, ec))
-      throw std::invalid_argument("data root " + dir + " (" + how + ") is not a folder: it holds one folder per dataset");
+      throw std::invalid_argument("data root " + dir + " (" + how +
+                                  ") is not a folder: it holds one folder per dataset");
     return dir;
   };
   if (cli) return given(*cli, "--data-root");
@@ -412,9 +436,12 @@ FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root) {
     const auto dir = full.parent_path();
     const auto glob = full.filename().string();
     if (!has_glob(dir.string()) && !has_glob(glob)) {  // a path
-      if (fs::is_directory(full, ec)) at(full.string() + " is a folder, not a file");
-      else if (!fs::exists(full, ec)) at("file " + full.string() + " does not exist");
-      else if (seen.insert(full.string()).second) out.files.push_back({full.string(), truth});
+      if (fs::is_directory(full, ec))
+        at(full.string() + " is a folder, not a file");
+      else if (!fs::exists(full, ec))
+        at("file " + full.string() + " does not exist");
+      else if (seen.insert(full.string()).second)
+        out.files.push_back({full.string(), truth});
       continue;
     }
     if (has_glob(dir.string())) {
@@ -439,13 +466,20 @@ FoundFiles find_dataset_files(const DatasetEntry& e, const std::string& root) {
 
 const char* to_string(FileState s) {
   switch (s) {
-    case FileState::ok: return "ok";
-    case FileState::missing: return "missing";
-    case FileState::truncated: return "truncated";
-    case FileState::changed: return "changed";
-    case FileState::unreadable: return "unreadable";
-    case FileState::not_a_file: return "not a file";
-    case FileState::not_listed: return "not listed";
+    case FileState::ok:
+      return "ok";
+    case FileState::missing:
+      return "missing";
+    case FileState::truncated:
+      return "truncated";
+    case FileState::changed:
+      return "changed";
+    case FileState::unreadable:
+      return "unreadable";
+    case FileState::not_a_file:
+      return "not a file";
+    case FileState::not_listed:
+      return "not listed";
   }
   return "?";
 }
@@ -582,11 +616,14 @@ void apply_declared_truth(datasets::Recording& rec, const DeclaredTruth& truth) 
     return;
   }
   if (!std::holds_alternative<std::monostate>(rec.truth)) {
-    if (auto* l = std::get_if<datasets::LengthTruth>(&rec.truth); l && rec.true_length_m) l->length_m = *rec.true_length_m;
+    if (auto* l = std::get_if<datasets::LengthTruth>(&rec.truth); l && rec.true_length_m)
+      l->length_m = *rec.true_length_m;
     return;
   }
-  if (truth.length_m) rec.truth = datasets::LengthTruth{*truth.length_m, truth.closed_loop};
-  else if (truth.closed_loop) rec.truth = datasets::ClosedLoopTruth{};
+  if (truth.length_m)
+    rec.truth = datasets::LengthTruth{*truth.length_m, truth.closed_loop};
+  else if (truth.closed_loop)
+    rec.truth = datasets::ClosedLoopTruth{};
 }
 
 }  // namespace pdr::experiments

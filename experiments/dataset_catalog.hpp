@@ -55,8 +55,8 @@ namespace pdr::experiments {
 class YamlReader;
 
 struct PublishedFigure {
-  std::string metric;  ///< a key of walk's ground_truth object (e.g. ate_2d_m) or EP / abs_ED
-  std::optional<double> value;            ///< one figure for the dataset
+  std::string metric;                      ///< a key of walk's ground_truth object (e.g. ate_2d_m) or EP / abs_ED
+  std::optional<double> value;             ///< one figure for the dataset
   std::map<std::string, double> per_file;  ///< or one per file name
   std::string method;
   std::string source;
@@ -69,33 +69,33 @@ struct DeclaredTruth {
   int align_stride = 3;  ///< footsteps: heading aligned on stride 0 -> this stride
   std::optional<double> length_m;
   bool closed_loop = false;
-  std::string from;      ///< "FILE:LINE" of the description key that said it (walk's output)
+  std::string from;  ///< "FILE:LINE" of the description key that said it (walk's output)
   /// A trajectory or footsteps read from a file beside each recording (`truth.file`); none: the
   /// format loads such truth itself, or there is none.
   std::optional<datasets::TruthFileSpec> file;
 };
 
 struct CatalogFile {
-  std::string pattern;                  ///< glob or path relative to the dataset's folder
-  std::size_t line = 0;                 ///< in the description (messages)
-  std::optional<DeclaredTruth> truth;   ///< this file's own truth, over the dataset's
+  std::string pattern;                 ///< glob or path relative to the dataset's folder
+  std::size_t line = 0;                ///< in the description (messages)
+  std::optional<DeclaredTruth> truth;  ///< this file's own truth, over the dataset's
 };
 
 /// One file of `checksums:`, as its publisher's copy is: size and SHA-256.
 struct FileChecksum {
-  std::string file;          ///< relative to the dataset's folder, no ".." and no glob
+  std::string file;  ///< relative to the dataset's folder, no ".." and no glob
   std::uintmax_t bytes = 0;
-  std::string sha256;        ///< 64 lower-case hex digits
-  std::size_t line = 0;      ///< in the description (messages)
+  std::string sha256;    ///< 64 lower-case hex digits
+  std::size_t line = 0;  ///< in the description (messages)
 };
 
 struct DatasetEntry {
-  std::string file;    ///< the description it came from (messages)
+  std::string file;  ///< the description it came from (messages)
   std::string name, title, origin, licence, citation;
-  std::string url;     ///< the public origin as an http(s) address; empty: not given
-  std::string folder;  ///< below the data root; empty: `base_dir`
+  std::string url;       ///< the public origin as an http(s) address; empty: not given
+  std::string folder;    ///< below the data root; empty: `base_dir`
   std::string base_dir;  ///< where files without `folder` are found (the description's folder)
-  std::string format;  ///< a built-in name or the resolved path of a format file
+  std::string format;    ///< a built-in name or the resolved path of a format file
   std::vector<CatalogFile> files;
   std::vector<int> imus{1};
   std::optional<double> rate_hz;
@@ -141,9 +141,9 @@ struct FileProblem {
   std::string text;      ///< "glob '*.txt' matches no file in DIR", "DIR/x.csv is a folder, not a file", ...
 };
 struct FoundFiles {
-  std::vector<FoundFile> files;        ///< in the order of the patterns, a glob's in name order
-  std::string dir;                     ///< the folder searched
-  std::vector<FileProblem> problems;   ///< a pattern that found nothing, a folder, a missing file
+  std::vector<FoundFile> files;       ///< in the order of the patterns, a glob's in name order
+  std::string dir;                    ///< the folder searched
+  std::vector<FileProblem> problems;  ///< a pattern that found nothing, a folder, a missing file
 };
 /// The folder of `e`'s files: `root`/folder, or its base_dir without a folder.
 std::string dataset_dir(const DatasetEntry& e, const std::string& root);
@@ -163,15 +163,15 @@ enum class FileState {
 const char* to_string(FileState s);
 
 struct FileCheck {
-  std::string file;           ///< relative to the dataset's folder
+  std::string file;  ///< relative to the dataset's folder
   FileState state = FileState::ok;
-  std::string detail;         ///< sizes, hashes or the system's reason
-  std::size_t line = 0;       ///< of the checksum entry, or of the `files:` pattern (not listed)
+  std::string detail;    ///< sizes, hashes or the system's reason
+  std::size_t line = 0;  ///< of the checksum entry, or of the `files:` pattern (not listed)
 };
 struct DatasetCheck {
-  std::string dir;                    ///< the folder checked
-  bool has_checksums = false;         ///< false: nothing could be verified
-  std::vector<FileCheck> files;       ///< the listed ones in listed order, then the not listed
+  std::string dir;               ///< the folder checked
+  bool has_checksums = false;    ///< false: nothing could be verified
+  std::vector<FileCheck> files;  ///< the listed ones in listed order, then the not listed
   std::uintmax_t bytes_hashed = 0;
   /// Every listed file ok (and some listed); files not listed do not make it fail.
   bool ok() const;

@@ -84,10 +84,12 @@ std::vector<std::string> prototype_files(const std::string& dir) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto name = e.path().filename().string();
-    if (e.is_regular_file() && name.rfind("conf-", 0) == 0 && e.path().extension() == ".csv") files.push_back(e.path().string());
+    if (e.is_regular_file() && name.rfind("conf-", 0) == 0 && e.path().extension() == ".csv")
+      files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw datasets::InputError(dir, 0, "no prototype files conf-<a1><g1><a2><g2>-*.csv in this folder");
+  if (files.empty())
+    throw datasets::InputError(dir, 0, "no prototype files conf-<a1><g1><a2><g2>-*.csv in this folder");
   return files;
 }
 
@@ -158,7 +160,8 @@ class DescribedSource final : public DatasetSource {
   explicit DescribedSource(bool own_column) : own_column_(own_column) {}
   void list(const SweepConfig& c, std::size_t d, std::vector<RecordingRef>& out) const override {
     const auto& ds = c.datasets[d];
-    if (!own_column_ && std::find(c.configurations.begin(), c.configurations.end(), ds.config) == c.configurations.end())
+    if (!own_column_ &&
+        std::find(c.configurations.begin(), c.configurations.end(), ds.config) == c.configurations.end())
       return;  // listed walks appear in their own configuration column only
     auto ref = ref_of(d, ds, ds.config);
     if (own_column_) {
@@ -200,7 +203,8 @@ class DescribedSource final : public DatasetSource {
                                     (e->origin.empty() ? "described in " + e->file : e->origin) + ")");
     if (std::find(r.configurations.begin(), r.configurations.end(), d.catalog) == r.configurations.end())
       r.configurations.push_back(d.catalog);
-    reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind, {}};
+    reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind,
+                             {}};
     for (const auto& f : e->published) {
       reports::PublishedFigure pf{f.metric, f.value, {}, f.method, f.source};
       for (const auto& [file, v] : f.per_file) pf.per_file.emplace_back(file, v);
@@ -222,11 +226,16 @@ const DatasetSource& dataset_source(DatasetKind k) {
   static const PrototypeSource real(false), emulated(true);
   static const DescribedSource files(false), catalog(true);
   switch (k) {
-    case DatasetKind::kSimulated: return simulated;
-    case DatasetKind::kReal: return real;
-    case DatasetKind::kEmulated: return emulated;
-    case DatasetKind::kFiles: return files;
-    case DatasetKind::kCatalog: break;
+    case DatasetKind::kSimulated:
+      return simulated;
+    case DatasetKind::kReal:
+      return real;
+    case DatasetKind::kEmulated:
+      return emulated;
+    case DatasetKind::kFiles:
+      return files;
+    case DatasetKind::kCatalog:
+      break;
   }
   return catalog;
 }

@@ -19,11 +19,11 @@ struct RecordingRef {
   DatasetKind kind = DatasetKind::kSimulated;
   engine::RangeConfig config;  ///< the configuration the recording is analysed as
   int imu = 1;
-  std::size_t walk_index = 0;  ///< simulated: 0 .. walks-1; files: index into DatasetSpec::files
-  std::string path;            ///< real and emulated: the prototype file
+  std::size_t walk_index = 0;         ///< simulated: 0 .. walks-1; files: index into DatasetSpec::files
+  std::string path;                   ///< real and emulated: the prototype file
   engine::RangeConfig source_config;  ///< emulated: the file's own (wider) configuration
   std::string id;
-  std::string column;          ///< the results column: the configuration's code, or the catalog dataset's name
+  std::string column;  ///< the results column: the configuration's code, or the catalog dataset's name
 };
 
 /// The recording, and for files datasets the format it was read in (its algorithm defaults, an

@@ -50,11 +50,14 @@ SensorUnit sensor_unit(const Reader& r, const YAML::Node& n, bool accel) {
 void read_axes(const Reader& r, const YAML::Node& n, bool accel, datasets::CsvFormat& f) {
   const std::string what = accel ? "accel" : "gyro";
   if (!n) r.fail(YAML::Node(), "missing " + what);
-  if (accel) r.keys(n, what, {"columns", "unit", "signs", "range", "g"});
-  else r.keys(n, what, {"columns", "unit", "signs", "range"});
+  if (accel)
+    r.keys(n, what, {"columns", "unit", "signs", "range", "g"});
+  else
+    r.keys(n, what, {"columns", "unit", "signs", "range"});
   auto& g = accel ? f.accel : f.gyro;
   const auto& cols = n["columns"];
-  if (!cols || !cols.IsSequence() || cols.size() != 3) r.fail(cols ? cols : n, what + ".columns must list 3 columns (x, y, z)");
+  if (!cols || !cols.IsSequence() || cols.size() != 3)
+    r.fail(cols ? cols : n, what + ".columns must list 3 columns (x, y, z)");
   for (std::size_t i = 0; i < 3; ++i) g.axes[i] = read_column(r, cols[i], what + ".columns");
   if (!n["unit"]) r.fail(n, what + " needs a unit");
   g.unit = sensor_unit(r, n["unit"], accel);
@@ -84,8 +87,9 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   const Reader r(file, text);
   const YAML::Node root = r.load(text);
   if (!root.IsMap()) throw datasets::InputError(file, 1, "a format description is a map with time, accel, gyro, ...");
-  r.keys(root, "the format description", {"name", "delimiter", "skip_lines", "header", "header_rows", "columns", "time", "accel",
-                                          "gyro", "labels", "imu", "nominal_rate", "algorithm"});
+  r.keys(root, "the format description",
+         {"name", "delimiter", "skip_lines", "header", "header_rows", "columns", "time", "accel", "gyro", "labels",
+          "imu", "nominal_rate", "algorithm"});
   datasets::CsvFormat f;
   f.name = root["name"] ? r.as<std::string>(root["name"], "name") : std::filesystem::path(file).stem().string();
   if (const auto& d = root["delimiter"]) {
@@ -104,11 +108,16 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   f.time = read_column(r, t["column"], "time.column");
   if (const auto& u = t["unit"]) {
     const auto s = r.as<std::string>(u, "time.unit");
-    if (s == "s") f.time_unit = datasets::TimeUnit::kSeconds;
-    else if (s == "ms") f.time_unit = datasets::TimeUnit::kMilliseconds;
-    else if (s == "us") f.time_unit = datasets::TimeUnit::kMicroseconds;
-    else if (s == "samples") f.time_unit = datasets::TimeUnit::kSamples;  // divided by nominal_rate
-    else r.fail(u, "time.unit: unknown unit '" + s + "' (s, ms, us, samples)");
+    if (s == "s")
+      f.time_unit = datasets::TimeUnit::kSeconds;
+    else if (s == "ms")
+      f.time_unit = datasets::TimeUnit::kMilliseconds;
+    else if (s == "us")
+      f.time_unit = datasets::TimeUnit::kMicroseconds;
+    else if (s == "samples")
+      f.time_unit = datasets::TimeUnit::kSamples;  // divided by nominal_rate
+    else
+      r.fail(u, "time.unit: unknown unit '" + s + "' (s, ms, us, samples)");
   }
   if (!root["accel"] || !root["gyro"]) throw datasets::InputError(file, 1, "missing accel or gyro");
   read_axes(r, root["accel"], true, f);
@@ -126,7 +135,8 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   if (root["imu"]) f.imu = static_cast<int>(r.count(root["imu"], "imu"));
   if (const auto& rate = root["nominal_rate"]) {
     f.nominal_rate_hz = r.as<double>(rate, "nominal_rate");
-    if (!(f.nominal_rate_hz > 0.0) || !std::isfinite(f.nominal_rate_hz)) r.fail(rate, "nominal_rate must be a positive number of Hz");
+    if (!(f.nominal_rate_hz > 0.0) || !std::isfinite(f.nominal_rate_hz))
+      r.fail(rate, "nominal_rate must be a positive number of Hz");
   }
   if (const auto& a = root["algorithm"]) {
     if (!a.IsMap()) r.fail(a, "algorithm must be a map of parameter: value (field units)");
@@ -138,7 +148,8 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
   // The file has a time column (required above): it is integrated over unless the description
   // says otherwise, and the nominal step is the nominal rate's; --set still overrides both.
   const auto states = [&](const char* key) {
-    return std::any_of(f.algorithm_settings.begin(), f.algorithm_settings.end(), [&](const auto& kv) { return kv.first == key; });
+    return std::any_of(f.algorithm_settings.begin(), f.algorithm_settings.end(),
+                       [&](const auto& kv) { return kv.first == key; });
   };
   if (!states("time.use_timestamps")) f.algorithm_settings.emplace_back("time.use_timestamps", "true");
   if (!states("dt") && f.nominal_rate_hz > 0.0) {
@@ -161,8 +172,9 @@ void select_format(const std::string& name_or_path, datasets::LoadOptions& o) {
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name_or_path, ec))
-    throw std::invalid_argument("unknown --format '" + name_or_path +
-                                "' (auto, iez, xio, si, gdin, gaitmap, fgo, pyshoe-vicon, or the path of a format description file)");
+    throw std::invalid_argument(
+        "unknown --format '" + name_or_path +
+        "' (auto, iez, xio, si, gdin, gaitmap, fgo, pyshoe-vicon, or the path of a format description file)");
   o.csv_format = read_format_file(name_or_path);
 }
 

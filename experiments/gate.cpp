@@ -164,10 +164,14 @@ GateCheck judge_mean(const std::string& algorithm, const std::string& config, co
 
 const char* gate_test_name(GateTest t) {
   switch (t) {
-    case GateTest::kPaired: return "paired";
-    case GateTest::kPairedT: return "paired t";
-    case GateTest::kWilcoxon: return "Wilcoxon";
-    case GateTest::kWelch: return "Welch";
+    case GateTest::kPaired:
+      return "paired";
+    case GateTest::kPairedT:
+      return "paired t";
+    case GateTest::kWilcoxon:
+      return "Wilcoxon";
+    case GateTest::kWelch:
+      return "Welch";
   }
   return "?";
 }

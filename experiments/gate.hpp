@@ -59,8 +59,8 @@ struct GateCheck {
   GateTest test = GateTest::kPaired;
   std::size_t n_now = 0, n_base = 0;  ///< values on each side (paired: both the pairs)
   bool identical = false;             ///< paired values all equal: nothing moved
-  bool tested = false;  ///< false: identical, too few pairs or not computable (outside Holm's family)
-  double p = 1.0;       ///< of the judging test; 1 when not tested
+  bool tested = false;                ///< false: identical, too few pairs or not computable (outside Holm's family)
+  double p = 1.0;                     ///< of the judging test; 1 when not tested
   /// Paired tests: Shapiro-Wilk's p of the differences (1 for a constant shift) and the p of the
   /// test that did not judge (Wilcoxon beside the t-test, and the reverse); NaN otherwise.
   double p_shapiro_wilk = NAN, p_companion = NAN;

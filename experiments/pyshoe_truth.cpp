@@ -4,7 +4,8 @@ namespace pdr::experiments {
 
 namespace {
 /// The estimate as PyShoe's metric compares it with a per-sample truth; nullopt without one.
-std::optional<std::vector<engine::Vec3>> comparable_estimate(const datasets::Recording& rec, const engine::RunResult& run) {
+std::optional<std::vector<engine::Vec3>> comparable_estimate(const datasets::Recording& rec,
+                                                             const engine::RunResult& run) {
   const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth);
   if (!t || !t->per_imu_sample || t->pos_m.size() != run.n_pos.size()) return std::nullopt;
   if (run.n_pos.size() <= engine::kDefaultPyshoeAlign.fallback_index) return std::nullopt;
@@ -21,7 +22,8 @@ std::optional<engine::PyshoeScore> pyshoe_truth_score(const datasets::Recording&
   return engine::pyshoe_score(*est, std::get<datasets::TrajectoryTruth>(rec.truth).pos_m);
 }
 
-std::optional<engine::PyshoeAlignment> pyshoe_truth_alignment(const datasets::Recording& rec, const engine::RunResult& run) {
+std::optional<engine::PyshoeAlignment> pyshoe_truth_alignment(const datasets::Recording& rec,
+                                                              const engine::RunResult& run) {
   const auto est = comparable_estimate(rec, run);
   if (!est) return std::nullopt;
   return engine::pyshoe_align(*est, std::get<datasets::TrajectoryTruth>(rec.truth).pos_m);

@@ -17,7 +17,8 @@ std::optional<engine::PyshoeScore> pyshoe_truth_score(const datasets::Recording&
 
 /// PyShoe's alignment (docs/methods/pyshoe.md s6) behind that score, in the same comparison frame (a
 /// left-handed truth: the estimate's y negated); nullopt when the score is.
-std::optional<engine::PyshoeAlignment> pyshoe_truth_alignment(const datasets::Recording& rec, const engine::RunResult& run);
+std::optional<engine::PyshoeAlignment> pyshoe_truth_alignment(const datasets::Recording& rec,
+                                                              const engine::RunResult& run);
 
 /// The algorithm's stance detector as a short name: "shoe", ..., or "labels:<variable>".
 std::string detector_of(const engine::Algorithm& a);

@@ -53,12 +53,13 @@ std::vector<reports::Point2> downsample(const std::vector<engine::Vec3>& n_pos, 
 std::vector<RecordingRef> list_recordings(const SweepConfig& c) {
   std::vector<RecordingRef> refs;
   for (std::size_t d = 0; d < c.datasets.size(); ++d) dataset_source(c.datasets[d].kind).list(c, d, refs);
-  if (refs.empty())
-    throw std::invalid_argument(c.path + ": no recordings match the configurations of this sweep");
+  if (refs.empty()) throw std::invalid_argument(c.path + ": no recordings match the configurations of this sweep");
   return refs;
 }
 
-Materialized materialize(const SweepConfig& c, const RecordingRef& ref) { return dataset_source(ref.kind).load(c, ref); }
+Materialized materialize(const SweepConfig& c, const RecordingRef& ref) {
+  return dataset_source(ref.kind).load(c, ref);
+}
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
@@ -145,7 +146,8 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
     datasets::Plausibility plausible;
     if (load_failure.empty()) {
       plausible = datasets::assess_plausibility(rec.samples);
-      for (const auto& warning : plausible.warnings) std::cerr << "pdrbench: warning: " + ref.path + ": " + warning + "\n";
+      for (const auto& warning : plausible.warnings)
+        std::cerr << "pdrbench: warning: " + ref.path + ": " + warning + "\n";
     }
     engine::FootstepSettings footsteps = engine::kDefaultFootstep;
     footsteps.align_stride = ds.align_stride;
@@ -191,8 +193,10 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         const auto& algorithm = own ? *mine : *algorithms[a];
         w.detector = detector_of(algorithm);
         w.stored_armse_2d_m = stored_figure(rec, w.detector);
-        if (plausible.error.empty()) run = algorithm.run(datasets::run_input(rec));
-        else run.diag.failure = plausible.error;
+        if (plausible.error.empty())
+          run = algorithm.run(datasets::run_input(rec));
+        else
+          run.diag.failure = plausible.error;
       } catch (const std::invalid_argument& e) {  // a recording value the config names is missing
         run.diag.failure = e.what();
       }
@@ -210,7 +214,7 @@ reports::SweepResults run_sweep(const SweepConfig& c, const RunOptions& o) {
         // Every walk with a truth beyond its length keeps its truth figures (the reports show each
         // such dataset); EP and ED above already cover a length.
         if (dataset_source(ref.kind).described() || (!std::holds_alternative<datasets::LengthTruth>(rec.truth) &&
-                                                  !std::holds_alternative<std::monostate>(rec.truth)))
+                                                     !std::holds_alternative<std::monostate>(rec.truth)))
           w.truth = scored.truth;
         if (c.outputs.figures) {
           w.trajectory = downsample(run.n_pos, c.outputs.trajectory_stride);

@@ -34,7 +34,7 @@ std::pair<std::size_t, std::size_t> shard_range(std::size_t total_jobs, const Sh
 struct RunOptions {
   std::size_t threads = 0;  ///< 0 = all cores
   Shard shard;
-  bool progress = false;    ///< done/total, rate, ETA on stderr
+  bool progress = false;  ///< done/total, rate, ETA on stderr
   std::string command_line;
 };
 

@@ -8,8 +8,9 @@ Score score(const datasets::Recording& rec, const engine::RunResult& run, const 
             TruthPaths* paths) {
   Score s;
   s.walk = engine::compute_metrics(run.n_pos, rec.true_length_m);
-  s.stance_fraction = rec.samples.empty() ? 0.0
-                                          : static_cast<double>(run.diag.stance_samples) / static_cast<double>(rec.samples.size());
+  s.stance_fraction = rec.samples.empty()
+                          ? 0.0
+                          : static_cast<double>(run.diag.stance_samples) / static_cast<double>(rec.samples.size());
   s.pyshoe = pyshoe_truth_score(rec, run);
   s.truth = truth_figures(rec, run, footsteps, paths, s.pyshoe ? &*s.pyshoe : nullptr);
   return s;

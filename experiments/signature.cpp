@@ -28,12 +28,17 @@ double quantile(std::vector<double> v, double q) {
 double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 double wrap(double a) { return std::remainder(a, 2.0 * engine::kPi); }
 
-struct Run { std::size_t begin, end; };  // stance samples [begin, end)
+struct Run {
+  std::size_t begin, end;
+};  // stance samples [begin, end)
 
 std::vector<Run> stance_runs(const std::vector<std::uint8_t>& s) {
   std::vector<Run> runs;
   for (std::size_t k = 0; k < s.size();) {
-    if (!s[k]) { ++k; continue; }
+    if (!s[k]) {
+      ++k;
+      continue;
+    }
     std::size_t e = k;
     while (e < s.size() && s[e]) ++e;
     runs.push_back({k, e});
@@ -99,7 +104,9 @@ const std::vector<SignatureQuantity> kQuantities{
 
 const std::vector<SignatureQuantity>& signature_quantities() { return kQuantities; }
 
-std::vector<double> measure_signature(const datasets::Recording& rec) { return measure_signature(rec, *engine::make_algorithm("9IEZ")); }
+std::vector<double> measure_signature(const datasets::Recording& rec) {
+  return measure_signature(rec, *engine::make_algorithm("9IEZ"));
+}
 
 std::vector<double> measure_signature(const datasets::Recording& rec, const engine::Algorithm& zupt) {
   std::vector<double> out;
@@ -117,7 +124,10 @@ std::vector<double> measure_signature(const datasets::Recording& rec, const engi
   auto t = [&](std::size_t k) { return x[std::min(k, x.size() - 1)].t_s; };
 
   // Per stride k (0 .. R-2): motion [runs[k].end, runs[k+1].begin).
-  struct S { double len, yaw, time, peak_w, peak_wx, peak_wz, yaw_rate, a, a_axis, pmin, pmax, speed, rise, hook; double gy[7]; };
+  struct S {
+    double len, yaw, time, peak_w, peak_wx, peak_wz, yaw_rate, a, a_axis, pmin, pmax, speed, rise, hook;
+    double gy[7];
+  };
   std::vector<S> st;
   std::vector<Vec3> P;
   for (const auto& r : runs) {
@@ -130,7 +140,8 @@ std::vector<double> measure_signature(const datasets::Recording& rec, const engi
   const auto align = engine::align_static(x, engine::kDefaultAlignment);
   std::vector<engine::Mat3> C(x.size());
   C[0] = align.C_nb;
-  for (std::size_t k = 1; k < x.size(); ++k) C[k] = engine::rotation_update(C[k - 1], x[k].b_omega - align.b_gyro, x[k].t_s - x[k - 1].t_s);
+  for (std::size_t k = 1; k < x.size(); ++k)
+    C[k] = engine::rotation_update(C[k - 1], x[k].b_omega - align.b_gyro, x[k].t_s - x[k - 1].t_s);
   std::vector<double> yaw_at;
   for (const auto& r : runs) {
     const auto& c = C[(r.begin + r.end) / 2];
@@ -172,7 +183,13 @@ std::vector<double> measure_signature(const datasets::Recording& rec, const engi
     std::size_t iload = imin;
     for (std::size_t i = imin; i < e; ++i)
       if (x[i].b_omega.y() > gload) gload = x[i].b_omega.y(), iload = i;
-    const double gyv[7] = {gmax * engine::kDegPerRad, t(imax) - t(b), gmin * engine::kDegPerRad, t(imin) - t(b), gload * engine::kDegPerRad, t(iload) - t(b), t(e) - t(b)};
+    const double gyv[7] = {gmax * engine::kDegPerRad,
+                           t(imax) - t(b),
+                           gmin * engine::kDegPerRad,
+                           t(imin) - t(b),
+                           gload * engine::kDegPerRad,
+                           t(iload) - t(b),
+                           t(e) - t(b)};
     std::copy(std::begin(gyv), std::end(gyv), s.gy);
     st.push_back(s);
   }
@@ -206,7 +223,8 @@ std::vector<double> measure_signature(const datasets::Recording& rec, const engi
   out.push_back(tsd);
   out.push_back(120.0 / t_med);
   out.push_back(median(collect([](const S& s) { return s.len; }, straight)));
-  out.push_back(median(collect([](const S& s) { return s.len; }, [&](std::size_t k) { return inner(k) && is_turn(k); })));
+  out.push_back(
+      median(collect([](const S& s) { return s.len; }, [&](std::size_t k) { return inner(k) && is_turn(k); })));
   out.push_back(st.front().len);
   out.push_back(st.back().len);
   out.push_back(walking);
@@ -234,7 +252,8 @@ std::vector<double> measure_signature(const datasets::Recording& rec, const engi
   out.push_back(median(collect([](const S& s) { return s.peak_w * engine::kDegPerRad; }, all)));
   out.push_back(median(collect([](const S& s) { return s.peak_wx * engine::kDegPerRad; }, straight)));
   out.push_back(median(collect([](const S& s) { return s.peak_wz * engine::kDegPerRad; }, straight)));
-  out.push_back(median(collect([](const S& s) { return s.yaw_rate * engine::kDegPerRad; }, [&](std::size_t k) { return is_turn(k); })));
+  out.push_back(median(
+      collect([](const S& s) { return s.yaw_rate * engine::kDegPerRad; }, [&](std::size_t k) { return is_turn(k); })));
   out.push_back(median(collect([](const S& s) { return s.pmin * engine::kDegPerRad; }, inner)));
   out.push_back(median(collect([](const S& s) { return s.pmax * engine::kDegPerRad; }, inner)));
   const auto peak_a = collect([](const S& s) { return s.a / kG; }, all);

@@ -13,9 +13,9 @@
 namespace pdr::experiments {
 
 struct SignatureQuantity {
-  std::string key;   ///< e.g. "stride_time_median_s"
+  std::string key;  ///< e.g. "stride_time_median_s"
   std::string unit;
-  std::string doc;   ///< the row of docs/methods/simulator.md s1 it measures
+  std::string doc;  ///< the row of docs/methods/simulator.md s1 it measures
 };
 
 /// Every quantity measured, in table order.

@@ -161,7 +161,8 @@ void check_shards(const std::vector<SweepResults>& parts, const std::vector<std:
   std::vector<Shard> shards;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (parts[i].provenance.shard.empty())
-      throw std::invalid_argument(name(i) + ": not a shard's results (merge combines the outputs of `pdrbench run --shard K/N`)");
+      throw std::invalid_argument(name(i) +
+                                  ": not a shard's results (merge combines the outputs of `pdrbench run --shard K/N`)");
     shards.push_back(parse_shard(parts[i].provenance.shard));
   }
   const std::size_t n = shards.front().count;
@@ -178,15 +179,14 @@ void check_shards(const std::vector<SweepResults>& parts, const std::vector<std:
     bool own = parts[i].walks.size() == end - begin;
     for (const auto& w : parts[i].walks) own = own && w.job >= begin && w.job < end;
     if (!own)
-      throw std::invalid_argument(name(i) + ": shard " + s.text() + " should hold jobs " + std::to_string(begin) + ".." +
-                                  std::to_string(end) + " (" + std::to_string(end - begin) + " walk runs), it holds " +
-                                  std::to_string(parts[i].walks.size()));
+      throw std::invalid_argument(name(i) + ": shard " + s.text() + " should hold jobs " + std::to_string(begin) +
+                                  ".." + std::to_string(end) + " (" + std::to_string(end - begin) +
+                                  " walk runs), it holds " + std::to_string(parts[i].walks.size()));
   }
   std::string missing;
   for (std::size_t k = 0; k < n; ++k)
     if (seen[k].empty()) missing += (missing.empty() ? "" : "; ") + Shard{k, n}.text();
-  if (!missing.empty())
-    throw std::invalid_argument("shard " + missing + ": no results.json among the folders given");
+  if (!missing.empty()) throw std::invalid_argument("shard " + missing + ": no results.json among the folders given");
 }
 }  // namespace
 
@@ -197,7 +197,8 @@ SweepResults merge_results(std::vector<SweepResults> parts, const std::vector<st
         parts[i].provenance.total_jobs != parts[0].provenance.total_jobs)
       throw std::invalid_argument("results to merge come from different sweeps (config hash " +
                                   parts[0].provenance.config_hash + " vs " + parts[i].provenance.config_hash + ")");
-  const bool sharded = std::any_of(parts.begin(), parts.end(), [](const auto& p) { return !p.provenance.shard.empty(); });
+  const bool sharded =
+      std::any_of(parts.begin(), parts.end(), [](const auto& p) { return !p.provenance.shard.empty(); });
   if (sharded) check_shards(parts, names);
   SweepResults out = std::move(parts.front());
   auto& notes = out.provenance.settings_not_applied;
@@ -211,8 +212,9 @@ SweepResults merge_results(std::vector<SweepResults> parts, const std::vector<st
   std::sort(out.walks.begin(), out.walks.end(), [](const auto& a, const auto& b) { return a.job < b.job; });
   for (std::size_t i = 0; i < out.walks.size(); ++i) {
     if (out.walks[i].job != i)
-      throw std::invalid_argument(out.walks[i].job < i ? "job " + std::to_string(out.walks[i].job) + " appears in two shards"
-                                                       : "job " + std::to_string(i) + " is missing from the shards");
+      throw std::invalid_argument(out.walks[i].job < i
+                                      ? "job " + std::to_string(out.walks[i].job) + " appears in two shards"
+                                      : "job " + std::to_string(i) + " is missing from the shards");
   }
   if (out.walks.size() != out.provenance.total_jobs)
     throw std::invalid_argument("the shards hold " + std::to_string(out.walks.size()) + " of " +

@@ -18,6 +18,7 @@ void compute_statistics(reports::SweepResults& r);
 /// jobs missing. Parts that name their shard (provenance.shard "K/N") must be the N shards, each
 /// once and holding its own slice; the error names each missing one ("shard 2/4: no
 /// results.json"). `names[i]` (e.g. the folder) names part i in errors. Statistics are not computed.
-reports::SweepResults merge_results(std::vector<reports::SweepResults> parts, const std::vector<std::string>& names = {});
+reports::SweepResults merge_results(std::vector<reports::SweepResults> parts,
+                                    const std::vector<std::string>& names = {});
 
 }  // namespace pdr::experiments

@@ -63,18 +63,22 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
 }  // namespace
 
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
-                           const engine::FootstepSettings& footsteps, TruthPaths* paths, const engine::PyshoeScore* pyshoe) {
+                           const engine::FootstepSettings& footsteps, TruthPaths* paths,
+                           const engine::PyshoeScore* pyshoe) {
   if (run.n_pos.empty()) return {};
   const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
-  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth)) return trajectory_figures(*t, rec, run, paths, pyshoe);
+  if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth))
+    return trajectory_figures(*t, rec, run, paths, pyshoe);
   if (const auto* f = std::get_if<datasets::FootstepTruth>(&rec.truth)) {
     const auto r = engine::footstep_error(run.n_pos, run.diag.stance, times(rec), f->pos_m, footsteps);
     if (paths) {
       paths->estimate = run.n_pos;
       paths->truth = engine::aligned_footsteps(run.n_pos, run.diag.stance, times(rec), f->pos_m, footsteps);
     }
-    return {{"footstep_error_mean_m", r.mean_m},      {"footstep_error_rms_m", r.rms_m},
-            {"footstep_error_last_m", r.last_m},      {"strides_found", static_cast<double>(r.strides_found)},
+    return {{"footstep_error_mean_m", r.mean_m},
+            {"footstep_error_rms_m", r.rms_m},
+            {"footstep_error_last_m", r.last_m},
+            {"strides_found", static_cast<double>(r.strides_found)},
             {"strides_matched", static_cast<double>(r.strides_matched)},
             {"strides_expected", static_cast<double>(r.strides_expected)}};
   }
@@ -121,8 +125,10 @@ nlohmann::json truth_report(const datasets::Recording& rec, const TruthFigures& 
   nlohmann::json j;
   j["kind"] = datasets::truth_kind(rec.truth);
   for (const auto& [k, v] : figures) {
-    if (k == "truth_samples" || k.rfind("strides_", 0) == 0) j[k] = static_cast<long long>(std::llround(v));
-    else j[k] = v;
+    if (k == "truth_samples" || k.rfind("strides_", 0) == 0)
+      j[k] = static_cast<long long>(std::llround(v));
+    else
+      j[k] = v;
   }
   if (const auto* l = std::get_if<datasets::LengthTruth>(&rec.truth)) {
     j["true_length_m"] = l->length_m;

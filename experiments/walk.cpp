@@ -32,14 +32,17 @@ struct AlgorithmTime {
 AlgorithmTime time_settings(const engine::Algorithm& a) {
   AlgorithmTime r;
   for (const auto& p : a.parameters()) {
-    if (p.key == "dt") r.dt = p.value_si;
-    else if (p.key == "time.use_timestamps") r.t.use_timestamps = p.value_si != 0.0;
+    if (p.key == "dt")
+      r.dt = p.value_si;
+    else if (p.key == "time.use_timestamps")
+      r.t.use_timestamps = p.value_si != 0.0;
     else if (p.key == "time.bad_step_policy") {
       r.t.bad_step_policy = static_cast<int>(p.value_si);
       r.has_policies = true;
-    }
-    else if (p.key == "time.gap_steps") r.t.gap_steps = p.value_si;
-    else if (p.key == "time.gap_policy") r.t.gap_policy = static_cast<int>(p.value_si);
+    } else if (p.key == "time.gap_steps")
+      r.t.gap_steps = p.value_si;
+    else if (p.key == "time.gap_policy")
+      r.t.gap_policy = static_cast<int>(p.value_si);
   }
   return r;
 }
@@ -64,11 +67,18 @@ nlohmann::json time_report(const std::string& file, const datasets::Recording& r
   }
   if (t.use_timestamps && rep.negative_steps > 0)  // zero steps are x-io's duplicated rows: counted in the JSON only
     warnings.push_back(file + ": " + std::to_string(rep.negative_steps) + " time steps backwards; policy " + bad_step);
-  return {{"use_timestamps", t.use_timestamps}, {"nominal_dt_s", dt}, {"steps", rep.steps},
-          {"zero_steps", rep.zero_steps}, {"negative_steps", rep.negative_steps},
-          {"bad_step_policy", bad_step}, {"gaps", rep.gaps},
-          {"gap_threshold_s", rep.gap_threshold_s}, {"gap_policy", gap},
-          {"min_step_s", rep.min_step_s}, {"max_step_s", rep.max_step_s}, {"mean_rate_hz", rep.mean_rate_hz},
+  return {{"use_timestamps", t.use_timestamps},
+          {"nominal_dt_s", dt},
+          {"steps", rep.steps},
+          {"zero_steps", rep.zero_steps},
+          {"negative_steps", rep.negative_steps},
+          {"bad_step_policy", bad_step},
+          {"gaps", rep.gaps},
+          {"gap_threshold_s", rep.gap_threshold_s},
+          {"gap_policy", gap},
+          {"min_step_s", rep.min_step_s},
+          {"max_step_s", rep.max_step_s},
+          {"mean_rate_hz", rep.mean_rate_hz},
           {"longest_gaps", gaps}};
 }
 
@@ -98,7 +108,8 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
   if (!in.dataset.empty()) {
     const auto e = walk_dataset(in.dataset);
     if (in.format != "auto")
-      throw std::invalid_argument("--dataset " + in.dataset + " brings its format (" + e.format + "); leave out --format");
+      throw std::invalid_argument("--dataset " + in.dataset + " brings its format (" + e.format +
+                                  "); leave out --format");
     format = e.format;
     declared = truth_for_file(e, in.file);
     if (!declared) {
@@ -120,16 +131,18 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
   if (declared) apply_declared_truth(loaded.recording, *declared);
   if (truth_from) {
     const bool own = !std::holds_alternative<std::monostate>(loaded.recording.truth);
-    *truth_from = in.true_length_m ? "--true-length" : declared && !declared->from.empty() ? "dataset description " + declared->from
-                  : own && !in.dataset.empty()                               ? "dataset " + in.dataset + ", read by its format"
-                  : own                                                      ? "the format " + loaded.format.name
-                                                                             : "none";
+    *truth_from = in.true_length_m                      ? "--true-length"
+                  : declared && !declared->from.empty() ? "dataset description " + declared->from
+                  : own && !in.dataset.empty()          ? "dataset " + in.dataset + ", read by its format"
+                  : own                                 ? "the format " + loaded.format.name
+                                                        : "none";
   }
   return loaded;
 }
 
-SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                                      const std::vector<std::string>& assignments, const datasets::Recording* rec) {
+SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format,
+                                      const std::string& params_file, const std::vector<std::string>& assignments,
+                                      const datasets::Recording* rec) {
   SettingNotes notes;
   if (!params_file.empty()) notes = apply_algorithm_params(a, load_algorithm_params(params_file));
   if (format) {  // over the file: the recording's own step (walk.hpp)

@@ -17,8 +17,8 @@ namespace pdr::experiments {
 struct WalkInput {
   std::string file;
   int imu = 1;
-  std::string format = "auto";  ///< auto, iez, xio, si or a format description (YAML) file
-  std::string config;           ///< C<a><g> overriding the file name; empty = from the file
+  std::string format = "auto";          ///< auto, iez, xio, si or a format description (YAML) file
+  std::string config;                   ///< C<a><g> overriding the file name; empty = from the file
   std::optional<double> true_length_m;  ///< D_T; 22.1 m otherwise
   bool strict_time = false;
   std::string foot;  ///< "left" / "right" instead of imu where the format knows its feet (datasets::LoadOptions)
@@ -42,8 +42,9 @@ datasets::LoadedRecording load_walk(const WalkInput& in, std::string* truth_from
 /// std::invalid_argument or datasets::InputError naming the key, value or file:line.
 /// Returns the settings of the parameter file and the format the algorithm has no parameter for
 /// (SettingNotes), for the output.
-SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format, const std::string& params_file,
-                                      const std::vector<std::string>& assignments, const datasets::Recording* rec = nullptr);
+SettingNotes configure_walk_algorithm(engine::Algorithm& a, const datasets::CsvFormat* format,
+                                      const std::string& params_file, const std::vector<std::string>& assignments,
+                                      const datasets::Recording* rec = nullptr);
 
 struct WalkOutcome {
   engine::RunResult result;

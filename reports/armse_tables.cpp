@@ -51,7 +51,8 @@ std::string armse_table_markdown(const SweepResults& r) {
       "itself stores for the run's detector (PyShoe's `trial_error`: 2-D, rounded to mm, computed by its authors "
       "with code or data that differ from what is published, so not reproducible; its AMVD slot repeats ARED's). "
       "*failed*: runs that failed or gave no finite ARMSE (PyShoe's alignment undefined).\n\n"
-      "| algorithm | detector | runs | failed | ARMSE 2D mean | median | ARMSE 3D mean | median | stored 2D mean | median |\n"
+      "| algorithm | detector | runs | failed | ARMSE 2D mean | median | ARMSE 3D mean | median | stored 2D mean | "
+      "median |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& label : order) {
     std::vector<double> a2, a3, stored;
@@ -87,11 +88,16 @@ std::vector<GridMetric> grid_metrics() {
 std::optional<double> grid_metric_value(const WalkRecord& w, const std::string& metric) {
   if (!w.ok()) return std::nullopt;
   std::optional<double> v;
-  if (metric == "armse_2d") v = w.armse_2d_m;  // also without a catalog truth (listed files)
-  else if (metric == "armse_3d") v = w.armse_3d_m;
-  else if (metric == "EP") v = metric_of(w, Metric::kEP);
-  else if (metric == "abs_ED") v = metric_of(w, Metric::kAbsED);
-  else v = w.truth_value(metric + "_m");
+  if (metric == "armse_2d")
+    v = w.armse_2d_m;  // also without a catalog truth (listed files)
+  else if (metric == "armse_3d")
+    v = w.armse_3d_m;
+  else if (metric == "EP")
+    v = metric_of(w, Metric::kEP);
+  else if (metric == "abs_ED")
+    v = metric_of(w, Metric::kAbsED);
+  else
+    v = w.truth_value(metric + "_m");
   return finite(v) ? v : std::nullopt;
 }
 
@@ -180,15 +186,17 @@ std::string grid_best_markdown(const SweepResults& r) {
     }
   }
   if (order.empty()) return {};
-  std::string s = "## Threshold search: the best grid value per recording\n\n"
-                  "Per entry and recording, the grid value with the smallest unrounded figure named by the entry's "
-                  "`best_by` (metres shown in mm); exact ties go to the later grid value. PyShoe's own search compares "
-                  "2-D ARMSE rounded to mm, ties to the later value.\n\n"
-                  "| entry | recording | best value | best_by | figure |\n|---|---|---:|---|---:|\n";
+  std::string s =
+      "## Threshold search: the best grid value per recording\n\n"
+      "Per entry and recording, the grid value with the smallest unrounded figure named by the entry's "
+      "`best_by` (metres shown in mm); exact ties go to the later grid value. PyShoe's own search compares "
+      "2-D ARMSE rounded to mm, ties to the later value.\n\n"
+      "| entry | recording | best value | best_by | figure |\n|---|---|---:|---|---:|\n";
   for (const auto& key : order) {
     const auto& b = best[key];
     const auto metric = metric_of(key.first);
-    s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + metric + " | " + text(metric, b.figure) + " |\n";
+    s += "| " + key.first + " | " + key.second + " | " + b.value + " | " + metric + " | " + text(metric, b.figure) +
+         " |\n";
   }
   // The four protocols per entry; per algorithm id and best_by, also the oracle over its
   // entries per recording (over detectors, as PyShoe's stored best_error is).
@@ -203,7 +211,8 @@ std::string grid_best_markdown(const SweepResults& r) {
        "| entry | best_by | recordings | (i) default: mean | (ii) best single: value | (ii) mean | "
        "(iii) leave one recording out: mean | (iii) leave one dataset out: mean | (iv) oracle: mean | (iv) median |\n"
        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> best_of_id;  // (id, metric) -> walk -> min
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>>
+      best_of_id;  // (id, metric) -> walk -> min
   std::vector<std::pair<std::string, std::string>> id_metrics;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& e : entries) {
@@ -230,7 +239,8 @@ std::string grid_best_markdown(const SweepResults& r) {
     for (std::size_t k = 0; k < n; ++k) all[k] = k;
     std::vector<double> at_default(n, nan), loo(n, nan), lodo(n, nan);
     for (std::size_t k = 0; k < n; ++k)
-      if (const auto it = g.default_figure.find(g.recordings[k]); it != g.default_figure.end()) at_default[k] = it->second;
+      if (const auto it = g.default_figure.find(g.recordings[k]); it != g.default_figure.end())
+        at_default[k] = it->second;
     const int single = choose_grid_value(figures, all);
     for (std::size_t k = 0; k < n; ++k) {
       std::vector<std::size_t> others;
@@ -239,7 +249,8 @@ std::string grid_best_markdown(const SweepResults& r) {
       if (const int v = choose_grid_value(figures, others); v >= 0) loo[k] = figures[static_cast<std::size_t>(v)][k];
     }
     std::vector<std::string> sets;
-    for (const auto& d : g.dataset) if (std::find(sets.begin(), sets.end(), d) == sets.end()) sets.push_back(d);
+    for (const auto& d : g.dataset)
+      if (std::find(sets.begin(), sets.end(), d) == sets.end()) sets.push_back(d);
     for (const auto& d : sets) {
       std::vector<std::size_t> others;
       for (std::size_t j = 0; j < n; ++j)
@@ -258,10 +269,11 @@ std::string grid_best_markdown(const SweepResults& r) {
         auto [it, fresh] = best_of_id[id_metric].try_emplace(key.second, f);
         if (!fresh) it->second = std::min(it->second, f);
       }
-    s += "| " + e + " | " + metric + " | " + std::to_string(n) + " | " + (g.default_figure.empty() ? "-" : scored(at_default)) +
-         " | " + (single >= 0 ? values[e][static_cast<std::size_t>(single)].value : "-") + " | " +
-         (single >= 0 ? scored(figures[static_cast<std::size_t>(single)]) : "-") + " | " + (n > 1 ? scored(loo) : "-") + " | " +
-         (sets.size() > 1 ? scored(lodo) : "-") + " | " + mean_median_of(metric, per) + " |\n";
+    s += "| " + e + " | " + metric + " | " + std::to_string(n) + " | " +
+         (g.default_figure.empty() ? "-" : scored(at_default)) + " | " +
+         (single >= 0 ? values[e][static_cast<std::size_t>(single)].value : "-") + " | " +
+         (single >= 0 ? scored(figures[static_cast<std::size_t>(single)]) : "-") + " | " + (n > 1 ? scored(loo) : "-") +
+         " | " + (sets.size() > 1 ? scored(lodo) : "-") + " | " + mean_median_of(metric, per) + " |\n";
   }
   for (const auto& [id, metric] : id_metrics) {
     std::vector<double> per;

@@ -31,7 +31,9 @@ void write_temporary(const std::string& tmp, const std::string& path, std::strin
   for (std::size_t done = 0; done < content.size();) {
     const ::ssize_t n = ::write(fd, content.data() + done, content.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) abandon("error after " + std::to_string(done) + " of " + std::to_string(content.size()) + " bytes", n < 0 ? errno : EIO);
+    if (n <= 0)
+      abandon("error after " + std::to_string(done) + " of " + std::to_string(content.size()) + " bytes",
+              n < 0 ? errno : EIO);
     done += static_cast<std::size_t>(n);
   }
   // A full disk can surface only when the data reach it (delayed allocation) or at close.

@@ -65,7 +65,7 @@ double nice_step(double span, int n) {
 
 /// Maps data coordinates to a plot rectangle of the SVG.
 struct Frame {
-  double x0, y0, w, h;           // pixels: top-left corner and size
+  double x0, y0, w, h;            // pixels: top-left corner and size
   double xmin, xmax, ymin, ymax;  // data
   double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
   double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
@@ -79,16 +79,16 @@ std::string text(double x, double y, const std::string& s, const char* anchor = 
 
 std::string line(double x1, double y1, double x2, double y2, const char* stroke = "#000", double width = 1.0,
                  const std::string& extra = "") {
-  return "<line x1=\"" + f1(x1) + "\" y1=\"" + f1(y1) + "\" x2=\"" + f1(x2) + "\" y2=\"" + f1(y2) +
-         "\" stroke=\"" + stroke + "\" stroke-width=\"" + f1(width) + "\"" + extra + "/>\n";
+  return "<line x1=\"" + f1(x1) + "\" y1=\"" + f1(y1) + "\" x2=\"" + f1(x2) + "\" y2=\"" + f1(y2) + "\" stroke=\"" +
+         stroke + "\" stroke-width=\"" + f1(width) + "\"" + extra + "/>\n";
 }
 
 /// Frame, grid, ticks and axis titles; `log_y`: the y data are log10 of the values, ticked at
 /// 1, 2 and 5 times each power of ten.
 std::string axes(const Frame& f, const std::string& xlabel, const std::string& ylabel, bool xticks = true,
                  bool log_y = false) {
-  std::string s = "<rect x=\"" + f1(f.x0) + "\" y=\"" + f1(f.y0) + "\" width=\"" + f1(f.w) + "\" height=\"" +
-                  f1(f.h) + "\" fill=\"#fff\" stroke=\"#444\"/>\n";
+  std::string s = "<rect x=\"" + f1(f.x0) + "\" y=\"" + f1(f.y0) + "\" width=\"" + f1(f.w) + "\" height=\"" + f1(f.h) +
+                  "\" fill=\"#fff\" stroke=\"#444\"/>\n";
   if (log_y) {
     for (double decade = std::floor(f.ymin); decade <= f.ymax; decade += 1.0)
       for (double m : {1.0, 2.0, 5.0}) {
@@ -120,7 +120,8 @@ std::string axes(const Frame& f, const std::string& xlabel, const std::string& y
 
 std::string svg_document(double w, double h, const std::string& body) {
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + f1(w) + "\" height=\"" + f1(h) + "\" viewBox=\"0 0 " +
-         f1(w) + " " + f1(h) + "\" font-family=\"Helvetica, Arial, sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" +
+         f1(w) + " " + f1(h) +
+         "\" font-family=\"Helvetica, Arial, sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" +
          body + "</svg>\n";
 }
 
@@ -152,8 +153,14 @@ Figure trajectory_figure(const SweepResults& r, const std::string& conf) {
                           " font-weight=\"bold\"");
   for (std::size_t a = 0; a < n; ++a) {
     const auto& label = r.algorithms[a].label;
-    Frame f{left + double(a % cols) * (side + gap_x), top + double(a / cols) * (side + gap_y), side, side,
-            cx - span / 2, cx + span / 2, cy - span / 2, cy + span / 2};
+    Frame f{left + double(a % cols) * (side + gap_x),
+            top + double(a / cols) * (side + gap_y),
+            side,
+            side,
+            cx - span / 2,
+            cx + span / 2,
+            cy - span / 2,
+            cy + span / 2};
     body += axes(f, "x [m]", "y [m]");
     std::size_t shown = 0;
     std::string ends;
@@ -247,7 +254,9 @@ Figure box_figure(const std::string& file, const std::string& title, const std::
             "\" fill-opacity=\"0.55\" stroke=\"#222\"/>\n" + text(lx + 16, ly, name, "start", 12);
     lx += 30 + 7.5 * double(name.size());
   }
-  return {file, title + " (all successful walks; whiskers at 1.5 IQR" + (log_y ? "; log axis: the values span more than a decade)" : ")"),
+  return {file,
+          title + " (all successful walks; whiskers at 1.5 IQR" +
+              (log_y ? "; log axis: the values span more than a decade)" : ")"),
           svg_document(W, H, body)};
 }
 
@@ -330,8 +339,8 @@ Figure field_trajectory_figure(const SweepResults& r, const FieldDataset& d) {
   body += ends;
   double ly = top + 14;
   for (const auto& [name, fill] : legend) {
-    body += "<rect x=\"" + f1(left + side + 20) + "\" y=\"" + f1(ly - 10) + "\" width=\"12\" height=\"12\" fill=\"" + fill +
-            "\"/>\n" + text(left + side + 36, ly, name, "start", 12);
+    body += "<rect x=\"" + f1(left + side + 20) + "\" y=\"" + f1(ly - 10) + "\" width=\"12\" height=\"12\" fill=\"" +
+            fill + "\"/>\n" + text(left + side + 36, ly, name, "start", 12);
     ly += 20;
   }
   const double H = std::max(top + side + 60, ly + 10);
@@ -347,7 +356,7 @@ std::vector<double> values(const SweepResults& r, Metric m, const std::string* a
   std::vector<double> v;
   for (const auto& w : r.walks)
     if (const auto x = metric_of(w, m); x && w.ok() && (!alg || w.algorithm == *alg) && (!conf || w.config == *conf) &&
-        std::find(columns.begin(), columns.end(), w.config) != columns.end())
+                                        std::find(columns.begin(), columns.end(), w.config) != columns.end())
       v.push_back(*x);
   return v;
 }
@@ -371,7 +380,8 @@ std::vector<Figure> make_figures(const SweepResults& r) {
           if (const auto x = walk_figure(w, key); x && std::isfinite(*x)) v.push_back(*x);
       groups.push_back({r.algorithms[a].label, v, color(a)});
     }
-    out.push_back(box_figure("box_" + d.name + "_" + key + ".svg", d.name + ": " + key + " by algorithm", key, groups, {}));
+    out.push_back(
+        box_figure("box_" + d.name + "_" + key + ".svg", d.name + ": " + key + " by algorithm", key, groups, {}));
   }
   const auto paper = paper_columns(r);
   if (paper.empty()) return out;
@@ -391,8 +401,8 @@ std::vector<Figure> make_figures(const SweepResults& r) {
         by_both.push_back({a.label + " " + paper[c], values(r, m, &a.label, &paper[c], paper), color(c)});
     out.push_back(box_figure("box_" + key + "_by_algorithm.svg", title + " by algorithm", title, by_alg, {}));
     out.push_back(box_figure("box_" + key + "_by_configuration.svg", title + " by configuration", title, by_conf, {}));
-    out.push_back(box_figure("box_" + key + "_by_algorithm_configuration.svg", title + " by algorithm and configuration",
-                             title, by_both, legend));
+    out.push_back(box_figure("box_" + key + "_by_algorithm_configuration.svg",
+                             title + " by algorithm and configuration", title, by_both, legend));
   }
   return out;
 }

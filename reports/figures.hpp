@@ -14,7 +14,7 @@
 namespace pdr::reports {
 
 struct Figure {
-  std::string file;     ///< e.g. "trajectories_C03.svg"
+  std::string file;  ///< e.g. "trajectories_C03.svg"
   std::string caption;
   std::string svg;
 };

@@ -25,7 +25,8 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
       "img{max-width:100%;border:1px solid #ddd}</style></head><body>\n<h1>" +
       r.provenance.config_name + (paper_columns(r).empty() ? ": results" : ": Tables III and IV") + "</h1>\n<p>";
   const bool armse = !(armse_table_markdown(r) + grid_best_markdown(r)).empty();
-  s += summary_paragraph(r) + " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, " +
+  s += summary_paragraph(r) +
+       " Files: <a href=\"results.json\">results.json</a>, <a href=\"tables.md\">tables.md</a>, " +
        (armse ? "<a href=\"armse.md\">armse.md</a> (ARMSE against the trajectory truth), " : "") +
        "<a href=\"walks.csv\">walks.csv</a>.</p>\n";
   s += to_html(summary_table(r));

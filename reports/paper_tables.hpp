@@ -10,7 +10,7 @@ namespace pdr::reports {
 
 struct PaperTables {
   std::string source;
-  std::map<std::string, std::map<std::string, double>> mean_EP;      ///< [algorithm][config]
+  std::map<std::string, std::map<std::string, double>> mean_EP;  ///< [algorithm][config]
   std::map<std::string, std::map<std::string, double>> mean_abs_ED;
   std::vector<std::string> findings;
   std::optional<double> lookup(bool ep, const std::string& algorithm, const std::string& config) const;

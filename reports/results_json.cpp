@@ -72,8 +72,8 @@ json metric_json(const MetricStats& m) {
     j["min"] = number(s.min);
     j["max"] = number(s.max);
   }
-  j["shapiro_wilk"] = m.sw_W ? json{{"W", number(*m.sw_W)}, {"p", opt_number(m.sw_p)}}
-                             : json{{"not_computed", m.sw_note}};
+  j["shapiro_wilk"] =
+      m.sw_W ? json{{"W", number(*m.sw_W)}, {"p", opt_number(m.sw_p)}} : json{{"not_computed", m.sw_note}};
   return j;
 }
 
@@ -81,9 +81,15 @@ json test_json(const SweepResults& r, const PairTest& t) {
   json j = {{"metric", metric_key(t.metric)}, {"a", cell_ref(r, t.a)}, {"b", cell_ref(r, t.b)}};
   if (t.welch) {
     const auto& w = *t.welch;
-    j["welch"] = {{"t", number(w.t)},          {"df", number(w.df)},         {"p", number(w.p)},
-                  {"mean_a", number(w.mean_a)}, {"mean_b", number(w.mean_b)}, {"n_a", w.n_a},
-                  {"n_b", w.n_b},               {"ci_low", number(w.ci_low)}, {"ci_high", number(w.ci_high)},
+    j["welch"] = {{"t", number(w.t)},
+                  {"df", number(w.df)},
+                  {"p", number(w.p)},
+                  {"mean_a", number(w.mean_a)},
+                  {"mean_b", number(w.mean_b)},
+                  {"n_a", w.n_a},
+                  {"n_b", w.n_b},
+                  {"ci_low", number(w.ci_low)},
+                  {"ci_high", number(w.ci_high)},
                   {"conf_level", w.conf_level}};
   } else {
     j["welch"] = {{"not_computed", t.note}};
@@ -175,11 +181,18 @@ std::string results_to_json(const SweepResults& r) {
     for (const auto& f : d.published) {
       json per_file = json::object();
       for (const auto& [file, v] : f.per_file) per_file[file] = v;
-      pub.push_back({{"metric", f.metric}, {"value", opt_number(f.value)}, {"per_file", per_file},
-                     {"method", f.method}, {"source", f.source}});
+      pub.push_back({{"metric", f.metric},
+                     {"value", opt_number(f.value)},
+                     {"per_file", per_file},
+                     {"method", f.method},
+                     {"source", f.source}});
     }
-    field_ds.push_back({{"name", d.name}, {"title", d.title}, {"citation", d.citation}, {"origin", d.origin},
-                        {"truth_kind", d.truth_kind}, {"published", pub}});
+    field_ds.push_back({{"name", d.name},
+                        {"title", d.title},
+                        {"citation", d.citation},
+                        {"origin", d.origin},
+                        {"truth_kind", d.truth_kind},
+                        {"published", pub}});
   }
   j["field_datasets"] = std::move(field_ds);
   return j.dump(1) + "\n";
@@ -227,7 +240,8 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   r.statistics.alpha = get<double>(so, "alpha", name);
   r.statistics.comparison_sets = get<std::vector<std::string>>(so, "comparison_sets", name);
   r.statistics.all_pairs = !so.contains("all_pairs") || so["all_pairs"].get<bool>();  // older results: on
-  if (so.contains("welch_tables") && !so["welch_tables"].is_null()) r.statistics.welch_tables = so["welch_tables"].get<bool>();
+  if (so.contains("welch_tables") && !so["welch_tables"].is_null())
+    r.statistics.welch_tables = so["welch_tables"].get<bool>();
   for (const auto& c : field(so, "comparison_pairs", name))
     r.statistics.comparison_pairs.emplace_back(get<std::string>(c, "a", name), get<std::string>(c, "b", name));
   for (const auto& w : field(j, "walks", name)) {
@@ -255,8 +269,10 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
     x.walk_id = w.contains("walk_id") ? get<std::string>(w, "walk_id", name) : x.dataset + "/" + x.walk;
     if (w.contains("ground_truth")) {
       for (const auto& [k, v] : w.at("ground_truth").items()) {
-        if (k == "kind") x.truth_kind = v.is_null() ? "" : v.get<std::string>();
-        else x.truth.emplace_back(k, v.is_null() ? std::nan("") : v.get<double>());
+        if (k == "kind")
+          x.truth_kind = v.is_null() ? "" : v.get<std::string>();
+        else
+          x.truth.emplace_back(k, v.is_null() ? std::nan("") : v.get<double>());
       }
     }
     x.armse_2d_m = get_optional(w, "armse_2d_m");
@@ -269,14 +285,15 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   }
   if (j.contains("field_datasets"))
     for (const auto& d : j.at("field_datasets")) {
-      FieldDataset fd{get<std::string>(d, "name", name), get<std::string>(d, "title", name),
-                      get<std::string>(d, "citation", name), get<std::string>(d, "origin", name),
+      FieldDataset fd{get<std::string>(d, "name", name),       get<std::string>(d, "title", name),
+                      get<std::string>(d, "citation", name),   get<std::string>(d, "origin", name),
                       get<std::string>(d, "truth_kind", name), {}};
       for (const auto& f : field(d, "published", name)) {
         PublishedFigure pf;
         pf.metric = get<std::string>(f, "metric", name);
         if (!f.at("value").is_null()) pf.value = f.at("value").get<double>();
-        for (const auto& [file, v] : field(f, "per_file", name).items()) pf.per_file.emplace_back(file, v.get<double>());
+        for (const auto& [file, v] : field(f, "per_file", name).items())
+          pf.per_file.emplace_back(file, v.get<double>());
         pf.method = get<std::string>(f, "method", name);
         pf.source = get<std::string>(f, "source", name);
         fd.published.push_back(std::move(pf));

@@ -31,35 +31,35 @@ using Point2 = std::array<float, 2>;
 
 /// One walk reconstructed by one algorithm (one job of the sweep).
 struct WalkRecord {
-  std::size_t job = 0;        ///< index in the unsharded job list (recording-major)
-  std::string algorithm;      ///< label
+  std::size_t job = 0;    ///< index in the unsharded job list (recording-major)
+  std::string algorithm;  ///< label
   std::string algorithm_id;
-  std::string config;         ///< "C03"
-  std::string walk;           ///< recording id
-  std::string dataset;        ///< "simulated", "real", "emulated", "files" or a catalog dataset's name
-  std::string walk_id;        ///< "<dataset>/<walk>": the same walk in another run (paired check)
+  std::string config;   ///< "C03"
+  std::string walk;     ///< recording id
+  std::string dataset;  ///< "simulated", "real", "emulated", "files" or a catalog dataset's name
+  std::string walk_id;  ///< "<dataset>/<walk>": the same walk in another run (paired check)
   int imu = 1;
   std::size_t samples = 0;
   std::optional<double> true_length_m;  ///< D_T, when the dataset's truth gives one
-  std::optional<double> EP;   ///< eq. (30); none without a walk length
-  std::optional<double> ED;   ///< eq. (31), signed; none without a walk length
-  double distance_m = 0.0;    ///< D_E
-  double displacement_m = 0.0;  ///< D_if
+  std::optional<double> EP;             ///< eq. (30); none without a walk length
+  std::optional<double> ED;             ///< eq. (31), signed; none without a walk length
+  double distance_m = 0.0;              ///< D_E
+  double displacement_m = 0.0;          ///< D_if
   double stationary_fraction = 0.0;
   std::size_t clipped_accel = 0;  ///< samples with an accelerometer axis saturated
   std::size_t clipped_gyro = 0;
-  std::string failure;        ///< empty when the run succeeded
+  std::string failure;  ///< empty when the run succeeded
   // Against a per-sample trajectory truth (PyShoe's metric, docs/methods/pyshoe.md s6-s7), when there is one.
   std::optional<double> armse_2d_m, armse_3d_m;
-  std::string detector;                    ///< the run's stance detector (zv_<d>_opt labels: d)
-  std::optional<double> stored_armse_2d_m; ///< the recording's own figure for that detector (PyShoe's trial_error)
-  std::string grid_base;                   ///< threshold search: the entry's label before the grid value
-  std::string grid_value;                  ///< and the value, as written
-  std::vector<Point2> trajectory;  ///< every `stride`-th sample plus the last; never written to results.json
-  std::string truth_kind;     ///< trajectory, footsteps, closed_loop, length, none (experiments/truth_report.hpp)
+  std::string detector;                     ///< the run's stance detector (zv_<d>_opt labels: d)
+  std::optional<double> stored_armse_2d_m;  ///< the recording's own figure for that detector (PyShoe's trial_error)
+  std::string grid_base;                    ///< threshold search: the entry's label before the grid value
+  std::string grid_value;                   ///< and the value, as written
+  std::vector<Point2> trajectory;           ///< every `stride`-th sample plus the last; never written to results.json
+  std::string truth_kind;  ///< trajectory, footsteps, closed_loop, length, none (experiments/truth_report.hpp)
   std::vector<std::pair<std::string, double>> truth;  ///< figures against the ground truth, by name
-  std::vector<Point2> truth_path;     ///< the truth, downsampled, for the figures (not in results.json)
-  std::vector<Point2> aligned_path;   ///< the estimate in the truth's frame, downsampled (not in results.json)
+  std::vector<Point2> truth_path;                     ///< the truth, downsampled, for the figures (not in results.json)
+  std::vector<Point2> aligned_path;  ///< the estimate in the truth's frame, downsampled (not in results.json)
   std::optional<double> truth_value(const std::string& key) const {
     for (const auto& [k, v] : truth)
       if (k == key) return v;
@@ -73,7 +73,7 @@ struct MetricStats {
   std::size_t n_valid = 0;  ///< successful walks before outlier removal
   std::vector<std::string> removed_walks;
   std::vector<double> removed_values;
-  std::vector<double> kept;  ///< values after outlier removal, in job order
+  std::vector<double> kept;                   ///< values after outlier removal, in job order
   std::optional<stats::Descriptive> summary;  ///< of `kept`; none when nothing is left
   std::optional<double> sw_W, sw_p;           ///< Shapiro-Wilk on `kept`
   std::string sw_note;                        ///< why Shapiro-Wilk is missing
@@ -113,13 +113,13 @@ struct Provenance {
   std::string git_revision;
   std::string config_path;
   std::string config_name;
-  std::string config_hash;     ///< FNV-1a 64 of the config file's text, hex
+  std::string config_hash;  ///< FNV-1a 64 of the config file's text, hex
   std::string command_line;
   std::vector<std::string> datasets;  ///< one line per dataset source (kind, path or seed)
   std::vector<std::uint64_t> seeds;
   std::size_t threads = 0;
-  std::string shard;            ///< "K/N" or empty
-  std::size_t total_jobs = 0;   ///< of the unsharded sweep
+  std::string shard;           ///< "K/N" or empty
+  std::size_t total_jobs = 0;  ///< of the unsharded sweep
   /// Settings of a format or a parameter file an algorithm had no parameter for, each once
   /// ("format xio: alignment.seconds = 2 not applied: XIO has no such parameter"), sorted.
   std::vector<std::string> settings_not_applied;
@@ -130,7 +130,7 @@ struct StatisticsOptions {
   std::string outlier_rule = "mean_sd";  ///< none, mean_sd, median_mad
   double outlier_k = 3.0;
   double alpha = 0.05;
-  std::vector<std::string> comparison_sets;  ///< e.g. same_algorithm, same_configuration
+  std::vector<std::string> comparison_sets;                           ///< e.g. same_algorithm, same_configuration
   std::vector<std::pair<std::string, std::string>> comparison_pairs;  ///< "LABEL@CODE"
   bool all_pairs = true;  ///< Welch tests of every pair of cells (off for big grids: cells^2 tests)
   /// `statistics.welch_tables`: print the named comparisons' Welch tables in tables.md and
@@ -161,10 +161,10 @@ struct SweepResults {
   std::vector<AlgorithmEntry> algorithms;
   std::vector<std::string> configurations;
   StatisticsOptions statistics;
-  std::vector<WalkRecord> walks;     ///< ascending job
-  std::vector<Cell> cells;           ///< algorithm-major, in config order
-  std::vector<PairTest> all_pairs;   ///< every pair of cells, per metric
-  std::vector<PairTest> comparisons; ///< the named comparisons, per metric
+  std::vector<WalkRecord> walks;             ///< ascending job
+  std::vector<Cell> cells;                   ///< algorithm-major, in config order
+  std::vector<PairTest> all_pairs;           ///< every pair of cells, per metric
+  std::vector<PairTest> comparisons;         ///< the named comparisons, per metric
   std::vector<FieldDataset> field_datasets;  ///< catalog datasets run (one column each)
   /// Per grid entry (its label before the grid value): the metric its best-value table minimises
   /// (`best_by`, reports/armse_tables.hpp); an entry not listed uses kDefaultGridMetric.

@@ -22,11 +22,20 @@ std::string escape_html(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -42,14 +51,17 @@ std::string escape_md(const std::string& s) {
 bool outside_ci(const stats::Descriptive& d, double value) {
   if (d.n < 2 || !(d.sd > 0.0)) return false;
   const boost::math::students_t t(static_cast<double>(d.n - 1));
-  const double half = boost::math::quantile(boost::math::complement(t, 0.025)) * d.sd / std::sqrt(static_cast<double>(d.n));
+  const double half =
+      boost::math::quantile(boost::math::complement(t, 0.025)) * d.sd / std::sqrt(static_cast<double>(d.n));
   return std::abs(d.mean - value) > half;
 }
 
 std::string p_text(double p) {
   char buf[32];
-  if (p < 1e-4) std::snprintf(buf, sizeof buf, "%.1e", p);
-  else std::snprintf(buf, sizeof buf, "%.4f", p);
+  if (p < 1e-4)
+    std::snprintf(buf, sizeof buf, "%.1e", p);
+  else
+    std::snprintf(buf, sizeof buf, "%.4f", p);
   return buf;
 }
 
@@ -68,9 +80,8 @@ std::vector<std::string> paper_columns(const SweepResults& r) {
     // Not a catalog dataset's column, nor one of listed files only (e.g. the x-io walks).
     const bool field = std::any_of(r.field_datasets.begin(), r.field_datasets.end(),
                                    [&](const FieldDataset& d) { return d.name == c; });
-    const bool files_only = std::all_of(r.walks.begin(), r.walks.end(), [&](const WalkRecord& w) {
-      return w.config != c || w.dataset == "files";
-    });
+    const bool files_only = std::all_of(r.walks.begin(), r.walks.end(),
+                                        [&](const WalkRecord& w) { return w.config != c || w.dataset == "files"; });
     if (!field && !files_only) out.push_back(c);
   }
   return out;
@@ -78,7 +89,8 @@ std::vector<std::string> paper_columns(const SweepResults& r) {
 
 std::vector<std::string> field_metrics(const std::string& kind) {
   if (kind == "trajectory")
-    return {"armse_2d_m", "armse_3d_m", "ate_2d_m", "ate_3d_m", "h_err_mean_m", "h_err_start_aligned_m", "max_dist_error_m"};
+    return {"armse_2d_m",      "armse_3d_m", "ate_2d_m", "ate_3d_m", "h_err_mean_m", "h_err_start_aligned_m",
+            "max_dist_error_m"};
   if (kind == "footsteps") return {"footstep_error_mean_m", "footstep_error_rms_m", "footstep_error_last_m"};
   if (kind == "closed_loop") return {"final_displacement_2d_m", "final_displacement_3d_m"};
   if (kind == "length") return {"EP", "abs_ED"};
@@ -102,7 +114,8 @@ std::string column_truth_kind(const SweepResults& r, const std::string& column) 
 }
 
 bool is_catalog(const SweepResults& r, const std::string& column) {
-  return std::any_of(r.field_datasets.begin(), r.field_datasets.end(), [&](const FieldDataset& d) { return d.name == column; });
+  return std::any_of(r.field_datasets.begin(), r.field_datasets.end(),
+                     [&](const FieldDataset& d) { return d.name == column; });
 }
 
 /// An owners' figure over the files of the run (per file: their mean over the files present),
@@ -113,8 +126,9 @@ std::pair<double, std::vector<std::string>> owners_figure(const SweepResults& r,
   std::vector<std::string> files;
   double sum = 0.0;
   for (const auto& [file, v] : f.per_file) {
-    const bool present = std::any_of(r.walks.begin(), r.walks.end(),
-                                     [&, &name = file](const WalkRecord& w) { return w.config == d.name && walk_file(w.walk) == name; });
+    const bool present = std::any_of(r.walks.begin(), r.walks.end(), [&, &name = file](const WalkRecord& w) {
+      return w.config == d.name && walk_file(w.walk) == name;
+    });
     if (!present) continue;
     files.push_back(file);
     sum += v;
@@ -134,8 +148,9 @@ std::optional<double> walk_figure(const WalkRecord& w, const std::string& metric
   return std::nullopt;
 }
 
-std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& column, const std::string& algorithm,
-                                          const std::string& metric, const std::vector<std::string>& files) {
+std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& column,
+                                          const std::string& algorithm, const std::string& metric,
+                                          const std::vector<std::string>& files) {
   double sum = 0.0;
   std::size_t n = 0;
   for (const auto& w : r.walks) {
@@ -249,12 +264,16 @@ TextTable summary_table(const SweepResults& r) {
     owners_row.push_back(col.owners ? fixed(col.owners_value, decimals_of(col.metric)) : "-");
     if (!col.owners) continue;
     any_owners = true;
-    t.notes.push_back(col.name + ": the owners' " + col.metric + " by " + col.owners->method + " (" + col.owners->source +
-                      ")" + (col.files.empty() ? "" : ", over the " + std::to_string(col.files.size()) +
-                                                          " files of theirs this run holds; ours over the same files") + ".");
+    t.notes.push_back(col.name + ": the owners' " + col.metric + " by " + col.owners->method + " (" +
+                      col.owners->source + ")" +
+                      (col.files.empty() ? ""
+                                         : ", over the " + std::to_string(col.files.size()) +
+                                               " files of theirs this run holds; ours over the same files") +
+                      ".");
   }
   if (any_owners) t.rows.push_back(std::move(owners_row));
-  if (from_cells) t.notes.push_back("EP and |ED| of the configuration columns after outlier removal, as in the per-cell statistics.");
+  if (from_cells)
+    t.notes.push_back("EP and |ED| of the configuration columns after outlier removal, as in the per-cell statistics.");
   if (paper_values) t.notes.push_back("In parentheses: the paper's Table III or IV value for the same cell.");
   return t;
 }
@@ -286,11 +305,12 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
     ours.rows.push_back(std::move(row));
   }
   if (d.truth_kind == "trajectory")
-    ours.notes.push_back("ate_2d_m, ate_3d_m and h_err_mean_m are taken after the least-squares rotation about z and "
-                         "translation (no scale); armse_* and h_err_start_aligned_m after PyShoe's alignment (start on "
-                         "start, heading matched where the estimate is 0.8 m from it); max_dist_error_m needs no "
-                         "alignment. Owners who start their filter from the true position and heading score a harder "
-                         "test than a least-squares fit.");
+    ours.notes.push_back(
+        "ate_2d_m, ate_3d_m and h_err_mean_m are taken after the least-squares rotation about z and "
+        "translation (no scale); armse_* and h_err_start_aligned_m after PyShoe's alignment (start on "
+        "start, heading matched where the estimate is 0.8 m from it); max_dist_error_m needs no "
+        "alignment. Owners who start their filter from the true position and heading score a harder "
+        "test than a least-squares fit.");
   if (!d.citation.empty()) ours.notes.push_back("Dataset: " + d.citation + ". Public origin: " + d.origin + ".");
   std::vector<TextTable> out{ours};
   if (d.published.empty()) return out;
@@ -310,13 +330,16 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
       row.push_back(n > 0 ? fixed(v, 4) : "-");
       if (n > 0 && v < best_v) best_v = v, best = a.label;
     }
-    row.push_back(best.empty() ? "-" : best + " " + fixed(best_v, 4) + (best_v <= owners ? " (at or below the owners')" : " (above the owners')"));
+    row.push_back(best.empty() ? "-"
+                               : best + " " + fixed(best_v, 4) +
+                                     (best_v <= owners ? " (at or below the owners')" : " (above the owners')"));
     vs.rows.push_back(std::move(row));
     vs.notes.push_back(f.metric + ", " + f.method + ": " + f.source + ".");
   }
   if (d.truth_kind == "footsteps")
-    vs.notes.push_back("Ours is averaged over the same walks whether or not every stride was found (the owners scored a "
-                       "walk only when their detector found every stride); a missed or extra stance shifts the later strides.");
+    vs.notes.push_back(
+        "Ours is averaged over the same walks whether or not every stride was found (the owners scored a "
+        "walk only when their detector found every stride); a missed or extra stance shifts the later strides.");
   out.push_back(std::move(vs));
   return out;
 }
@@ -360,8 +383,9 @@ TextTable main_table(const SweepResults& r, Metric m) {
     t.rows.push_back(std::move(row));
   }
   if (compared > 0) {
-    t.notes.push_back("* the paper's mean lies outside our 95 % confidence interval of the mean (one-sample t, alpha 0.05): " +
-                      std::to_string(flagged) + " of " + std::to_string(compared) + " cells.");
+    t.notes.push_back(
+        "* the paper's mean lies outside our 95 % confidence interval of the mean (one-sample t, alpha 0.05): " +
+        std::to_string(flagged) + " of " + std::to_string(compared) + " cells.");
     t.notes.push_back("Paper values: " + paper_tables().source + ".");
   }
   return t;
@@ -421,9 +445,9 @@ TextTable comparisons_table(const SweepResults& r, Metric m) {
 
 std::string summary_paragraph(const SweepResults& r) {
   const auto failed = r.failed();
-  std::string s = std::to_string(r.walks.size()) + " walk runs (" + std::to_string(r.algorithms.size()) + " algorithms x " +
-                  std::to_string(r.configurations.size()) + " configurations); " + std::to_string(failed) +
-                  " failed and excluded from the statistics";
+  std::string s = std::to_string(r.walks.size()) + " walk runs (" + std::to_string(r.algorithms.size()) +
+                  " algorithms x " + std::to_string(r.configurations.size()) + " configurations); " +
+                  std::to_string(failed) + " failed and excluded from the statistics";
   if (failed > 0) {
     s += " (";
     std::size_t shown = 0;
@@ -512,8 +536,9 @@ std::string pairs_paragraph(const SweepResults& r) {
 std::size_t welch_rows(const SweepResults& r) {
   std::size_t most = 0;
   for (Metric m : kMetrics)
-    most = std::max<std::size_t>(most, static_cast<std::size_t>(std::count_if(
-                                           r.comparisons.begin(), r.comparisons.end(), [&](const PairTest& t) { return t.metric == m; })));
+    most = std::max<std::size_t>(
+        most, static_cast<std::size_t>(std::count_if(r.comparisons.begin(), r.comparisons.end(),
+                                                     [&](const PairTest& t) { return t.metric == m; })));
   return most;
 }
 
@@ -524,11 +549,14 @@ bool welch_tables_shown(const SweepResults& r) {
 std::string welch_tables_note(const SweepResults& r) {
   const auto n = welch_rows(r);
   if (r.statistics.welch_tables.has_value())
-    return *r.statistics.welch_tables ? "" : "The Welch tables are off (statistics.welch_tables: false); results.json holds all " +
-                                                 std::to_string(2 * n) + " named comparisons.";
+    return *r.statistics.welch_tables
+               ? ""
+               : "The Welch tables are off (statistics.welch_tables: false); results.json holds all " +
+                     std::to_string(2 * n) + " named comparisons.";
   if (n <= kWelchTableRows) return "";
   return "The Welch tables are left out: " + std::to_string(n) + " named comparisons per metric, more than " +
-         std::to_string(kWelchTableRows) + ". Set statistics.welch_tables: true in the config to print them; results.json "
+         std::to_string(kWelchTableRows) +
+         ". Set statistics.welch_tables: true in the config to print them; results.json "
          "holds them all.";
 }
 

@@ -63,8 +63,9 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
 std::vector<std::string> field_metrics(const std::string& truth_kind);
 /// Our mean of `metric` (walk_figure) for `algorithm` in a column (a dataset), over its walks whose
 /// file is in `files` (all walks when empty), and how many walks that is.
-std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& column, const std::string& algorithm,
-                                          const std::string& metric, const std::vector<std::string>& files = {});
+std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::string& column,
+                                          const std::string& algorithm, const std::string& metric,
+                                          const std::vector<std::string>& files = {});
 /// Every dataset's field tables (empty when the run has no catalog dataset).
 std::string field_tables_markdown(const SweepResults& r);
 

@@ -56,8 +56,8 @@ std::string walks_csv(const SweepResults& r) {
          (ok && w.ED ? num(std::abs(*w.ED)) : "") + ',' + (ok ? num(w.distance_m) : "") + ',' +
          (ok ? num(w.displacement_m) : "") + ',' + (ok ? num(w.stationary_fraction) : "") + ',' +
          std::to_string(w.clipped_accel) + ',' + std::to_string(w.clipped_gyro) + ',' + quoted(w.detector) + ',' +
-         quoted(w.grid_base) + ',' + quoted(w.grid_value) + ',' + w.truth_kind + ',' + (ok ? opt(w.armse_2d_m) : "") + ',' +
-         (ok ? opt(w.armse_3d_m) : "") + ',' + opt(w.stored_armse_2d_m);
+         quoted(w.grid_base) + ',' + quoted(w.grid_value) + ',' + w.truth_kind + ',' + (ok ? opt(w.armse_2d_m) : "") +
+         ',' + (ok ? opt(w.armse_3d_m) : "") + ',' + opt(w.stored_armse_2d_m);
     for (const auto& t : truth) s += ',' + (ok ? opt(w.truth_value(t)) : std::string());
     s += ',' + quoted(w.failure) + '\n';
   }

@@ -8,9 +8,9 @@ namespace pdr::stats {
 struct Descriptive {
   std::size_t n = 0;
   double mean = 0.0;
-  double sd = 0.0;      ///< sample standard deviation (n - 1); 0 when n < 2
+  double sd = 0.0;  ///< sample standard deviation (n - 1); 0 when n < 2
   double median = 0.0;
-  double q1 = 0.0;      ///< quartiles by R's default (type 7) rule
+  double q1 = 0.0;  ///< quartiles by R's default (type 7) rule
   double q3 = 0.0;
   double iqr = 0.0;
   double min = 0.0;

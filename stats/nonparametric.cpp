@@ -45,7 +45,8 @@ Ranks mid_ranks(std::span<const double> x) {
 /// 2 * min(lower, upper) normal tail of z, each tail computed directly, at most 1.
 double two_sided_normal_p(double z) {
   const boost::math::normal standard;
-  return std::min(1.0, 2.0 * std::min(boost::math::cdf(standard, z), boost::math::cdf(boost::math::complement(standard, z))));
+  return std::min(
+      1.0, 2.0 * std::min(boost::math::cdf(standard, z), boost::math::cdf(boost::math::complement(standard, z))));
 }
 
 /// P(V <= q) of the signed-rank statistic of n pairs (R's psignrank(q, n)): the number of
@@ -74,7 +75,8 @@ MannWhitneyResult mann_whitney_u(std::span<const double> a, std::span<const doub
   pooled.insert(pooled.end(), b.begin(), b.end());
 
   const Ranks ranks = mid_ranks(pooled);
-  const double rank_sum_a = std::accumulate(ranks.rank.begin(), ranks.rank.begin() + static_cast<std::ptrdiff_t>(a.size()), 0.0);
+  const double rank_sum_a =
+      std::accumulate(ranks.rank.begin(), ranks.rank.begin() + static_cast<std::ptrdiff_t>(a.size()), 0.0);
   const double tie_term = ranks.tie_term;
   const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size()), nn = na + nb;
   MannWhitneyResult r;

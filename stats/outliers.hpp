@@ -19,8 +19,8 @@ struct OutlierSettings {
 inline constexpr OutlierSettings kDefaultOutliers{};
 
 struct OutlierResult {
-  std::vector<double> kept;               ///< in input order
-  std::vector<std::size_t> removed_index; ///< indices into the input, ascending
+  std::vector<double> kept;                ///< in input order
+  std::vector<std::size_t> removed_index;  ///< indices into the input, ascending
   std::vector<double> removed_values;
   double center = 0.0;  ///< mean or median used
   double scale = 0.0;   ///< sd or 1.4826 MAD used

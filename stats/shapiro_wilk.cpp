@@ -19,13 +19,13 @@ namespace pdr::stats {
 namespace {
 
 // AS R94 polynomial coefficients, as in swilk.c.
-constexpr std::array<double, 2> kG{-2.273, 0.459};  // gamma(n), n <= 11
-constexpr std::array<double, 6> kC1{0.0, 0.221157, -0.147981, -2.07119, 4.434685, -2.706056};  // a_n
+constexpr std::array<double, 2> kG{-2.273, 0.459};                                              // gamma(n), n <= 11
+constexpr std::array<double, 6> kC1{0.0, 0.221157, -0.147981, -2.07119, 4.434685, -2.706056};   // a_n
 constexpr std::array<double, 6> kC2{0.0, 0.042981, -0.293762, -1.752461, 5.682633, -3.582633};  // a_{n-1}
-constexpr std::array<double, 4> kC3{0.544, -0.39978, 0.025054, -6.714e-4};     // mean, n <= 11
-constexpr std::array<double, 4> kC4{1.3822, -0.77857, 0.062767, -0.0020322};   // log sd, n <= 11
-constexpr std::array<double, 4> kC5{-1.5861, -0.31082, -0.083751, 0.0038915};  // mean, n >= 12
-constexpr std::array<double, 3> kC6{-0.4803, -0.082676, 0.0030302};            // log sd, n >= 12
+constexpr std::array<double, 4> kC3{0.544, -0.39978, 0.025054, -6.714e-4};                      // mean, n <= 11
+constexpr std::array<double, 4> kC4{1.3822, -0.77857, 0.062767, -0.0020322};                    // log sd, n <= 11
+constexpr std::array<double, 4> kC5{-1.5861, -0.31082, -0.083751, 0.0038915};                   // mean, n >= 12
+constexpr std::array<double, 3> kC6{-0.4803, -0.082676, 0.0030302};                             // log sd, n >= 12
 
 constexpr std::size_t kMinN = 3, kMaxN = 5000;
 

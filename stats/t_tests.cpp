@@ -58,7 +58,8 @@ WelchResult welch_t_test(std::span<const double> a, std::span<const double> b, d
   const double se2_a = variance(a) / na, se2_b = variance(b) / nb;  // squared standard errors
   const double se = std::sqrt(se2_a + se2_b);
   // R: stderr < 10 eps max(|mean|) is an error; only both samples constant reach it.
-  if (se == 0.0 || se < 10.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(r.mean_a), std::abs(r.mean_b)))
+  if (se == 0.0 ||
+      se < 10.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(r.mean_a), std::abs(r.mean_b)))
     throw std::invalid_argument("Welch t-test: data are essentially constant (both samples have zero variance)");
   // Welch-Satterthwaite: se^4 / (se_a^4 / (na - 1) + se_b^4 / (nb - 1)).
   r.df = (se * se) * (se * se) / (se2_a * se2_a / (na - 1.0) + se2_b * se2_b / (nb - 1.0));

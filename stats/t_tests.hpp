@@ -9,11 +9,11 @@ struct WelchResult {
   std::size_t n_a = 0, n_b = 0;
   double mean_a = 0.0, mean_b = 0.0;
   double t = 0.0;
-  double df = 0.0;           ///< Welch-Satterthwaite degrees of freedom
-  double p = 0.0;            ///< two-sided
-  double p_less = 0.0;       ///< H1: mean_a < mean_b
-  double p_greater = 0.0;    ///< H1: mean_a > mean_b
-  double ci_low = 0.0;       ///< confidence interval of mean_a - mean_b (two-sided)
+  double df = 0.0;         ///< Welch-Satterthwaite degrees of freedom
+  double p = 0.0;          ///< two-sided
+  double p_less = 0.0;     ///< H1: mean_a < mean_b
+  double p_greater = 0.0;  ///< H1: mean_a > mean_b
+  double ci_low = 0.0;     ///< confidence interval of mean_a - mean_b (two-sided)
   double ci_high = 0.0;
   double conf_level = 0.95;
 };
@@ -27,7 +27,7 @@ struct PairedResult {
   double mean_diff = 0.0;  ///< mean of a - b
   double t = 0.0;
   double df = 0.0;
-  double p = 0.0;          ///< two-sided
+  double p = 0.0;  ///< two-sided
   double ci_low = 0.0, ci_high = 0.0;
   double conf_level = 0.95;
 };

@@ -10,7 +10,6 @@ namespace pdr::datasets {
 
 namespace {
 
-
 /// Defaults every field dataset shares: a fixed step of the nominal rate (gdin walk 40's Time
 /// column is irregular and the owners integrate with a fixed step; gaitmap and fgo have no
 /// time column), the alignment over the standing start and a 0.1 s detector window.
@@ -42,7 +41,8 @@ void read_named_csv(const std::string& path, const std::vector<std::string>& nam
       return;
     }
     if (fields.size() != width)
-      throw InputError(path, line, "expected " + std::to_string(width) + " columns, found " + std::to_string(fields.size()));
+      throw InputError(path, line,
+                       "expected " + std::to_string(width) + " columns, found " + std::to_string(fields.size()));
     std::vector<double> v;
     for (std::size_t i = 0; i < idx.size(); ++i) v.push_back(parse_double(fields[idx[i]], path, line, names[i]));
     row(line, v);
@@ -85,8 +85,9 @@ CsvFormat gdin_format(std::string_view text, const std::string& file) {
     f.accel.unit = SensorUnit::kMps2;
     field_timing(f, 250.0, 1.0);
   } else {
-    throw InputError(file, 1, "not a gdin header: no column ending in :scaledAccelX (layout A) or "
-                              ":estCompensatedAccelX (layout B)");
+    throw InputError(file, 1,
+                     "not a gdin header: no column ending in :scaledAccelX (layout A) or "
+                     ":estCompensatedAccelX (layout B)");
   }
   f.gyro.unit = SensorUnit::kRadps;
   const char* axis[] = {"X", "Y", "Z"};
@@ -141,9 +142,10 @@ FootstepTruth read_gcp_csv(const std::string& path) {
   read_named_csv(path, {"stride", "x_m", "y_m", "valid"}, [&](std::size_t line, const std::vector<double>& v) {
     const double expected = t.stride.empty() ? 0.0 : t.stride.back() + 1.0;
     if (v[0] != expected)
-      throw InputError(path, line, "stride " + std::to_string(std::llround(v[0])) + " where stride " +
-                                       std::to_string(std::llround(expected)) +
-                                       " was expected: stride numbers must run 0, 1, 2, ... without a gap");
+      throw InputError(path, line,
+                       "stride " + std::to_string(std::llround(v[0])) + " where stride " +
+                           std::to_string(std::llround(expected)) +
+                           " was expected: stride numbers must run 0, 1, 2, ... without a gap");
     if (v[3] != 1.0) throw InputError(path, line, "footstep marked invalid (valid = " + std::to_string(v[3]) + ")");
     t.stride.push_back(static_cast<int>(v[0]));
     t.pos_m.emplace_back(v[1], v[2], 0.0);
@@ -180,7 +182,8 @@ TrajectoryTruth read_gaitmap_mocap(const std::string& path, const std::string& f
       return;
     }
     if (fields.size() != width)
-      throw InputError(path, line, "expected " + std::to_string(width) + " columns, found " + std::to_string(fields.size()));
+      throw InputError(path, line,
+                       "expected " + std::to_string(width) + " columns, found " + std::to_string(fields.size()));
     const double k = parse_double(fields[0], path, line, "sample number");
     engine::Vec3 p;
     for (std::size_t a = 0; a < 3; ++a)
@@ -188,7 +191,8 @@ TrajectoryTruth read_gaitmap_mocap(const std::string& path, const std::string& f
     t.t_s.push_back(k / kRate);
     t.pos_m.push_back(p);
   });
-  if (t.pos_m.empty()) throw InputError(path, 0, header < 2 ? "missing the two header rows" : "header only: no data rows");
+  if (t.pos_m.empty())
+    throw InputError(path, 0, header < 2 ? "missing the two header rows" : "header only: no data rows");
   return t;
 }
 
@@ -210,7 +214,8 @@ void check_truth_covers(const TrajectoryTruth& truth, double imu_end_s, const st
   const double period = (truth.t_s.back() - truth.t_s.front()) / static_cast<double>(truth.t_s.size() - 1);
   if (truth.t_s.back() + 2.0 * period < imu_end_s) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "ground truth ends at %.3f s, before the IMU series (%.3f s): it must cover every IMU sample",
+    std::snprintf(buf, sizeof buf,
+                  "ground truth ends at %.3f s, before the IMU series (%.3f s): it must cover every IMU sample",
                   truth.t_s.back(), imu_end_s);
     throw InputError(file, 0, buf);
   }

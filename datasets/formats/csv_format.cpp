@@ -29,10 +29,13 @@ std::string label(const Column& c) {
 
 double time_scale(TimeUnit u) {
   switch (u) {
-    case TimeUnit::kMilliseconds: return 1e-3;
-    case TimeUnit::kMicroseconds: return 1e-6;
+    case TimeUnit::kMilliseconds:
+      return 1e-3;
+    case TimeUnit::kMicroseconds:
+      return 1e-6;
     case TimeUnit::kSeconds:
-    case TimeUnit::kSamples: break;
+    case TimeUnit::kSamples:
+      break;
   }
   return 1.0;
 }
@@ -40,11 +43,14 @@ double time_scale(TimeUnit u) {
 /// SI value = field * factor (not used for counts, converted as docs/methods/mpu6050.md s2).
 double unit_factor(SensorUnit u, double g) {
   switch (u) {
-    case SensorUnit::kG: return g;
-    case SensorUnit::kDegps: return engine::kPi / 180.0;
+    case SensorUnit::kG:
+      return g;
+    case SensorUnit::kDegps:
+      return engine::kPi / 180.0;
     case SensorUnit::kMps2:
     case SensorUnit::kRadps:
-    case SensorUnit::kCounts: break;
+    case SensorUnit::kCounts:
+      break;
   }
   return 1.0;
 }
@@ -64,8 +70,8 @@ struct GroupReader {
   double factor = 1.0;
 
   /// Writes v (SI) and returns whether any axis was saturated.
-  bool read(const std::vector<std::string_view>& fields, const std::string& file, std::size_t line,
-            engine::Vec3& v, std::array<std::size_t, 3>& clipped_axis) const {
+  bool read(const std::vector<std::string_view>& fields, const std::string& file, std::size_t line, engine::Vec3& v,
+            std::array<std::size_t, 3>& clipped_axis) const {
     bool clipped = false;
     for (std::size_t i = 0; i < 3; ++i) {
       const auto& a = axes[i];
@@ -130,10 +136,8 @@ CsvFormat xio_format() {
   // 400 Hz with uneven steps (0 to 17.6 ms, duplicated rows): integrate with the timestamps,
   // and give the alignment and the detector window in seconds so they span the same time as
   // the reference's 200 and 10 samples at 100 Hz.
-  f.algorithm_settings = {{"dt", "0.0025"},
-                          {"time.use_timestamps", "true"},
-                          {"alignment.seconds", "2"},
-                          {"stance.window_s", "0.1"}};
+  f.algorithm_settings = {
+      {"dt", "0.0025"}, {"time.use_timestamps", "true"}, {"alignment.seconds", "2"}, {"stance.window_s", "0.1"}};
   return f;
 }
 
@@ -200,9 +204,9 @@ std::string format_problem(const CsvFormat& f) {
     const std::string sensor = accel ? "accel" : "gyro";
     for (std::size_t i = 0; i < 3; ++i)
       if (auto p = column_problem(g->axes[i], sensor + " " + kAxis[i]); !p.empty()) return p;
-    const bool fits = g->unit == SensorUnit::kCounts ||
-                      (accel ? g->unit == SensorUnit::kMps2 || g->unit == SensorUnit::kG
-                             : g->unit == SensorUnit::kRadps || g->unit == SensorUnit::kDegps);
+    const bool fits =
+        g->unit == SensorUnit::kCounts || (accel ? g->unit == SensorUnit::kMps2 || g->unit == SensorUnit::kG
+                                                 : g->unit == SensorUnit::kRadps || g->unit == SensorUnit::kDegps);
     if (!fits) return sensor + ": unit is not one of " + (accel ? "m/s^2, g, counts" : "rad/s, deg/s, counts");
     if (g->range && g->unit != SensorUnit::kCounts) return sensor + ": a range applies to counts only";
     if (g->range && (*g->range < 0 || *g->range > 3)) return sensor + ": range index must be 0..3";
@@ -218,8 +222,8 @@ std::string format_problem(const CsvFormat& f) {
 Recording read_csv(std::string_view text, const std::string& name, const CsvFormat& f,
                    std::optional<engine::RangeConfig> config) {
   if (const auto p = format_problem(f); !p.empty()) throw std::invalid_argument("format " + f.name + ": " + p);
-  const bool needs_config = (f.accel.unit == SensorUnit::kCounts && !f.accel.range) ||
-                            (f.gyro.unit == SensorUnit::kCounts && !f.gyro.range);
+  const bool needs_config =
+      (f.accel.unit == SensorUnit::kCounts && !f.accel.range) || (f.gyro.unit == SensorUnit::kCounts && !f.gyro.range);
   if (needs_config && !config)
     throw InputError(name, 0, "raw counts need a range configuration: give it explicitly (e.g. --config C33)");
 
@@ -239,11 +243,13 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
     dst.range = src.range ? *src.range : (config ? (dst.accel ? config->accel : config->gyro) : 0);
     dst.factor = unit_factor(src.unit, f.g_mps2);
     for (std::size_t i = 0; i < 3; ++i)
-      dst.axes[i] = {0, src.axes[i].sign, std::string(dst.accel ? "accel " : "gyro ") + kAxis[i] + " (" + label(src.axes[i]) + ")"};
+      dst.axes[i] = {0, src.axes[i].sign,
+                     std::string(dst.accel ? "accel " : "gyro ") + kAxis[i] + " (" + label(src.axes[i]) + ")"};
   }
   // Field indices once the header (if any) is known.
   std::size_t need = 0;
-  const auto resolve = [&](const Column& c, AxisReader& a, const std::vector<std::string_view>* header, std::size_t line) {
+  const auto resolve = [&](const Column& c, AxisReader& a, const std::vector<std::string_view>* header,
+                           std::size_t line) {
     if (c.name.empty()) {
       a.field = c.number - 1;
     } else {
@@ -251,10 +257,12 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
       if (it == header->end()) {
         // A header split into one field was most likely written with another delimiter: say which was tried.
         const std::string tried = f.delimiter == '\t' ? "\"\\t\" (tab)" : "'" + std::string(1, f.delimiter) + "'";
-        throw InputError(name, line, "header lacks " + label(c) +
-                                         (header->size() == 1 ? "; the header is one field when split at " + tried +
-                                                                    ": is the file delimited by another character? (delimiter: in the format)"
-                                                              : ""));
+        throw InputError(
+            name, line,
+            "header lacks " + label(c) +
+                (header->size() == 1 ? "; the header is one field when split at " + tried +
+                                           ": is the file delimited by another character? (delimiter: in the format)"
+                                     : ""));
       }
       a.field = static_cast<std::size_t>(it - header->begin());
     }
@@ -295,11 +303,11 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
     const auto fields = split_fields(s, f.delimiter);
     if (!have_header) {
       if (header_seen > 0 && fields.size() != header_names.size())
-        throw InputError(name, line, "header row " + std::to_string(header_seen + 1) + " has " + std::to_string(fields.size()) +
-                                         " columns, row 1 has " + std::to_string(header_names.size()));
+        throw InputError(name, line,
+                         "header row " + std::to_string(header_seen + 1) + " has " + std::to_string(fields.size()) +
+                             " columns, row 1 has " + std::to_string(header_names.size()));
       header_names.resize(fields.size());
-      for (std::size_t i = 0; i < fields.size(); ++i)
-      {
+      for (std::size_t i = 0; i < fields.size(); ++i) {
         if (header_seen > 0) header_names[i].push_back('/');
         header_names[i].append(fields[i]);
       }
@@ -311,9 +319,11 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
       return;
     }
     if (expected > 0 && fields.size() != expected)
-      throw InputError(name, line, "expected " + std::to_string(expected) + " columns, found " + std::to_string(fields.size()));
+      throw InputError(name, line,
+                       "expected " + std::to_string(expected) + " columns, found " + std::to_string(fields.size()));
     if (fields.size() < need)
-      throw InputError(name, line, "expected at least " + std::to_string(need) + " columns, found " + std::to_string(fields.size()));
+      throw InputError(
+          name, line, "expected at least " + std::to_string(need) + " columns, found " + std::to_string(fields.size()));
     engine::ImuSample m;
     m.t_s = parse_double(fields[time.field], name, line, time.what) * t_scale;
     r.clipped.accel_samples += groups[0].read(fields, name, line, m.b_f, r.clipped.accel_axis);
@@ -326,7 +336,8 @@ Recording read_csv(std::string_view text, const std::string& name, const CsvForm
     for (std::size_t i = 0; i < label_readers.size(); ++i) {
       const auto& a = label_readers[i];
       const std::int64_t v = parse_int(fields[a.field], name, line, a.what);
-      if (v != 0 && v != 1) throw InputError(name, line, a.what + " must be 0 or 1 (1 = at rest), got " + std::to_string(v));
+      if (v != 0 && v != 1)
+        throw InputError(name, line, a.what + " must be 0 or 1 (1 = at rest), got " + std::to_string(v));
       label_values[i]->push_back(static_cast<std::uint8_t>(v));
     }
     r.samples.push_back(m);
@@ -356,9 +367,12 @@ engine::RecordingFacts recording_facts(const CsvFormat& f) {
     } else if (key == "alignment.seconds") {
       facts.alignment_seconds = seconds(key, value);
     } else if (key == "time.use_timestamps") {
-      if (value == "true" || value == "1") facts.use_timestamps = true;
-      else if (value == "false" || value == "0") facts.use_timestamps = false;
-      else throw bad(key, value, "true or false");
+      if (value == "true" || value == "1")
+        facts.use_timestamps = true;
+      else if (value == "false" || value == "0")
+        facts.use_timestamps = false;
+      else
+        throw bad(key, value, "true or false");
     }
   }
   return facts;

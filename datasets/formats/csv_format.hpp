@@ -46,25 +46,25 @@ struct AxisColumns {
 };
 
 struct CsvFormat {
-  std::string name;             ///< "iez", "xio", "si" or the description file
+  std::string name;  ///< "iez", "xio", "si" or the description file
   char delimiter = ',';
-  std::size_t skip_lines = 0;   ///< non-blank lines skipped before the header or the data
-  bool header = false;          ///< the first line after those names the columns
+  std::size_t skip_lines = 0;  ///< non-blank lines skipped before the header or the data
+  bool header = false;         ///< the first line after those names the columns
   /// Header lines (with `header`): a column's name is its cells on these lines joined by "/",
   /// e.g. gaitmap's "left_sensor/acc_x" (shared/datasets/gaitmap/README.md).
   std::size_t header_rows = 1;
-  std::size_t columns = 0;      ///< fields every row must have; 0 = as many as the header
+  std::size_t columns = 0;  ///< fields every row must have; 0 = as many as the header
   Column time;
   TimeUnit time_unit = TimeUnit::kSeconds;
   AxisColumns accel{{}, SensorUnit::kMps2, std::nullopt};
   AxisColumns gyro{{}, SensorUnit::kRadps, std::nullopt};
   double g_mps2 = engine::kReferenceGravity;  ///< value of 1 g for SensorUnit::kG [m/s^2]
-  int imu = 0;                  ///< which IMU of a multi-IMU file (id gets "#imuN"); 0 = single IMU
+  int imu = 0;                                ///< which IMU of a multi-IMU file (id gets "#imuN"); 0 = single IMU
   /// 1-based columns of raw counts that are not read (the other IMU's) but must still be int16:
   /// a malformed file is refused whichever IMU is asked for.
   std::vector<std::size_t> checked_count_columns;
   std::vector<LabelColumn> labels;  ///< stance label columns, each read as 0 or 1
-  double nominal_rate_hz = 0.0; ///< the sensor's nominal rate; 0 = unknown
+  double nominal_rate_hz = 0.0;     ///< the sensor's nominal rate; 0 = unknown
   /// Algorithm defaults for recordings in this format (key, value in the field unit), applied
   /// before the user's settings, e.g. the integration step of the nominal rate.
   std::vector<std::pair<std::string, std::string>> algorithm_settings;

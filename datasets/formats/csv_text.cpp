@@ -38,7 +38,8 @@ std::vector<std::string_view> split_fields(std::string_view line, char delimiter
     const std::size_t end = line.find(delimiter, pos);
     std::string_view field = line.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
     while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
-    while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) field.remove_suffix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r'))
+      field.remove_suffix(1);
     out.push_back(field);
     if (end == std::string_view::npos) break;
     pos = end + 1;

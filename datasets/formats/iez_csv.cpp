@@ -11,7 +11,7 @@ namespace pdr::datasets {
 
 namespace {
 constexpr std::array<const char*, 13> kColumns{"t_ms", "ax1", "ay1", "az1", "gx1", "gy1", "gz1",
-                                               "ax2", "ay2", "az2", "gx2", "gy2", "gz2"};
+                                               "ax2",  "ay2", "az2", "gx2", "gy2", "gz2"};
 }
 
 std::vector<IezRow> parse_iez_csv(std::string_view text, const std::string& name) {
@@ -27,8 +27,9 @@ std::vector<IezRow> parse_iez_csv(std::string_view text, const std::string& name
     for (std::size_t i = 0; i < 12; ++i) {
       const std::int64_t c = parse_int(fields[i + 1], name, line, kColumns[i + 1]);
       if (c < engine::kCountMin || c > engine::kCountMax)
-        throw InputError(name, line, std::string(kColumns[i + 1]) + " = " + std::to_string(c) +
-                                         " is outside the int16 range of a raw count");
+        throw InputError(
+            name, line,
+            std::string(kColumns[i + 1]) + " = " + std::to_string(c) + " is outside the int16 range of a raw count");
       row.counts[i] = static_cast<std::int32_t>(c);
     }
     rows.push_back(row);

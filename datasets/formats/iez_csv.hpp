@@ -28,8 +28,7 @@ std::vector<IezRow> read_iez_csv(const std::string& path);
 std::optional<engine::RangeConfig> config_from_filename(const std::string& path, int imu);
 
 /// Counts of one IMU to SI (docs/methods/mpu6050.md s2), with clipping counted.
-Recording to_recording(const std::vector<IezRow>& rows, int imu, engine::RangeConfig config,
-                       const std::string& path);
+Recording to_recording(const std::vector<IezRow>& rows, int imu, engine::RangeConfig config, const std::string& path);
 
 /// Writes rows in the prototype's format (CRLF, a blank line after each row).
 std::string format_iez_csv(const std::vector<IezRow>& rows);

@@ -16,14 +16,22 @@ namespace pdr::datasets {
 CsvFormat resolve_format(std::string_view text, const LoadOptions& o) {
   if (o.csv_format) return *o.csv_format;
   switch (o.format) {
-    case FileFormat::kIez: return iez_format(o.imu);
-    case FileFormat::kSi: return si_format();
-    case FileFormat::kXio: return xio_format();
-    case FileFormat::kGdin: return gdin_format(text, "the gdin header");
-    case FileFormat::kGaitmap: return gaitmap_format(o.imu);
-    case FileFormat::kFgo: return fgo_format();
-    case FileFormat::kPyshoeVicon: return pyshoe_vicon_format();
-    case FileFormat::kAuto: break;
+    case FileFormat::kIez:
+      return iez_format(o.imu);
+    case FileFormat::kSi:
+      return si_format();
+    case FileFormat::kXio:
+      return xio_format();
+    case FileFormat::kGdin:
+      return gdin_format(text, "the gdin header");
+    case FileFormat::kGaitmap:
+      return gaitmap_format(o.imu);
+    case FileFormat::kFgo:
+      return fgo_format();
+    case FileFormat::kPyshoeVicon:
+      return pyshoe_vicon_format();
+    case FileFormat::kAuto:
+      break;
   }
   return detect_format(text, o.imu);
 }
@@ -44,7 +52,8 @@ std::vector<std::string> header_names(std::string_view text, const CsvFormat& f)
     }
     if (seen >= f.header_rows) return;
     const auto fields = split_fields(line, f.delimiter);
-    if (seen++ == 0) names.assign(fields.begin(), fields.end());
+    if (seen++ == 0)
+      names.assign(fields.begin(), fields.end());
     else
       for (std::size_t i = 0; i < names.size() && i < fields.size(); ++i) {
         names[i].push_back('/');
@@ -86,7 +95,9 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
     case FileFormat::kIez:  // the course's length comes from the dataset (configs/datasets/iez.yaml)
       if (r.true_length_m) r.truth = LengthTruth{*r.true_length_m, true};
       return;
-    case FileFormat::kXio: r.truth = ClosedLoopTruth{}; return;
+    case FileFormat::kXio:
+      r.truth = ClosedLoopTruth{};
+      return;
     case FileFormat::kGdin: {
       const auto stem = fs::path(path).stem().string();
       auto t = read_gcp_csv(sibling(path, stem + ".gcp.csv"));
@@ -107,12 +118,15 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
     case FileFormat::kFgo: {
       const auto name = fs::path(path).filename().string();
       const bool left = name.find("Left") != std::string::npos, right = name.find("Right") != std::string::npos;
-      if (left == right) throw InputError(path, 0, "an fgo IMU file names its foot: imuMeasLeft.csv or imuMeasRight.csv");
+      if (left == right)
+        throw InputError(path, 0, "an fgo IMU file names its foot: imuMeasLeft.csv or imuMeasRight.csv");
       const auto gt = sibling(path, "positionGt.csv");
       auto t = read_fgo_truth(gt, left ? "left" : "right");
       if (t.pos_m.size() < r.samples.size())
-        throw InputError(gt, 0, "ground truth has " + std::to_string(t.pos_m.size()) + " rows, fewer than the " +
-                                    std::to_string(r.samples.size()) + " IMU samples of " + path + " it must match one to one");
+        throw InputError(gt, 0,
+                         "ground truth has " + std::to_string(t.pos_m.size()) + " rows, fewer than the " +
+                             std::to_string(r.samples.size()) + " IMU samples of " + path +
+                             " it must match one to one");
       t.pos_m.resize(r.samples.size());
       t.t_s.resize(r.samples.size());
       r.true_length_m = horizontal_path_length(t.pos_m);
@@ -121,13 +135,15 @@ void attach_truth(Recording& r, FileFormat f, const std::string& path, int imu) 
     }
     case FileFormat::kAuto:
     case FileFormat::kSi:
-    case FileFormat::kPyshoeVicon: return;  // its reader loads the truth with the trial
+    case FileFormat::kPyshoeVicon:
+      return;  // its reader loads the truth with the trial
   }
 }
 
 /// LoadOptions::foot as the IMU of a format that knows its feet.
 void select_foot(LoadOptions& o, const std::string& path) {
-  if (o.foot != "left" && o.foot != "right") throw InputError(path, 0, "foot must be left or right, got '" + o.foot + "'");
+  if (o.foot != "left" && o.foot != "right")
+    throw InputError(path, 0, "foot must be left or right, got '" + o.foot + "'");
   if (o.format == FileFormat::kGaitmap && !o.csv_format) {
     o.imu = o.foot == "left" ? 1 : 2;
     return;
@@ -143,8 +159,10 @@ void select_foot(LoadOptions& o, const std::string& path) {
 
 // IMU 2 asked of a file that holds one: running IMU 1 instead would report a walk not asked for.
 InputError one_imu(const std::string& path, const std::string& format) {
-  return InputError(path, 0, "IMU 2 was asked for, but a " + format +
-                                 " recording holds one IMU (iez and gaitmap files hold two; fgo names the foot in the file name)");
+  return InputError(
+      path, 0,
+      "IMU 2 was asked for, but a " + format +
+          " recording holds one IMU (iez and gaitmap files hold two; fgo names the foot in the file name)");
 }
 
 }  // namespace
@@ -171,8 +189,9 @@ std::vector<std::string> formats_matching(std::string_view text) {
 
 LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) {
   if (o.imu != 1 && o.imu != 2) throw InputError(path, 0, "IMU must be 1 or 2, got " + std::to_string(o.imu));
-  const bool mat = !o.csv_format && (o.format == FileFormat::kPyshoeVicon ||
-                                      (o.format == FileFormat::kAuto && std::filesystem::path(path).extension() == ".mat"));
+  const bool mat =
+      !o.csv_format && (o.format == FileFormat::kPyshoeVicon ||
+                        (o.format == FileFormat::kAuto && std::filesystem::path(path).extension() == ".mat"));
   if (mat) {  // a MAT file, not text
     if (o.imu == 2) throw one_imu(path, "pyshoe-vicon");
     LoadedRecording out{read_pyshoe_vicon(path), pyshoe_vicon_format()};  // D_T: the truth's own path
@@ -188,13 +207,16 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
     for_each_line(text, [&](std::size_t, std::string_view) { blank = false; });
     if (blank) fits = {"iez"};  // no header to go by: its reader names the empty file
     if (fits.empty())
-      throw InputError(path, 1, "no --format: the header fits none of the formats iez (numbers, no header), si, xio, "
-                                "gdin, gaitmap, fgo; name one, or a format description file");
-    if (fits.size() > 1) throw InputError(path, 1, "no --format: the header fits formats " + joined(fits) + "; name one");
+      throw InputError(path, 1,
+                       "no --format: the header fits none of the formats iez (numbers, no header), si, xio, "
+                       "gdin, gaitmap, fgo; name one, or a format description file");
+    if (fits.size() > 1)
+      throw InputError(path, 1, "no --format: the header fits formats " + joined(fits) + "; name one");
     chosen.format = *parse_file_format(fits.front());
   }
   if (!o.foot.empty()) select_foot(chosen, path);
-  const CsvFormat format = chosen.format == FileFormat::kGdin && !o.csv_format ? gdin_format(text, path) : resolve_format(text, chosen);
+  const CsvFormat format =
+      chosen.format == FileFormat::kGdin && !o.csv_format ? gdin_format(text, path) : resolve_format(text, chosen);
   if (chosen.imu == 2 && format.imu != 2) throw one_imu(path, format.name);
   const bool counts_need_config = (format.accel.unit == SensorUnit::kCounts && !format.accel.range) ||
                                   (format.gyro.unit == SensorUnit::kCounts && !format.gyro.range);
@@ -202,7 +224,9 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   if (!config && counts_need_config) {
     config = config_from_filename(path, format.imu > 0 ? format.imu : 1);
     if (!config)
-      throw InputError(path, 0, "the file name does not start with conf-<a1><g1><a2><g2>; give the configuration explicitly (e.g. --config C33)");
+      throw InputError(path, 0,
+                       "the file name does not start with conf-<a1><g1><a2><g2>; give the configuration explicitly "
+                       "(e.g. --config C33)");
   }
   LoadedRecording out{read_csv(text, path, format, config), format};
   out.recording.facts = recording_facts(format);  // its step and timestamps reach every algorithm
@@ -218,9 +242,7 @@ LoadedRecording load_with_format(const std::string& path, const LoadOptions& o) 
   return out;
 }
 
-Recording load_recording(const std::string& path, const LoadOptions& o) {
-  return load_with_format(path, o).recording;
-}
+Recording load_recording(const std::string& path, const LoadOptions& o) { return load_with_format(path, o).recording; }
 
 SensorNaming sensor_naming(const std::string& format_name, std::size_t imus) {
   if (format_name == "iez") return SensorNaming::kImuNumber;  // two IMUs in every file

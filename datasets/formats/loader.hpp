@@ -17,14 +17,14 @@ enum class FileFormat { kAuto, kIez, kSi, kXio, kGdin, kGaitmap, kFgo, kPyshoeVi
 
 struct LoadOptions {
   FileFormat format = FileFormat::kAuto;
-  std::optional<CsvFormat> csv_format;        ///< a description (e.g. a user's file); overrides `format`
-  int imu = 1;                                ///< prototype files hold two IMUs; gaitmap: 1 left, 2 right foot
+  std::optional<CsvFormat> csv_format;  ///< a description (e.g. a user's file); overrides `format`
+  int imu = 1;                          ///< prototype files hold two IMUs; gaitmap: 1 left, 2 right foot
   /// "left" or "right" instead of `imu`, for formats that know their feet (gaitmap: the IMU;
   /// fgo: must be the foot its file name says); empty = use `imu`. Other formats: InputError.
   std::string foot;
   std::optional<engine::RangeConfig> config;  ///< overrides the file name's configuration
   std::optional<double> true_length_m;        ///< D_T; the circuit's 22.1 m otherwise
-  bool strict_timestamps = false;             ///< time going back or jumping is an error, not a warning (timestamps.hpp)
+  bool strict_timestamps = false;  ///< time going back or jumping is an error, not a warning (timestamps.hpp)
 };
 
 /// The description `o` selects for a file with this text (kAuto: detect_format).

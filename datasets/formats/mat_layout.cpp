@@ -23,11 +23,25 @@ constexpr std::size_t kMaxInflateRatio = 1100;
 // Bytes per value of a MAT data type ("Data Element Format", MAT-file data types); 0: not numeric.
 std::size_t type_bytes(std::uint32_t type) {
   switch (type) {
-    case 1: case 2: case 16: return 1;          // miINT8, miUINT8, miUTF8
-    case 3: case 4: case 17: return 2;          // miINT16, miUINT16, miUTF16
-    case 5: case 6: case 7: case 18: return 4;  // miINT32, miUINT32, miSINGLE, miUTF32
-    case 9: case 12: case 13: return 8;         // miDOUBLE, miINT64, miUINT64
-    default: return 0;
+    case 1:
+    case 2:
+    case 16:
+      return 1;  // miINT8, miUINT8, miUTF8
+    case 3:
+    case 4:
+    case 17:
+      return 2;  // miINT16, miUINT16, miUTF16
+    case 5:
+    case 6:
+    case 7:
+    case 18:
+      return 4;  // miINT32, miUINT32, miSINGLE, miUTF32
+    case 9:
+    case 12:
+    case 13:
+      return 8;  // miDOUBLE, miINT64, miUINT64
+    default:
+      return 0;
   }
 }
 
@@ -227,7 +241,8 @@ void check_compressed(const std::string& path, const Words& file, std::size_t of
   const std::vector<std::uint8_t>& b = z.bytes;
   const Words w(b, file.swapped());
   if (b.size() < 8) fail(where, "it decompresses to " + std::to_string(b.size()) + " bytes, less than an element tag");
-  if (w.at(0) != kMiMatrix) fail(where, "it holds an element of type " + std::to_string(w.at(0)) + ", not a variable (miMATRIX)");
+  if (w.at(0) != kMiMatrix)
+    fail(where, "it holds an element of type " + std::to_string(w.at(0)) + ", not a variable (miMATRIX)");
   const std::size_t end = 8 + static_cast<std::size_t>(w.at(4));
   const Matrix m = parse_matrix(w, 8, std::min(end, b.size()));
   if (end > b.size())
@@ -247,27 +262,31 @@ std::vector<MatLayoutVariable> check_mat_layout(const std::string& path, const s
   const auto hdf5_at = [&](std::size_t at) { return size >= at + 8 && std::memcmp(bytes.data() + at, kHdf5, 8) == 0; };
   const bool v73_text = size >= 10 && std::memcmp(bytes.data(), "MATLAB 7.3", 10) == 0;
   if (v73_text || hdf5_at(0) || hdf5_at(512))
-    throw InputError(path, 0, "MAT v7.3 (HDF5) is not supported: save it as MAT v7 or v6 (MATLAB save -v7, scipy.io.savemat)");
+    throw InputError(path, 0,
+                     "MAT v7.3 (HDF5) is not supported: save it as MAT v7 or v6 (MATLAB save -v7, scipy.io.savemat)");
   if (size < kHeaderBytes)
-    throw InputError(path, 0, "not a MAT v5 file: " + std::to_string(size) + " bytes, shorter than the 128-byte MAT v5 header");
+    throw InputError(path, 0,
+                     "not a MAT v5 file: " + std::to_string(size) + " bytes, shorter than the 128-byte MAT v5 header");
   const bool little = bytes[126] == 'I' && bytes[127] == 'M';
   if (!little && !(bytes[126] == 'M' && bytes[127] == 'I'))
     throw InputError(path, 0, "not a MAT v5 file: no 'IM' or 'MI' endian mark at byte 126");
   const auto byte_at = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[i])); };
   const unsigned version = little ? byte_at(124) | byte_at(125) << 8u : byte_at(125) | byte_at(124) << 8u;
   if (version != 0x0100)
-    throw InputError(path, 0, "not a MAT v5 file: header version 0x" + [&] {
-      char s[8];
-      std::snprintf(s, sizeof s, "%04x", version);
-      return std::string(s);
-    }() + ", expected 0x0100");
+    throw InputError(
+        path, 0, "not a MAT v5 file: header version 0x" + [&] {
+          char s[8];
+          std::snprintf(s, sizeof s, "%04x", version);
+          return std::string(s);
+        }() + ", expected 0x0100");
   const Words w(bytes, !little);
 
   std::vector<MatLayoutVariable> vars;
   for (std::size_t offset = kHeaderBytes; offset < size;) {
     if (offset + 8 > size)
-      throw InputError(path, 0, "truncated at byte " + std::to_string(size) + ": the element at byte " +
-                                    std::to_string(offset) + " has no complete tag");
+      throw InputError(path, 0,
+                       "truncated at byte " + std::to_string(size) + ": the element at byte " + std::to_string(offset) +
+                           " has no complete tag");
     const std::uint32_t type = w.at(offset);
     const std::size_t n = w.at(offset + 4);
     const std::size_t end = offset + 8 + n;
@@ -276,10 +295,10 @@ std::vector<MatLayoutVariable> check_mat_layout(const std::string& path, const s
     if (type == kMiMatrix) {
       const Matrix m = parse_matrix(w, offset + 8, std::min(end, size));
       if (end > size)
-        throw InputError(path, 0, "truncated at byte " + std::to_string(size) + " inside " + variable_text(m, offset) +
-                                      " (it ends at byte " + std::to_string(end) + ")");
-      if (!m.problem.empty())
-        throw InputError(path, 0, variable_text(m, offset) + " is damaged: " + m.problem);
+        throw InputError(path, 0,
+                         "truncated at byte " + std::to_string(size) + " inside " + variable_text(m, offset) +
+                             " (it ends at byte " + std::to_string(end) + ")");
+      if (!m.problem.empty()) throw InputError(path, 0, variable_text(m, offset) + " is damaged: " + m.problem);
       var.name = *m.name;
     } else if (type == kMiCompressed) {
       var.compressed = true;
@@ -287,13 +306,15 @@ std::vector<MatLayoutVariable> check_mat_layout(const std::string& path, const s
         const Inflated z = inflate_bytes(bytes.data() + offset + 8, size - offset - 8);
         const Words zw(z.bytes, !little);
         const Matrix m = z.bytes.size() >= 8 ? parse_matrix(zw, 8, z.bytes.size()) : Matrix{};
-        throw InputError(path, 0, "truncated at byte " + std::to_string(size) + " inside " + variable_text(m, offset) +
-                                      " (compressed; it ends at byte " + std::to_string(end) + ")");
+        throw InputError(path, 0,
+                         "truncated at byte " + std::to_string(size) + " inside " + variable_text(m, offset) +
+                             " (compressed; it ends at byte " + std::to_string(end) + ")");
       }
       check_compressed(path, w, offset, n, var);
     } else {
-      throw InputError(path, 0, "damaged MAT v5 file: the element at byte " + std::to_string(offset) + " has type " +
-                                    std::to_string(type) + ", not a variable (14) or a compressed variable (15)");
+      throw InputError(path, 0,
+                       "damaged MAT v5 file: the element at byte " + std::to_string(offset) + " has type " +
+                           std::to_string(type) + ", not a variable (14) or a compressed variable (15)");
     }
     vars.push_back(std::move(var));
     offset = end;

@@ -61,14 +61,18 @@ Plausibility assess_plausibility(const engine::ImuSeries& samples, const Plausib
   }
   const double r = p.rest_accel_mps2;
   if (std::abs(r - s.g) > s.rest_tolerance * s.g)
-    p.warnings.push_back("the accelerometer reads " + figure(r) + " m/s^2 at rest (its stillest " + figure(s.rest_window_s) +
-                         " s), far from 1 g (" + figure(s.g) + " m/s^2): " + rest_cause(r, s.g));
+    p.warnings.push_back("the accelerometer reads " + figure(r) + " m/s^2 at rest (its stillest " +
+                         figure(s.rest_window_s) + " s), far from 1 g (" + figure(s.g) +
+                         " m/s^2): " + rest_cause(r, s.g));
   if (p.peak_gyro_radps > s.gyro_peak_max_radps)
-    p.warnings.push_back("gyro peaks " + figure(p.peak_gyro_radps) + " rad/s, beyond any MEMS gyroscope's range (about 35 rad/s): deg/s given as rad/s?");
+    p.warnings.push_back("gyro peaks " + figure(p.peak_gyro_radps) +
+                         " rad/s, beyond any MEMS gyroscope's range (about 35 rad/s): deg/s given as rad/s?");
   const bool moves = p.max_accel_mps2 > r + s.moving_accel_mps2;
   if (moves && p.peak_gyro_radps < s.gyro_peak_min_radps)
-    p.warnings.push_back("gyro peaks " + figure(p.peak_gyro_radps) + " rad/s while the foot moves (|f| up to " +
-                         figure(p.max_accel_mps2) + " m/s^2; a walking foot turns at several rad/s): rad/s converted twice, or a gyro in rad/s read as deg/s?");
+    p.warnings.push_back(
+        "gyro peaks " + figure(p.peak_gyro_radps) + " rad/s while the foot moves (|f| up to " +
+        figure(p.max_accel_mps2) +
+        " m/s^2; a walking foot turns at several rad/s): rad/s converted twice, or a gyro in rad/s read as deg/s?");
   return p;
 }
 

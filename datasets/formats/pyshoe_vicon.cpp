@@ -12,12 +12,14 @@ Recording read_pyshoe_vicon(const std::string& path) {
   const MatFile mat(path);
   const MatMatrix imu = mat.read_matrix("imu", std::nullopt, 6);
   const std::size_t n = imu.rows;
-  if (n < 2) throw InputError(path, 0, "variable 'imu' has " + std::to_string(n) + " rows, expected at least 2 samples");
+  if (n < 2)
+    throw InputError(path, 0, "variable 'imu' has " + std::to_string(n) + " rows, expected at least 2 samples");
   const std::vector<double> ts = mat.read_vector("ts", n);
   const MatMatrix gt = mat.read_matrix("gt", std::nullopt, 3);
   if (gt.rows != n)
-    throw InputError(path, 0, "variable 'gt' has " + std::to_string(gt.rows) + " rows, expected one per IMU sample (" +
-                                  std::to_string(n) + ")");
+    throw InputError(path, 0,
+                     "variable 'gt' has " + std::to_string(gt.rows) + " rows, expected one per IMU sample (" +
+                         std::to_string(n) + ")");
 
   Recording r;
   r.id = recording_id(path, 1, SensorNaming::kSingle);
@@ -51,7 +53,9 @@ Recording read_pyshoe_vicon(const std::string& path) {
     }
     if (const std::string g = "G_" + det + "_opt"; mat.has(g)) {
       const double value = mat.read_scalar(g);
-      if (!(value > 0.0)) throw InputError(path, 0, "variable '" + g + "' is " + std::to_string(value) + ", expected a positive threshold");
+      if (!(value > 0.0))
+        throw InputError(path, 0,
+                         "variable '" + g + "' is " + std::to_string(value) + ", expected a positive threshold");
       r.scalars[g] = value;
     }
   }

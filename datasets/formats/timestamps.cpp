@@ -58,16 +58,17 @@ std::optional<std::string> timestamp_warning(const Recording& r, std::string_vie
   if (!c.first) return std::nullopt;
   const auto& p = *c.first;
   const double from = r.samples[p.sample - 1].t_s, to = r.samples[p.sample].t_s;
-  std::string problem = p.step_s < 0.0
-      ? "timestamp goes back by " + seconds(-p.step_s)
-      : "timestamp jumps by " + seconds(p.step_s) + " (nominal step " + seconds(c.nominal_step_s) + ")";
+  std::string problem =
+      p.step_s < 0.0 ? "timestamp goes back by " + seconds(-p.step_s)
+                     : "timestamp jumps by " + seconds(p.step_s) + " (nominal step " + seconds(c.nominal_step_s) + ")";
   problem += ", from " + seconds(from) + " to " + seconds(to);
   const std::size_t line = line_of_row(text, f, p.sample);
   if (strict) throw InputError(r.source, line, problem);
   const std::size_t more = c.backwards + c.jumps - 1;
   if (more > 0)
     problem += "; " + std::to_string(more) + " more such step" + (more > 1 ? "s" : "") + " (in all " +
-               std::to_string(c.backwards) + " back, " + std::to_string(c.jumps) + (c.jumps == 1 ? " jump)" : " jumps)");
+               std::to_string(c.backwards) + " back, " + std::to_string(c.jumps) +
+               (c.jumps == 1 ? " jump)" : " jumps)");
   return InputError(r.source, line, problem).what();
 }
 

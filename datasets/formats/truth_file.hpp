@@ -21,17 +21,17 @@ struct TruthFileSpec {
   /// extension, "{imu}" the IMU number (e.g. "{name}_gt.csv").
   std::string pattern;
   char delimiter = ',';
-  std::size_t skip_lines = 0;   ///< non-blank lines before the header or the data
-  bool header = true;           ///< the first line after those names the columns
-  std::optional<Column> time;   ///< trajectory: none = one row per IMU sample
-  double time_scale_s = 1.0;    ///< s per unit of the time column
-  double time_offset_s = 0.0;   ///< added to the truth's times to put them on the IMU's clock
-  Column stride;                ///< footsteps: the stride number
+  std::size_t skip_lines = 0;      ///< non-blank lines before the header or the data
+  bool header = true;              ///< the first line after those names the columns
+  std::optional<Column> time;      ///< trajectory: none = one row per IMU sample
+  double time_scale_s = 1.0;       ///< s per unit of the time column
+  double time_offset_s = 0.0;      ///< added to the truth's times to put them on the IMU's clock
+  Column stride;                   ///< footsteps: the stride number
   std::array<Column, 3> position;  ///< x, y, z; footsteps' z may be left out (number 0): 0 m
   double position_scale_m = 1.0;   ///< m per unit of the position columns
-  std::string frame;            ///< in words, e.g. "motion-capture room, z up"
+  std::string frame;               ///< in words, e.g. "motion-capture room, z up"
   bool z_up = true;
-  bool left_handed = false;     ///< a mirrored frame (compared after negating y)
+  bool left_handed = false;  ///< a mirrored frame (compared after negating y)
 };
 
 /// The truth file's path for the recording read from `recording_path` (IMU `imu`).

@@ -76,7 +76,7 @@ class BetaShape {
 // Phase windows as fractions of the stride (gait_template.hpp: toe-off peak at 0.45, heel
 // strike at about 0.83).
 const BetaShape kLever(3, 3, 0.55, 0.85);     // rho_toe -> rho_heel, slowly: the switch costs no spike
-const BetaShape kLift(3, 4, 0.46, 0.80);     // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
+const BetaShape kLift(3, 4, 0.46, 0.80);      // early swing (real ZUPT path: 5-6 cm at u = 0.55-0.6)
 const BetaShape kPaceRamp(3, 3, 0.55, 0.70);  // the progression speeds up from mid-swing on
 constexpr double kToeOff = 0.505;             // toe leaves the ground: the push-off snap
 
@@ -96,9 +96,18 @@ JVec mul(const JMat& a, const JVec& x) {
     for (std::size_t k = 0; k < 3; ++k) r[i] += a[i][k] * x[k];
   return r;
 }
-JMat rot_x(Jet a) { const Jet c = cos(a), s = sin(a); return {{{1.0, 0.0, 0.0}, {0.0, c, -s}, {0.0, s, c}}}; }
-JMat rot_y(Jet a) { const Jet c = cos(a), s = sin(a); return {{{c, 0.0, s}, {0.0, 1.0, 0.0}, {-s, 0.0, c}}}; }
-JMat rot_z(Jet a) { const Jet c = cos(a), s = sin(a); return {{{c, -s, 0.0}, {s, c, 0.0}, {0.0, 0.0, 1.0}}}; }
+JMat rot_x(Jet a) {
+  const Jet c = cos(a), s = sin(a);
+  return {{{1.0, 0.0, 0.0}, {0.0, c, -s}, {0.0, s, c}}};
+}
+JMat rot_y(Jet a) {
+  const Jet c = cos(a), s = sin(a);
+  return {{{c, 0.0, s}, {0.0, 1.0, 0.0}, {-s, 0.0, c}}};
+}
+JMat rot_z(Jet a) {
+  const Jet c = cos(a), s = sin(a);
+  return {{{c, -s, 0.0}, {s, c, 0.0}, {0.0, 0.0, 1.0}}};
+}
 
 FootKinematics at_rest(const Vec3& pos, double yaw, double g) {
   FootKinematics k;
@@ -147,7 +156,8 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
 
   const Jet blend = kLever.step(tau);
   JVec rho{};
-  for (std::size_t i = 0; i < 3; ++i) rho[i] = Jet{path.lever_toe[i]} + (path.lever_heel[i] - path.lever_toe[i]) * blend;
+  for (std::size_t i = 0; i < 3; ++i)
+    rho[i] = Jet{path.lever_toe[i]} + (path.lever_heel[i] - path.lever_toe[i]) * blend;
 
   const JMat Rz = rot_z(heading);
   constexpr double a = kTemplateYawDeg * engine::kRadPerDeg;
@@ -174,7 +184,8 @@ FootKinematics in_stride(const FootPath& path, const Stride& s, double t) {
     }
   }
   const Mat3 Omega = k.C_nf.transpose() * dC;  // skew(f_omega), exact up to rounding
-  k.f_omega = Vec3(0.5 * (Omega(2, 1) - Omega(1, 2)), 0.5 * (Omega(0, 2) - Omega(2, 0)), 0.5 * (Omega(1, 0) - Omega(0, 1)));
+  k.f_omega =
+      Vec3(0.5 * (Omega(2, 1) - Omega(1, 2)), 0.5 * (Omega(0, 2) - Omega(2, 0)), 0.5 * (Omega(1, 0) - Omega(0, 1)));
   k.f_force = k.C_nf.transpose() * (k.n_acc + Vec3(0.0, 0.0, path.gravity));
   return k;
 }

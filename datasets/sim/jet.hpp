@@ -18,14 +18,25 @@ struct Jet {
 inline Jet operator+(Jet a, Jet b) { return {a.v + b.v, a.d1 + b.d1, a.d2 + b.d2}; }
 inline Jet operator-(Jet a, Jet b) { return {a.v - b.v, a.d1 - b.d1, a.d2 - b.d2}; }
 inline Jet operator-(Jet a) { return {-a.v, -a.d1, -a.d2}; }
-inline Jet operator*(Jet a, Jet b) { return {a.v * b.v, a.d1 * b.v + a.v * b.d1, a.d2 * b.v + 2.0 * a.d1 * b.d1 + a.v * b.d2}; }
+inline Jet operator*(Jet a, Jet b) {
+  return {a.v * b.v, a.d1 * b.v + a.v * b.d1, a.d2 * b.v + 2.0 * a.d1 * b.d1 + a.v * b.d2};
+}
 inline Jet operator*(double s, Jet a) { return {s * a.v, s * a.d1, s * a.d2}; }
 inline Jet& operator+=(Jet& a, Jet b) { return a = a + b; }
 
 /// f(a) from f, f' and f'' at a.v (chain rule to second order).
 inline Jet chain(Jet a, double f, double df, double d2f) { return {f, df * a.d1, d2f * a.d1 * a.d1 + df * a.d2}; }
-inline Jet sin(Jet a) { const double s = std::sin(a.v), c = std::cos(a.v); return chain(a, s, c, -s); }
-inline Jet cos(Jet a) { const double s = std::sin(a.v), c = std::cos(a.v); return chain(a, c, -s, -c); }
-inline Jet exp(Jet a) { const double e = std::exp(a.v); return chain(a, e, e, e); }
+inline Jet sin(Jet a) {
+  const double s = std::sin(a.v), c = std::cos(a.v);
+  return chain(a, s, c, -s);
+}
+inline Jet cos(Jet a) {
+  const double s = std::sin(a.v), c = std::cos(a.v);
+  return chain(a, c, -s, -c);
+}
+inline Jet exp(Jet a) {
+  const double e = std::exp(a.v);
+  return chain(a, e, e, e);
+}
 
 }  // namespace pdr::datasets::sim

@@ -14,8 +14,10 @@ using engine::Vec3;
 constexpr double kMg = 9.81e-3;  // m/s^2 per mg, with the g of the counts->SI conversion
 
 Mat3 rpy(const Triple& deg) {
-  return (Eigen::AngleAxisd(deg[2] * engine::kRadPerDeg, Vec3::UnitZ()) * Eigen::AngleAxisd(deg[1] * engine::kRadPerDeg, Vec3::UnitY()) *
-          Eigen::AngleAxisd(deg[0] * engine::kRadPerDeg, Vec3::UnitX())).toRotationMatrix();
+  return (Eigen::AngleAxisd(deg[2] * engine::kRadPerDeg, Vec3::UnitZ()) *
+          Eigen::AngleAxisd(deg[1] * engine::kRadPerDeg, Vec3::UnitY()) *
+          Eigen::AngleAxisd(deg[0] * engine::kRadPerDeg, Vec3::UnitX()))
+      .toRotationMatrix();
 }
 
 /// I + diag(scale) + off-diagonal cross-axis terms.
@@ -141,8 +143,12 @@ Vec3 shock_sum(const std::vector<StrikeShock>& shocks, double t, Vec3 StrikeShoc
 }
 }  // namespace
 
-Vec3 shock_force(const std::vector<StrikeShock>& shocks, double t) { return shock_sum<2>(shocks, t, &StrikeShock::f_amp); }
-Vec3 shock_rate(const std::vector<StrikeShock>& shocks, double t) { return shock_sum<1>(shocks, t, &StrikeShock::w_amp); }
+Vec3 shock_force(const std::vector<StrikeShock>& shocks, double t) {
+  return shock_sum<2>(shocks, t, &StrikeShock::f_amp);
+}
+Vec3 shock_rate(const std::vector<StrikeShock>& shocks, double t) {
+  return shock_sum<1>(shocks, t, &StrikeShock::w_amp);
+}
 
 MotionSamples sample_motion(const FootPath& path, const std::vector<double>& t_s, const SensorSettings& s,
                             const std::vector<StrikeShock>& shocks) {
@@ -213,7 +219,8 @@ std::array<std::int32_t, 6> to_counts(const engine::ImuSample& x, engine::RangeC
   const double a_scale = engine::kAccelLsbPerG[static_cast<std::size_t>(config.accel)] / engine::kReferenceGravity;
   const double g_scale = engine::kGyroLsbPerDps[static_cast<std::size_t>(config.gyro)] * 180.0 / engine::kPi;
   auto count = [](double v) {  // round half away from zero, then clip (last)
-    const double r = std::clamp(std::round(v), static_cast<double>(engine::kCountMin), static_cast<double>(engine::kCountMax));
+    const double r =
+        std::clamp(std::round(v), static_cast<double>(engine::kCountMin), static_cast<double>(engine::kCountMax));
     return static_cast<std::int32_t>(r);
   };
   std::array<std::int32_t, 6> c{};

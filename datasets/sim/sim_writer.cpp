@@ -52,7 +52,8 @@ std::string format_truth_json(const SimulatedWalk& w, const SimulationRequest& r
   o << "\n  ],\n  \"trajectory\": {\"columns\": [\"t_s\", \"x_m\", \"y_m\", \"z_m\"], \"rows\": [";
   o.precision(6);
   for (std::size_t k = 0; k < t.t_s.size(); ++k)
-    o << (k ? ",\n    " : "\n    ") << '[' << t.t_s[k] << ", " << t.n_pos[k].x() << ", " << t.n_pos[k].y() << ", " << t.n_pos[k].z() << ']';
+    o << (k ? ",\n    " : "\n    ") << '[' << t.t_s[k] << ", " << t.n_pos[k].x() << ", " << t.n_pos[k].y() << ", "
+      << t.n_pos[k].z() << ']';
   o << "\n  ]}\n}\n";
   return std::move(o).str();
 }

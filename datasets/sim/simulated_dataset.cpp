@@ -9,7 +9,16 @@ namespace pdr::datasets::sim {
 
 namespace {
 // Stream tags: independent random streams of one walk.
-enum Stream : std::uint64_t { kGait = 1, kBox = 2, kImu1 = 3, kImu2 = 4, kTimestamps = 5, kNoise1 = 6, kNoise2 = 7, kShock = 8 };
+enum Stream : std::uint64_t {
+  kGait = 1,
+  kBox = 2,
+  kImu1 = 3,
+  kImu2 = 4,
+  kTimestamps = 5,
+  kNoise1 = 6,
+  kNoise2 = 7,
+  kShock = 8
+};
 }  // namespace
 
 std::string walk_file_name(engine::RangeConfig c, std::uint64_t seed, int index) {
@@ -22,7 +31,8 @@ std::string walk_file_name(engine::RangeConfig c, std::uint64_t seed, int index)
 SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
   if (!(r.length_m > 0.0) || !std::isfinite(r.length_m)) throw std::invalid_argument("walk length must be positive");
   const SimulatorSettings& set = r.settings;
-  const std::uint64_t cfg_key = set.same_walks_across_configs ? 0u : static_cast<std::uint64_t>(1 + 4 * r.config.accel + r.config.gyro);
+  const std::uint64_t cfg_key =
+      set.same_walks_across_configs ? 0u : static_cast<std::uint64_t>(1 + 4 * r.config.accel + r.config.gyro);
   const auto idx = static_cast<std::uint64_t>(index);
   auto stream = [&](Stream tag) { return Rng{r.seed, idx, cfg_key, static_cast<std::uint64_t>(r.regime), tag}; };
 
@@ -43,7 +53,7 @@ SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
 
   Rng n1 = stream(kNoise1), n2 = stream(kNoise2);
   Rng shock_rng = stream(kShock);
-  const auto shocks = draw_shocks(w.path, set.sensor, shock_rng);  // one box rings for both IMUs
+  const auto shocks = draw_shocks(w.path, set.sensor, shock_rng);               // one box rings for both IMUs
   const MotionSamples motion = sample_motion(w.path, t_s, set.sensor, shocks);  // one box, one motion
   const auto imu1 = sense(motion, t_s, w.errors[0], set.sensor, n1);
   const auto imu2 = sense(motion, t_s, w.errors[1], set.sensor, n2);
@@ -68,7 +78,8 @@ SimulatedWalk simulate_walk(const SimulationRequest& r, int index) {
   tr.speed_mps = r.length_m / tr.walking_time_s;
   tr.t_s = t_s;
   tr.n_pos = motion.n_pos;
-  for (std::size_t k = 1; k < tr.n_pos.size(); ++k) tr.path_length_m += (tr.n_pos[k] - tr.n_pos[k - 1]).head<2>().norm();
+  for (std::size_t k = 1; k < tr.n_pos.size(); ++k)
+    tr.path_length_m += (tr.n_pos[k] - tr.n_pos[k - 1]).head<2>().norm();
   tr.start = tr.n_pos.front();
   tr.end = tr.n_pos.back();
   return w;

@@ -32,29 +32,29 @@ struct SimulationRequest {
   engine::RangeConfig config{3, 3};  ///< both IMUs of a walk share it, as in the real files
   std::uint64_t seed = 1;
   int walks = 30;
-  int first_index = 1;               ///< walks first_index .. first_index + walks - 1
+  int first_index = 1;  ///< walks first_index .. first_index + walks - 1
   Regime regime = Regime::kSeed;
-  double length_m = 22.1;            ///< perimeter of the closed rectangular course [m]
+  double length_m = 22.1;  ///< perimeter of the closed rectangular course [m]
   SimulatorSettings settings = kDefaultSimulator;
 };
 
 /// Truth of one walk.
 struct WalkTruth {
-  double length_m = 0.0;             ///< the course perimeter, the walk's D_T as in the paper (the foot cuts the corners) [m]
-  double path_length_m = 0.0;        ///< horizontal path of the sensor point at 100 Hz (about 21.3 m of 22.1) [m]
-  double speed_mps = 0.0;            ///< length / walking time
-  double walking_time_s = 0.0;      ///< first heel-off to last foot-flat [s]
+  double length_m = 0.0;       ///< the course perimeter, the walk's D_T as in the paper (the foot cuts the corners) [m]
+  double path_length_m = 0.0;  ///< horizontal path of the sensor point at 100 Hz (about 21.3 m of 22.1) [m]
+  double speed_mps = 0.0;      ///< length / walking time
+  double walking_time_s = 0.0;  ///< first heel-off to last foot-flat [s]
   int strides = 0;
   engine::Vec3 start = engine::Vec3::Zero(), end = engine::Vec3::Zero();
-  std::vector<double> t_s;           ///< at the samples [s from the first sample]
-  std::vector<engine::Vec3> n_pos;   ///< sensor point at the samples [m]
+  std::vector<double> t_s;          ///< at the samples [s from the first sample]
+  std::vector<engine::Vec3> n_pos;  ///< sensor point at the samples [m]
 };
 
 struct SimulatedWalk {
-  std::string name;                  ///< conf-<AGAG>-sim<seed>-<NN>.csv
-  std::vector<IezRow> rows;          ///< both IMUs, raw counts
+  std::string name;          ///< conf-<AGAG>-sim<seed>-<NN>.csv
+  std::vector<IezRow> rows;  ///< both IMUs, raw counts
   WalkTruth truth;
-  std::array<ImuErrors, 2> errors;   ///< drawn for IMU 1 and 2
+  std::array<ImuErrors, 2> errors;  ///< drawn for IMU 1 and 2
   FootPath path;
 };
 

@@ -65,12 +65,18 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
 
   // Footprints on the course rectangle, clockwise (z up: negative yaw). Corners 1-3 are cut by
   // one diagonal stride that carries most of the heading change; the walk ends where it began.
-  struct Footprint { Vec3 pos; double yaw; };
+  struct Footprint {
+    Vec3 pos;
+    double yaw;
+  };
   std::vector<Footprint> prints{{Vec3::Zero(), rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg}};
-  const bool short_first = rng.uniform() < g.short_first_probability, short_last = rng.uniform() < g.short_last_probability;
+  const bool short_first = rng.uniform() < g.short_first_probability,
+             short_last = rng.uniform() < g.short_last_probability;
   Vec3 corner = Vec3::Zero();
   double along = 0.0;  // distance of the current footprint from this side's first corner
-  auto step_to = [&](const Vec3& pos, double yaw) { prints.push_back({pos, yaw + rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg}); };
+  auto step_to = [&](const Vec3& pos, double yaw) {
+    prints.push_back({pos, yaw + rng.normal(0.0, g.toe_jitter_sd) * engine::kRadPerDeg});
+  };
   for (int j = 0; j < 4; ++j) {
     const double heading = -90.0 * engine::kRadPerDeg * j;
     const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
@@ -84,12 +90,14 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
       along = rng.uniform(g.corner_cut_min, g.corner_cut_max);
       corner += dir * side;
       const double share = rng.uniform(g.turn_share_min, g.turn_share_max);
-      step_to(corner + next_dir * along, heading - share * (90.0 + rng.normal(0.0, g.turn_angle_sd)) * engine::kRadPerDeg);
+      step_to(corner + next_dir * along,
+              heading - share * (90.0 + rng.normal(0.0, g.turn_angle_sd)) * engine::kRadPerDeg);
     } else {  // back to the start: strides of about the walker's length, the last one short
       const double last = short_last ? rng.uniform(g.last_short_min, g.last_short_max) : 0.0;
       const double rest = side - along - last;
       // Without a short last stride the walker still takes two (real: 19 strides either way).
-      std::vector<double> mid(static_cast<std::size_t>(std::max(last > 0.0 ? 1L : 2L, std::lround(rest / target))), 0.0);
+      std::vector<double> mid(static_cast<std::size_t>(std::max(last > 0.0 ? 1L : 2L, std::lround(rest / target))),
+                              0.0);
       for (auto& len : mid) len = rest / static_cast<double>(mid.size());
       if (last > 0.0) mid.push_back(last);
       for (double len : mid) step_to(corner + dir * (along += len), heading);
@@ -104,7 +112,8 @@ FootPath plan_walk(const GaitSettings& g, const RegimeSettings& r, double length
   double weight_sum = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double len = (prints[k + 1].pos - prints[k].pos).norm();
-    weight[k] = (g.short_stride_time + (1.0 - g.short_stride_time) * std::min(1.2, len / target)) * std::max(0.7, rng.normal(1.0, g.stride_time_jitter));
+    weight[k] = (g.short_stride_time + (1.0 - g.short_stride_time) * std::min(1.2, len / target)) *
+                std::max(0.7, rng.normal(1.0, g.stride_time_jitter));
     weight_sum += weight[k];
   }
   const double walking_time = length / speed;

@@ -27,7 +27,8 @@ inline constexpr double kMyDefaultStep_s = 0.01;  ///< when the recording states
 
 template <class F>
 void visit_parameters(MySettings& s, F&& f) {
-  f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
+  f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"},
+    s.alignment.samples);
   visit_parameters(s.stance, f);  // stance.detector, stance.threshold, stance.window_s, ...
   f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed in the navigation frame"}, s.gravity);
 }
@@ -76,7 +77,7 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
       const Vec3 n_pos_before = nav.n_pos;
       if (const double dt = steps.dt[k]; dt > 0.0) {
         const Mat3 C_nb = rotation_update(nav.C_nb, imu[k].b_omega - level.b_gyro, dt);  // eq. (5)
-        integrate_step(nav, C_nb, imu[k].b_f, dt, settings_.gravity);                   // eqs. (6)-(8)
+        integrate_step(nav, C_nb, imu[k].b_f, dt, settings_.gravity);                    // eqs. (6)-(8)
       }
       // The measurement: at rest the foot does not move. A filter would form the ZUPT residual
       // here (zupt_selection, engine/filters/measurements.hpp) and feed dx back with the error-state

@@ -96,13 +96,13 @@ constexpr StanceSettings gaitmap_stance() {
 
 struct GaitmapRtsSettings {
   StanceSettings stance = gaitmap_stance();
-  double dt = 0.01;                          ///< fixed step 1/fs [s]: the prototype's 100 Hz (gaitmap has no default; formats set theirs)
-  double gravity = 9.81;                     ///< gaitmap's GRAV [m/s^2]
-  double zupt_variance = 1e-7;               ///< R of the velocity rows [(m/s)^2] (gaitmap: 10e-8)
-  double velocity_error_variance = 1e6;      ///< Q velocity block per step [(m/s)^2] (gaitmap: 10e5)
-  double orientation_error_variance = 0.1;   ///< Q orientation block per step [rad^2] (gaitmap: 10e-2)
-  bool level_walking = true;                 ///< height pseudo-measurement at every ZUPT
-  double level_walking_variance = 1e-7;      ///< its R [m^2] (gaitmap: 10e-8)
+  double dt = 0.01;       ///< fixed step 1/fs [s]: the prototype's 100 Hz (gaitmap has no default; formats set theirs)
+  double gravity = 9.81;  ///< gaitmap's GRAV [m/s^2]
+  double zupt_variance = 1e-7;              ///< R of the velocity rows [(m/s)^2] (gaitmap: 10e-8)
+  double velocity_error_variance = 1e6;     ///< Q velocity block per step [(m/s)^2] (gaitmap: 10e5)
+  double orientation_error_variance = 0.1;  ///< Q orientation block per step [rad^2] (gaitmap: 10e-2)
+  bool level_walking = true;                ///< height pseudo-measurement at every ZUPT
+  double level_walking_variance = 1e-7;     ///< its R [m^2] (gaitmap: 10e-8)
 };
 inline constexpr GaitmapRtsSettings kDefaultGaitmapRts{};
 
@@ -112,10 +112,16 @@ void visit_parameters(GaitmapRtsSettings& s, F&& f) {
   f(ParameterInfo{"dt", "s", 1.0, "fixed step 1/fs (gaitmap divides by fs = 1/dt and ignores the timestamps)"}, s.dt);
   f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed on the output frame's z (gaitmap's GRAV)"}, s.gravity);
   f(ParameterInfo{"ekf.zupt_variance", "m^2/s^2", 1.0, "ZUPT velocity measurement variance"}, s.zupt_variance);
-  f(ParameterInfo{"ekf.velocity_error_variance", "m^2/s^2", 1.0, "process noise of the velocity error, added every step"}, s.velocity_error_variance);
-  f(ParameterInfo{"ekf.orientation_error_variance", "rad^2", 1.0, "process noise of the orientation error, added every step"}, s.orientation_error_variance);
-  f(ParameterInfo{"ekf.level_walking", "bool", 1.0, "add the height = 0 pseudo-measurement at every ZUPT"}, s.level_walking);
-  f(ParameterInfo{"ekf.level_walking_variance", "m^2", 1.0, "level-walking height measurement variance"}, s.level_walking_variance);
+  f(ParameterInfo{"ekf.velocity_error_variance", "m^2/s^2", 1.0,
+                  "process noise of the velocity error, added every step"},
+    s.velocity_error_variance);
+  f(ParameterInfo{"ekf.orientation_error_variance", "rad^2", 1.0,
+                  "process noise of the orientation error, added every step"},
+    s.orientation_error_variance);
+  f(ParameterInfo{"ekf.level_walking", "bool", 1.0, "add the height = 0 pseudo-measurement at every ZUPT"},
+    s.level_walking);
+  f(ParameterInfo{"ekf.level_walking_variance", "m^2", 1.0, "level-walking height measurement variance"},
+    s.level_walking_variance);
 }
 
 namespace {
@@ -133,9 +139,9 @@ struct ErrorState {
 };
 
 struct Step {
-  ErrorState prior;      ///< x-_{k}, P-_{k}
-  ErrorState posterior;  ///< x+_{k}, P+_{k}
-  Vec3 f = Vec3::Zero(); ///< specific force rotated with the new orientation (F's attitude block)
+  ErrorState prior;       ///< x-_{k}, P-_{k}
+  ErrorState posterior;   ///< x+_{k}, P+_{k}
+  Vec3 f = Vec3::Zero();  ///< specific force rotated with the new orientation (F's attitude block)
 };
 
 class Forward {
@@ -169,8 +175,10 @@ class Forward {
     out.prior.P = (F * post.P) * F.transpose() + Q_;
     out.posterior = out.prior;
     if (zupt) {
-      if (s_.level_walking) update<4>(n, out);
-      else update<3>(n, out);  // gaitmap's 4th row is then masked out: the same as 3 rows
+      if (s_.level_walking)
+        update<4>(n, out);
+      else
+        update<3>(n, out);  // gaitmap's 4th row is then masked out: the same as 3 rows
     }
     return out;
   }
@@ -219,7 +227,8 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
   GaitmapRts() : AlgorithmWith(kDefaultGaitmapRts) {}
   std::string id() const override { return "GAITMAP"; }
   std::string description() const override {
-    return "gaitmap's RtsKalman: open-loop ZUPT + level-walking error-state filter, RTS-smoothed (offline), its SHOE detector";
+    return "gaitmap's RtsKalman: open-loop ZUPT + level-walking error-state filter, RTS-smoothed (offline), its SHOE "
+           "detector";
   }
 
   RunResult run(const RunInput& in) const override {

@@ -3,8 +3,7 @@
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_15iez_zaru() {
-  return std::make_unique<IezAlgorithm>("15IEZ+ZARU",
-                                        "15-state EKF (biases) with ZUPT and ZARU, orientation by eq. (5)",
-                                        15, Orientation::kIntegration);
+  return std::make_unique<IezAlgorithm>(
+      "15IEZ+ZARU", "15-state EKF (biases) with ZUPT and ZARU, orientation by eq. (5)", 15, Orientation::kIntegration);
 }
 }  // namespace pdr::engine

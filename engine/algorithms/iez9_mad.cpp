@@ -3,7 +3,7 @@
 
 namespace pdr::engine {
 std::unique_ptr<Algorithm> make_9iez_mad() {
-  return std::make_unique<IezAlgorithm>("9IEZ+MAD", "9-state EKF with ZUPT, Madgwick orientation (eq. 26)",
-                                        9, Orientation::kMadgwick);
+  return std::make_unique<IezAlgorithm>("9IEZ+MAD", "9-state EKF with ZUPT, Madgwick orientation (eq. 26)", 9,
+                                        Orientation::kMadgwick);
 }
 }  // namespace pdr::engine

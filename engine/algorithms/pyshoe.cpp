@@ -37,8 +37,10 @@ void visit_parameters(PyshoeSettings& s, F&& f) {
   f(ParameterInfo{"ekf.sigma_accel", "m/s^2", 1.0, "accelerometer noise of Q"}, s.ins.sigma_accel);
   f(ParameterInfo{"ekf.sigma_gyro", "rad/s", 1.0, "gyro noise of Q (PyShoe: 0.5 deg/s)"}, s.ins.sigma_gyro);
   f(ParameterInfo{"ekf.sigma_zupt", "m/s", 1.0, "ZUPT velocity noise"}, s.ins.sigma_zupt);
-  f(ParameterInfo{"init.samples", "samples", 1.0, "leading samples whose mean accelerometer gives roll and pitch"}, s.ins.init_samples);
-  f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"}, s.ins.smoother_rts);
+  f(ParameterInfo{"init.samples", "samples", 1.0, "leading samples whose mean accelerometer gives roll and pitch"},
+    s.ins.init_samples);
+  f(ParameterInfo{"smoother.rts", "bool", 1.0, "RTS-smooth the whole walk after the forward filter (offline)"},
+    s.ins.smoother_rts);
 }
 
 class PyshoeAlgorithm : public AlgorithmWith<PyshoeAlgorithm, PyshoeSettings> {
@@ -65,7 +67,8 @@ class PyshoeAlgorithm : public AlgorithmWith<PyshoeAlgorithm, PyshoeSettings> {
 };
 
 std::unique_ptr<Algorithm> make_pyshoe() {
-  return std::make_unique<PyshoeAlgorithm>("PYSHOE", "PyShoe's ZUPT error-state EKF (9 states, quaternion), exactly as its code runs");
+  return std::make_unique<PyshoeAlgorithm>(
+      "PYSHOE", "PyShoe's ZUPT error-state EKF (9 states, quaternion), exactly as its code runs");
 }
 
 // PYSHOE+RTS: the same filter, then RTS-smoothed over the whole walk (offline). Beside PYSHOE

@@ -12,8 +12,8 @@
 namespace pdr::engine {
 
 struct XioSettings {
-  double dt = 0.01;             ///< nominal step [s]; fs = round(1 / dt) sets the constants (s2)
-  bool use_timestamps = true;   ///< steps from the time column (s3); false: every step is dt
+  double dt = 0.01;                    ///< nominal step [s]; fs = round(1 / dt) sets the constants (s2)
+  bool use_timestamps = true;          ///< steps from the time column (s3); false: every step is dt
   double input_g = kReferenceGravity;  ///< 1 g in the recording's m/s^2 (the loader's g, csv_format.cpp)
 };
 inline constexpr XioSettings kDefaultXio{};
@@ -21,8 +21,10 @@ inline constexpr XioSettings kDefaultXio{};
 template <class F>
 void visit_parameters(XioSettings& s, F&& f) {
   f(ParameterInfo{"dt", "s", 1.0, "nominal step: the sample rate round(1/dt) sets timeouts and margins"}, s.dt);
-  f(ParameterInfo{"time.use_timestamps", "bool", 1.0, "integrate over the recorded steps instead of dt"}, s.use_timestamps);
-  f(ParameterInfo{"input.g", "m/s^2", 1.0, "value of 1 g the recording's accelerations were converted with"}, s.input_g);
+  f(ParameterInfo{"time.use_timestamps", "bool", 1.0, "integrate over the recorded steps instead of dt"},
+    s.use_timestamps);
+  f(ParameterInfo{"input.g", "m/s^2", 1.0, "value of 1 g the recording's accelerations were converted with"},
+    s.input_g);
 }
 
 class XioGaitTracking : public AlgorithmWith<XioGaitTracking, XioSettings> {

@@ -21,7 +21,8 @@ inline constexpr ZvrSettings kDefaultZvr{};
 
 template <class F>
 void visit_parameters(ZvrSettings& s, F&& f) {
-  f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"}, s.alignment.samples);
+  f(ParameterInfo{"alignment.samples", "samples", 1.0, "leading samples at rest used for alignment"},
+    s.alignment.samples);
   visit_parameters(s.stance, f);
   f(ParameterInfo{"dt", "s", 1.0, "fixed integration step"}, s.dt);
   f(ParameterInfo{"gravity", "m/s^2", 1.0, "gravity removed in the navigation frame"}, s.gravity);

@@ -12,8 +12,10 @@
 
 namespace pdr::engine {
 
-template <int N> using VecN = Eigen::Matrix<double, N, 1>;
-template <int N> using MatN = Eigen::Matrix<double, N, N>;
+template <int N>
+using VecN = Eigen::Matrix<double, N, 1>;
+template <int N>
+using MatN = Eigen::Matrix<double, N, N>;
 
 /// F = I + sum of 3x3 blocks G at (row, col) (eqs. 11-12, 19 have this shape).
 template <int N, int B>

@@ -49,7 +49,7 @@ struct IezState {
   Vec3 b_gyro = Vec3::Zero(), b_accel = Vec3::Zero();
   Vec4 q = Vec4(1.0, 0.0, 0.0, 0.0);       ///< Madgwick's quaternion
   Vec4 q_next = Vec4(1.0, 0.0, 0.0, 0.0);  ///< the next one, computed ahead (q_ahead)
-  double dt = 0.0;                          ///< the step of the last integrated sample [s]
+  double dt = 0.0;                         ///< the step of the last integrated sample [s]
   VecN<L::kSize> q_diag = VecN<L::kSize>::Zero();
   double floor_height = std::numeric_limits<double>::quiet_NaN();  ///< n_pos.z of the first stance [m]
 };
@@ -81,7 +81,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
     x.q_diag = process_noise<L>(s, x.dt);
   }
   const double dt = x.dt;
-  if (dt == 0.0) {  // a dropped sample (time_step.hpp): the state carries over unchanged
+  if (dt == 0.0) {                                // a dropped sample (time_step.hpp): the state carries over unchanged
     if constexpr (kRecord) rec->F.setIdentity();  // F = I, no noise, no update
     return 0;
   }
@@ -97,7 +97,7 @@ std::size_t forward_step(IezState<L>& x, ErrorStateEkf<L::kSize>& ekf, std::size
   } else {
     C_new = rotation_update(nav.C_nb, w, dt);  // eq. (5)
   }
-  const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);  // eqs. (6)-(8), trapezoid
+  const Vec3 n_f = integrate_step(nav, C_new, f, dt, s.gravity);                  // eqs. (6)-(8), trapezoid
   if (s.fault.velocity_bias != 0.0) nav.n_pos.x() += s.fault.velocity_bias * dt;  // an injected fault only
   const auto F = transition_blocks<L>(n_f, nav.C_nb, dt);
   ekf.predict(F, x.q_diag);  // blockwise F P F^T
@@ -235,10 +235,11 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
   // the filter: step k+1's quaternion is computed at step k before the EKF algebra, so the
   // square roots and divisions of eq. (26) overlap that work instead of stalling it (docs/results/speed.md).
   // Same function, same inputs: the same numbers.
-  const bool q_ahead = orientation == Orientation::kMadgwick && !s.madgwick.feedback && !L::kHasBiases &&
-                       !s.time.use_timestamps;
+  const bool q_ahead =
+      orientation == Orientation::kMadgwick && !s.madgwick.feedback && !L::kHasBiases && !s.time.use_timestamps;
   x.q_next = x.q;
-  if (q_ahead) x.q_next = madgwick_update(x.q, imu[1].b_omega - x.b_gyro, imu[1].b_f - x.b_accel, s.madgwick.beta, x.dt);
+  if (q_ahead)
+    x.q_next = madgwick_update(x.q, imu[1].b_omega - x.b_gyro, imu[1].b_f - x.b_accel, s.madgwick.beta, x.dt);
   const IezContext c{imu, n, s, orientation, steps, diag.stance, q_ahead};
 
   if (s.smoother_rts) rts.store(0, ekf.P);

@@ -61,11 +61,11 @@ void propagate(Mat9& P, const Vec3& a, double dt, double q_accel, double q_gyro)
     }
   for (int c = 0; c < 3; ++c) {
     const double e0 = at(3 + c, 6), e1 = at(3 + c, 7), e2 = at(3 + c, 8);  // row c of E: column c of E^T
-    X11[0][c] = at(3, 3 + c) - (-a(2) * e1 + a(1) * e2);                 // D - S E^T
+    X11[0][c] = at(3, 3 + c) - (-a(2) * e1 + a(1) * e2);                   // D - S E^T
     X11[1][c] = at(4, 3 + c) - (a(2) * e0 - a(0) * e2);
     X11[2][c] = at(5, 3 + c) - (-a(1) * e0 + a(0) * e1);
     const double f0 = at(6, 6 + c), f1 = at(7, 6 + c), f2 = at(8, 6 + c);  // column c of Fa
-    X12[0][c] = at(3, 6 + c) - (-a(2) * f1 + a(1) * f2);                 // E - S Fa
+    X12[0][c] = at(3, 6 + c) - (-a(2) * f1 + a(1) * f2);                   // E - S Fa
     X12[1][c] = at(4, 6 + c) - (a(2) * f0 - a(0) * f2);
     X12[2][c] = at(5, 6 + c) - (-a(1) * f0 + a(0) * f1);
   }
@@ -149,7 +149,8 @@ void pyshoe_rts_smooth(RunResult& out, const std::vector<PyshoeStepLog>& log, co
         // (docs/methods/rts-smoother.md "The smoothed attitude").
         const Vec3 n_att = to_n * e.segment<3>(kPyAtt);
         const double angle = n_att.norm();
-        if (angle > 0.0) out.diag.C_nb[k] = Eigen::AngleAxisd(angle, n_att / angle).toRotationMatrix() * out.diag.C_nb[k];
+        if (angle > 0.0)
+          out.diag.C_nb[k] = Eigen::AngleAxisd(angle, n_att / angle).toRotationMatrix() * out.diag.C_nb[k];
       });
 }
 
@@ -207,7 +208,8 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
     return out;
   }
   if (zv.size() != n) {
-    out.diag.failure = "stance labels have " + std::to_string(zv.size()) + " values for " + std::to_string(n) + " samples";
+    out.diag.failure =
+        "stance labels have " + std::to_string(zv.size()) + " values for " + std::to_string(n) + " samples";
     return out;
   }
   const double dt = s.dt, g = s.gravity;
@@ -271,7 +273,8 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
       const Vec9 dx = K * (-vel);
       pos += dx.segment<3>(kPyPos);
       vel += dx.segment<3>(kPyVel);
-      const Mat3 R_new = (Mat3::Identity() + skew(dx.segment<3>(kPyAtt))) * R_k;  // keep: +, left, no re-orthogonalisation
+      const Mat3 R_new =
+          (Mat3::Identity() + skew(dx.segment<3>(kPyAtt))) * R_k;  // keep: +, left, no re-orthogonalisation
       q = pyshoe_matrix_to_quat(R_new, q);
       R_prev = pyshoe_quat_to_matrix(q);
       ++out.diag.updates;

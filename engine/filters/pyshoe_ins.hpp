@@ -11,14 +11,13 @@
 
 namespace pdr::engine {
 
-
 struct PyshoeInsSettings {
-  double dt = 1.0 / 200.0;                 ///< T [s] (s4.1)
-  double gravity = 9.8029;                 ///< g [m/s^2]
-  double sigma_accel = 0.5;                ///< Q accelerometer noise [m/s^2]
-  double sigma_gyro = 0.5 * kPi / 180.0;   ///< Q gyro noise [rad/s]
-  double sigma_zupt = 0.01;                ///< R = sigma^2 I [m/s]
-  int init_samples = 20;                   ///< roll and pitch from their mean accelerometer (s4.2)
+  double dt = 1.0 / 200.0;                ///< T [s] (s4.1)
+  double gravity = 9.8029;                ///< g [m/s^2]
+  double sigma_accel = 0.5;               ///< Q accelerometer noise [m/s^2]
+  double sigma_gyro = 0.5 * kPi / 180.0;  ///< Q gyro noise [rad/s]
+  double sigma_zupt = 0.01;               ///< R = sigma^2 I [m/s]
+  int init_samples = 20;                  ///< roll and pitch from their mean accelerometer (s4.2)
   bool smoother_rts = false;  ///< offline: fixed-interval RTS smoothing after the forward pass (rts_smoother.hpp)
 };
 inline constexpr PyshoeInsSettings kDefaultPyshoeIns{};

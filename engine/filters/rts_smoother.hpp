@@ -28,7 +28,6 @@
 #include <cstddef>
 #include <vector>
 
-
 #include "engine/filters/ekf.hpp"
 
 namespace pdr::engine {
@@ -42,10 +41,10 @@ inline constexpr int kRtsMaxRows = 6;  ///< rows of one measurement update the s
 /// two small products and a unit-triangular back substitution: no inverse, no K.
 template <int N>
 struct RtsUpdate {
-  Eigen::Matrix<double, N, kRtsMaxRows> Vt;   ///< V^T = (L^-1 H P)^T D^-1
-  MatN<kRtsMaxRows> L;                        ///< unit lower triangular
+  Eigen::Matrix<double, N, kRtsMaxRows> Vt;              ///< V^T = (L^-1 H P)^T D^-1
+  MatN<kRtsMaxRows> L;                                   ///< unit lower triangular
   VecN<kRtsMaxRows> Dinv_y = VecN<kRtsMaxRows>::Zero();  ///< D^-1 L^-1 z (rows past `rows` stay 0: copied, never used)
-  std::array<int, kRtsMaxRows> index{};       ///< H = rows `index` of the identity
+  std::array<int, kRtsMaxRows> index{};                  ///< H = rows `index` of the identity
   int rows = 0;
 
   template <int M>
@@ -71,10 +70,10 @@ struct RtsUpdate {
 /// One forward step k-1 -> k as the filter computed it.
 template <int N>
 struct RtsStep {
-  MatN<N> F = MatN<N>::Identity();  ///< transition of the error state into k
-  MatN<N> P_post = MatN<N>::Zero(); ///< P_k|k
+  MatN<N> F = MatN<N>::Identity();   ///< transition of the error state into k
+  MatN<N> P_post = MatN<N>::Zero();  ///< P_k|k
   std::array<RtsUpdate<N>, 2> updates;
-  int n_updates = 0;                ///< sequential updates at k, in the order applied
+  int n_updates = 0;  ///< sequential updates at k, in the order applied
 
   /// The record of the next update, filled by the filter's update (ekf.hpp) through its factors.
   template <int M>
@@ -90,7 +89,8 @@ class RtsSmoother {
   explicit RtsSmoother(std::size_t n, std::size_t segment = 0)
       : n_(n),
         segment_(segment > 0 ? segment
-                             : std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n)))))) {
+                             : std::max<std::size_t>(
+                                   1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n)))))) {
     checkpoints_.resize(n_ == 0 ? 0 : (n_ - 1) / segment_ + 1);
     steps_.resize(n_ == 0 ? 0 : std::min(segment_, n_ - 1) + 1);
   }
@@ -121,7 +121,7 @@ class RtsSmoother {
       for (std::size_t k = k1; k-- > k0;) {
         const RtsStep<N>& next = steps[k + 1 - k0];
         mu = next.F.transpose().lazyProduct(adjoint(next, mu)).eval();  // mu_k = F_{k+1}^T lambda_{k+1}
-        apply(k, steps[k - k0].P_post.lazyProduct(mu).eval());      // s_k = P_k|k mu_k
+        apply(k, steps[k - k0].P_post.lazyProduct(mu).eval());          // s_k = P_k|k mu_k
       }
     }
   }

@@ -52,7 +52,8 @@ XioTrace xio_gait_tracking(const XioInput& in, const std::vector<double>& dt_s, 
 
   std::vector<Vec3> acc(n);  // s7: the float product widened to double
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < 3; ++k) acc[i][static_cast<Eigen::Index>(k)] = static_cast<double>(tr.fusion.n_acc_mps2[i][k]);
+    for (std::size_t k = 0; k < 3; ++k)
+      acc[i][static_cast<Eigen::Index>(k)] = static_cast<double>(tr.fusion.n_acc_mps2[i][k]);
   const auto margin = static_cast<std::size_t>(0.1 * static_cast<double>(sample_rate_hz));  // int(0.1 fs) = 40
   tr.moving = xio_moving(acc, margin);
 

@@ -21,19 +21,19 @@ struct MovingPeriod {
 
 /// The recording in the library's units, as the script hands it over (s2-s3).
 struct XioInput {
-  std::vector<double> t_s;       ///< timestamps [s]
-  std::vector<Vec3f> gyro_dps;   ///< float(parsed deg/s)
-  std::vector<Vec3f> accel_g;    ///< float(parsed g)
+  std::vector<double> t_s;      ///< timestamps [s]
+  std::vector<Vec3f> gyro_dps;  ///< float(parsed deg/s)
+  std::vector<Vec3f> accel_g;   ///< float(parsed g)
 };
 
 struct XioTrace {
-  FusionRun fusion;                    ///< stage A per sample
-  std::vector<double> dt_s;            ///< dt[0] = 0, dt[i] = t[i] - t[i-1] (s3)
-  std::vector<std::uint8_t> moving;    ///< s8 after both margin passes
-  std::vector<MovingPeriod> periods;   ///< s10
-  std::vector<Vec3> n_vel_raw;         ///< s9, before drift removal [m/s]
-  std::vector<Vec3> n_vel;             ///< s11, after drift removal [m/s]
-  std::vector<Vec3> n_pos;             ///< s12 [m], NWU frame of the AHRS, p[0] = 0
+  FusionRun fusion;                   ///< stage A per sample
+  std::vector<double> dt_s;           ///< dt[0] = 0, dt[i] = t[i] - t[i-1] (s3)
+  std::vector<std::uint8_t> moving;   ///< s8 after both margin passes
+  std::vector<MovingPeriod> periods;  ///< s10
+  std::vector<Vec3> n_vel_raw;        ///< s9, before drift removal [m/s]
+  std::vector<Vec3> n_vel;            ///< s11, after drift removal [m/s]
+  std::vector<Vec3> n_pos;            ///< s12 [m], NWU frame of the AHRS, p[0] = 0
 };
 
 /// s8: |acc| > 3 m/s^2, then the two in-place margin passes of `margin` samples.

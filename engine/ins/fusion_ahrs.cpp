@@ -11,15 +11,15 @@ namespace pdr::engine {
 
 namespace {
 
-constexpr float kPiF = 3.14159265358979323846f;         // 0x40490FDB
-constexpr float kGain = 0.5f;                           // s5.1
-constexpr float kInitialGain = 10.0f;                   // library constant
-constexpr float kInitialisationPeriod = 3.0f;           // s
-constexpr float kRejectionDeg = 10.0f;                  // acceleration rejection [deg]
-constexpr float kOffsetThreshold = 3.0f;                // s4 [deg/s]
-constexpr float kOffsetCutoff = 0.02f;                  // s4 [Hz]
-constexpr float kDegToRad = kPiF / 180.0f;              // D = 0x3C8EFA35
-constexpr float kHalfDegToRad = 0.5f * kDegToRad;       // H = 0x3C0EFA35 (s5.1)
+constexpr float kPiF = 3.14159265358979323846f;                              // 0x40490FDB
+constexpr float kGain = 0.5f;                                                // s5.1
+constexpr float kInitialGain = 10.0f;                                        // library constant
+constexpr float kInitialisationPeriod = 3.0f;                                // s
+constexpr float kRejectionDeg = 10.0f;                                       // acceleration rejection [deg]
+constexpr float kOffsetThreshold = 3.0f;                                     // s4 [deg/s]
+constexpr float kOffsetCutoff = 0.02f;                                       // s4 [Hz]
+constexpr float kDegToRad = kPiF / 180.0f;                                   // D = 0x3C8EFA35
+constexpr float kHalfDegToRad = 0.5f * kDegToRad;                            // H = 0x3C0EFA35 (s5.1)
 constexpr float kRampStep = (kInitialGain - kGain) / kInitialisationPeriod;  // S = 0x404AAAAB
 
 /// R = (0.5 sin(10 deg))^2 (s5.1); sinf of a float argument, so not constexpr.
@@ -40,8 +40,7 @@ float fusion_inv_sqrt(float m) {  // s5.6
 }
 
 FusionOffset::FusionOffset(unsigned sample_rate_hz)
-    : k(((2.0f * kPiF) * kOffsetCutoff) * (1.0f / static_cast<float>(sample_rate_hz))),
-      timeout(5u * sample_rate_hz) {}
+    : k(((2.0f * kPiF) * kOffsetCutoff) * (1.0f / static_cast<float>(sample_rate_hz))), timeout(5u * sample_rate_hz) {}
 
 Vec3f FusionOffset::update(const Vec3f& gyro_dps) {  // s4 steps 1-4
   const Vec3f u{gyro_dps[0] - b[0], gyro_dps[1] - b[1], gyro_dps[2] - b[2]};
@@ -62,7 +61,7 @@ FusionAhrs::FusionAhrs(unsigned sample_rate_hz) : ramped_gain_(kInitialGain), ti
 void FusionAhrs::update_no_magnetometer(const Vec3f& gyro_dps, const Vec3f& a, float dt_s) {
   static const float kR = rejection_threshold();
   Quatf& q = q_;
-  A_ = a;  // s5.3 step 1
+  A_ = a;               // s5.3 step 1
   if (initialising_) {  // step 2: the ramp comes before the feedback
     ramped_gain_ = ramped_gain_ - (kRampStep * dt_s);
     if (ramped_gain_ < kGain) {
@@ -77,7 +76,7 @@ void FusionAhrs::update_no_magnetometer(const Vec3f& gyro_dps, const Vec3f& a, f
   const float hz = ((q.w * q.w) - 0.5f) + (q.z * q.z);
   Vec3f e{0.0f, 0.0f, 0.0f};
   if (!(a[0] == 0.0f && a[1] == 0.0f && a[2] == 0.0f)) {  // step 4
-    if (timer_ > timeout_) {  // 4a: recovery resets everything but q
+    if (timer_ > timeout_) {                              // 4a: recovery resets everything but q
       initialising_ = true;
       ramped_gain_ = kInitialGain;
       A_ = Vec3f{0.0f, 0.0f, 0.0f};

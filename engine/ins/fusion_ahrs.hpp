@@ -29,7 +29,7 @@ struct FusionOffset {
   float k;           ///< filter coefficient ((2 pi) 0.02 Hz) / fs, in float
   unsigned timeout;  ///< 5 fs quiet samples before b moves
   unsigned counter = 0;
-  Vec3f b{};         ///< offset [deg/s]
+  Vec3f b{};  ///< offset [deg/s]
 };
 
 /// The AHRS of s5 (NWU axes, gain 0.5, 10-degree acceleration rejection, no magnetometer).
@@ -50,9 +50,9 @@ class FusionAhrs {
   Quatf q_;
   bool initialising_ = true;
   float ramped_gain_;
-  Vec3f A_{};            ///< accelerometer of the last update [g]
-  unsigned timer_ = 0;   ///< acceleration rejection timer
-  unsigned timeout_;     ///< 5 fs
+  Vec3f A_{};           ///< accelerometer of the last update [g]
+  unsigned timer_ = 0;  ///< acceleration rejection timer
+  unsigned timeout_;    ///< 5 fs
   bool recovery_ = false;
 };
 

@@ -7,20 +7,18 @@ namespace pdr::engine {
 Vec4 madgwick_update(const Vec4& q, const Vec3& w, const Vec3& f, double beta, double dt) {
   const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   // Rate of change from the gyroscope: 1/2 q (x) [0, w].
-  const Vec4 q_dot_w(0.5 * (-q1 * w.x() - q2 * w.y() - q3 * w.z()),
-                     0.5 * (q0 * w.x() + q2 * w.z() - q3 * w.y()),
-                     0.5 * (q0 * w.y() - q1 * w.z() + q3 * w.x()),
-                     0.5 * (q0 * w.z() + q1 * w.y() - q2 * w.x()));
+  const Vec4 q_dot_w(0.5 * (-q1 * w.x() - q2 * w.y() - q3 * w.z()), 0.5 * (q0 * w.x() + q2 * w.z() - q3 * w.y()),
+                     0.5 * (q0 * w.y() - q1 * w.z() + q3 * w.x()), 0.5 * (q0 * w.z() + q1 * w.y() - q2 * w.x()));
   const Vec4 a_q = q + q_dot_w * dt;  // the step without the gradient
   const double f_sq = f.squaredNorm();
   if (!(f_sq > 0.0) || beta == 0.0) return a_q / a_q.norm();
   const Vec3 a = f / std::sqrt(f_sq);  // does not depend on q: off the q_k -> q_k+1 chain
   // Gradient J^T e of e = q* (x) [0,0,0,1] (x) q - a (Madgwick 2010, eqs. 25-26).
   const Vec4 grad(4.0 * q0 * q2 * q2 + 2.0 * q2 * a.x() + 4.0 * q0 * q1 * q1 - 2.0 * q1 * a.y(),
-                  4.0 * q1 * q3 * q3 - 2.0 * q3 * a.x() + 4.0 * q0 * q0 * q1 - 2.0 * q0 * a.y() -
-                      4.0 * q1 + 8.0 * q1 * q1 * q1 + 8.0 * q1 * q2 * q2 + 4.0 * q1 * a.z(),
-                  4.0 * q0 * q0 * q2 + 2.0 * q0 * a.x() + 4.0 * q2 * q3 * q3 - 2.0 * q3 * a.y() -
-                      4.0 * q2 + 8.0 * q2 * q1 * q1 + 8.0 * q2 * q2 * q2 + 4.0 * q2 * a.z(),
+                  4.0 * q1 * q3 * q3 - 2.0 * q3 * a.x() + 4.0 * q0 * q0 * q1 - 2.0 * q0 * a.y() - 4.0 * q1 +
+                      8.0 * q1 * q1 * q1 + 8.0 * q1 * q2 * q2 + 4.0 * q1 * a.z(),
+                  4.0 * q0 * q0 * q2 + 2.0 * q0 * a.x() + 4.0 * q2 * q3 * q3 - 2.0 * q3 * a.y() - 4.0 * q2 +
+                      8.0 * q2 * q1 * q1 + 8.0 * q2 * q2 * q2 + 4.0 * q2 * a.z(),
                   4.0 * q1 * q1 * q3 - 2.0 * q1 * a.x() + 4.0 * q2 * q2 * q3 - 2.0 * q2 * a.y());
   const double g_sq = grad.squaredNorm();
   if (!(g_sq > 0.0)) return a_q / a_q.norm();

@@ -6,8 +6,8 @@
 namespace pdr::engine {
 
 struct MadgwickSettings {
-  double beta = 0.033;   ///< gradient-descent gain [rad/s]
-  bool feedback = false; ///< feed the EKF attitude correction back into q
+  double beta = 0.033;    ///< gradient-descent gain [rad/s]
+  bool feedback = false;  ///< feed the EKF attitude correction back into q
 };
 inline constexpr MadgwickSettings kDefaultMadgwick{};
 

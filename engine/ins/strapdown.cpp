@@ -13,9 +13,12 @@ Mat3 pade_rotation(const Vec3& a) {
   Mat3 R = (k * a) * a.transpose();
   R.diagonal().array() += 1.0 - k * aa;
   const Vec3 s = (2.0 * k) * a;
-  R(0, 1) -= s.z(); R(1, 0) += s.z();
-  R(0, 2) += s.y(); R(2, 0) -= s.y();
-  R(1, 2) -= s.x(); R(2, 1) += s.x();
+  R(0, 1) -= s.z();
+  R(1, 0) += s.z();
+  R(0, 2) += s.y();
+  R(2, 0) -= s.y();
+  R(1, 2) -= s.x();
+  R(2, 1) += s.x();
   return R;
 }
 }  // namespace

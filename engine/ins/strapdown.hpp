@@ -14,9 +14,9 @@ Mat3 attitude_correction(const Mat3& C_nb, const Vec3& dphi);
 /// Navigation state carried from one sample to the next.
 struct NavState {
   Mat3 C_nb = Mat3::Identity();
-  Vec3 n_vel = Vec3::Zero();   ///< [m/s]
-  Vec3 n_pos = Vec3::Zero();   ///< [m]
-  Vec3 n_f = Vec3::Zero();     ///< specific force in n of the previous step, gravity included [m/s^2]
+  Vec3 n_vel = Vec3::Zero();  ///< [m/s]
+  Vec3 n_pos = Vec3::Zero();  ///< [m]
+  Vec3 n_f = Vec3::Zero();    ///< specific force in n of the previous step, gravity included [m/s^2]
 };
 
 /// Trapezoidal velocity and position update given this step's rotation C_nb (already

@@ -12,7 +12,8 @@
 namespace pdr::engine {
 
 /// What to do with a step t_k - t_{k-1} <= 0 (a duplicated or out-of-order sample).
-inline constexpr int kBadStepDrop = 0;     ///< dt = 0: the sample is skipped; the next step counts from the last kept sample
+inline constexpr int kBadStepDrop =
+    0;  ///< dt = 0: the sample is skipped; the next step counts from the last kept sample
 inline constexpr int kBadStepNominal = 1;  ///< dt = nominal; the next step counts from t_k (a clock reset)
 inline constexpr int kBadStepFail = 2;     ///< the run fails naming the sample
 /// What to do with a step longer than gap_steps nominal steps.
@@ -21,9 +22,9 @@ inline constexpr int kGapNominal = 1;    ///< integrate over one nominal step
 inline constexpr int kGapFail = 2;       ///< the run fails naming the sample
 
 struct TimeStepSettings {
-  bool use_timestamps = false;      ///< false: every step is the nominal dt (reference)
+  bool use_timestamps = false;  ///< false: every step is the nominal dt (reference)
   int bad_step_policy = kBadStepDrop;
-  double gap_steps = 4.0;           ///< a step longer than this many nominal steps is a gap
+  double gap_steps = 4.0;  ///< a step longer than this many nominal steps is a gap
   int gap_policy = kGapIntegrate;
 };
 inline constexpr TimeStepSettings kDefaultTimeSteps{};
@@ -41,9 +42,9 @@ struct TimeStepReport {
   std::size_t gaps = 0;            ///< steps above the gap threshold
   double gap_threshold_s = 0.0;
   double min_step_s = 0.0, max_step_s = 0.0;  ///< over positive steps
-  double mean_rate_hz = 0.0;       ///< (n - 1) / (t_last - t_first), 0 when undefined
-  std::vector<TimeGap> longest_gaps;  ///< up to kMaxListedGaps, longest first
-  std::string failure;             ///< set under a *Fail policy; empty otherwise
+  double mean_rate_hz = 0.0;                  ///< (n - 1) / (t_last - t_first), 0 when undefined
+  std::vector<TimeGap> longest_gaps;          ///< up to kMaxListedGaps, longest first
+  std::string failure;                        ///< set under a *Fail policy; empty otherwise
 };
 inline constexpr std::size_t kMaxListedGaps = 5;
 

@@ -34,9 +34,9 @@ PyshoeAlignment pyshoe_align(const std::vector<Vec3>& estimate, const std::vecto
   const Vec3& u = a.estimate[a.index];
   const Vec3& v = a.truth[a.index];
   // s6.5: upper clamp only; the sign from the z of u x v.
-  double c = (u.x() * v.x() + u.y() * v.y() + u.z() * v.z()) /
-             (std::sqrt(u.x() * u.x() + u.y() * u.y() + u.z() * u.z()) *
-              std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()));
+  double c =
+      (u.x() * v.x() + u.y() * v.y() + u.z() * v.z()) / (std::sqrt(u.x() * u.x() + u.y() * u.y() + u.z() * u.z()) *
+                                                         std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()));
   if (c >= 1.0) c = 1.0;
   const double cross_z = u.x() * v.y() - u.y() * v.x();
   const double sigma = cross_z > 0.0 ? 1.0 : (cross_z < 0.0 ? -1.0 : 0.0);
@@ -68,7 +68,8 @@ double pyshoe_armse(const std::vector<Vec3>& est, const std::vector<Vec3>& truth
 
 double round_mm(double x) { return std::nearbyint(x * 1000.0) / 1000.0; }
 
-PyshoeScore pyshoe_score(const std::vector<Vec3>& estimate, const std::vector<Vec3>& truth, const PyshoeAlignSettings& s) {
+PyshoeScore pyshoe_score(const std::vector<Vec3>& estimate, const std::vector<Vec3>& truth,
+                         const PyshoeAlignSettings& s) {
   const auto a = pyshoe_align(estimate, truth, s);
   PyshoeScore out;
   out.align_index = a.index;

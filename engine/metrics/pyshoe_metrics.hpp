@@ -10,17 +10,17 @@
 namespace pdr::engine {
 
 struct PyshoeAlignSettings {
-  double dist_m = 0.8;              ///< horizontal distance from the start that fixes the heading [m]
-  std::size_t fallback_index = 300; ///< index used when the estimate never gets that far
+  double dist_m = 0.8;               ///< horizontal distance from the start that fixes the heading [m]
+  std::size_t fallback_index = 300;  ///< index used when the estimate never gets that far
 };
 inline constexpr PyshoeAlignSettings kDefaultPyshoeAlign{};
 
 struct PyshoeAlignment {
-  std::size_t index = 0;         ///< ind: the sample whose directions are matched
-  bool fallback = false;         ///< max distance < dist_m: index is the fallback
-  double angle_rad = 0.0;        ///< counter-clockwise rotation applied to the estimate
-  std::vector<Vec3> estimate;    ///< x_al: estimate - estimate[0], rotated; z of sample `index` zeroed
-  std::vector<Vec3> truth;       ///< gt_al: truth - truth[0]; z of sample `index` zeroed
+  std::size_t index = 0;       ///< ind: the sample whose directions are matched
+  bool fallback = false;       ///< max distance < dist_m: index is the fallback
+  double angle_rad = 0.0;      ///< counter-clockwise rotation applied to the estimate
+  std::vector<Vec3> estimate;  ///< x_al: estimate - estimate[0], rotated; z of sample `index` zeroed
+  std::vector<Vec3> truth;     ///< gt_al: truth - truth[0]; z of sample `index` zeroed
 };
 
 /// docs/methods/pyshoe.md s6. `estimate` and `truth` are z-up, one row per sample, same length, which must
@@ -37,7 +37,7 @@ double round_mm(double x);
 struct PyshoeScore {
   std::size_t align_index = 0;
   bool fallback = false;
-  double armse_2d_m = 0.0, armse_3d_m = 0.0;            ///< unrounded
+  double armse_2d_m = 0.0, armse_3d_m = 0.0;  ///< unrounded
   double armse_2d_rounded_m = 0.0, armse_3d_rounded_m = 0.0;
 };
 

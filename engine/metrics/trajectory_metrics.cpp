@@ -103,13 +103,17 @@ std::vector<std::pair<std::size_t, std::size_t>> stance_phases(const std::vector
   std::vector<std::pair<std::size_t, std::size_t>> runs;
   for (std::size_t k = 0; k < stance.size(); ++k) {
     if (!stance[k]) continue;
-    if (!runs.empty() && runs.back().second + 1 == k) runs.back().second = k;
-    else runs.emplace_back(k, k);
+    if (!runs.empty() && runs.back().second + 1 == k)
+      runs.back().second = k;
+    else
+      runs.emplace_back(k, k);
   }
   std::vector<std::pair<std::size_t, std::size_t>> merged;
   for (const auto& r : runs) {
-    if (!merged.empty() && t_s[r.first] - t_s[merged.back().second] < s.min_swing_s) merged.back().second = r.second;
-    else merged.push_back(r);
+    if (!merged.empty() && t_s[r.first] - t_s[merged.back().second] < s.min_swing_s)
+      merged.back().second = r.second;
+    else
+      merged.push_back(r);
   }
   std::vector<std::pair<std::size_t, std::size_t>> out;
   for (const auto& r : merged)
@@ -142,8 +146,7 @@ MatchedSteps match_footsteps(const std::vector<Vec3>& est, const std::vector<std
   }
   // Heading from stride 0 to the alignment stride (or the last one compared, on short walks).
   const std::size_t a = std::min(static_cast<std::size_t>(std::max(s.align_stride, 1)), n - 1);
-  const double yaw = a == 0 ? 0.0
-                            : std::atan2(m.est[a].y(), m.est[a].x()) - std::atan2(m.truth[a].y(), m.truth[a].x());
+  const double yaw = a == 0 ? 0.0 : std::atan2(m.est[a].y(), m.est[a].x()) - std::atan2(m.truth[a].y(), m.truth[a].x());
   for (auto& t : m.truth) t = rotate_z(t, yaw);
   return m;
 }

@@ -32,8 +32,9 @@ GaitmapZupts detect_gaitmap_zupts(const ImuSeries& imu, const GaitmapZuptSetting
   GaitmapZupts out;
   const GaitmapWindow w = gaitmap_window(s, dt);
   if (!(s.overlap >= 0.0 && s.overlap < 1.0) || w.length < 3 || w.overlap >= w.length) {
-    out.failure = "gaitmap detector: the window must hold at least 3 samples and the overlap be below the window (got " +
-                  std::to_string(w.length) + " samples, overlap " + std::to_string(w.overlap) + ")";
+    out.failure =
+        "gaitmap detector: the window must hold at least 3 samples and the overlap be below the window (got " +
+        std::to_string(w.length) + " samples, overlap " + std::to_string(w.overlap) + ")";
     return out;
   }
   const std::size_t n = imu.size();

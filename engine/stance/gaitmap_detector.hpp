@@ -17,8 +17,9 @@ struct GaitmapZuptSettings {
   double window_s = 0.15;        ///< window length [s]
   double overlap = 0.5;          ///< window overlap [fraction of the window]
   double acc_variance = 3.5e-9;  ///< accelerometer noise variance [m^2/s^4]
-  double gyr_variance = 1.3e-7 * kRadPerDeg * kRadPerDeg;  ///< gyro noise variance [rad^2/s^2] (gaitmap: 1.3e-7 deg^2/s^2)
-  double gravity = 9.81;         ///< gaitmap's GRAV [m/s^2]
+  double gyr_variance =
+      1.3e-7 * kRadPerDeg * kRadPerDeg;  ///< gyro noise variance [rad^2/s^2] (gaitmap: 1.3e-7 deg^2/s^2)
+  double gravity = 9.81;                 ///< gaitmap's GRAV [m/s^2]
 };
 inline constexpr GaitmapZuptSettings kDefaultGaitmapZupt{};
 /// gaitmap's inactive_signal_threshold default (dimensionless, the statistic's unit).

@@ -35,7 +35,9 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
   const int W = s.lrt_window;
   double threshold = G;  // the adaptive detector sets its own from the recording
   if (s.detector == StanceDetectorKind::kAdaptive && s.threshold > 0.0) {
-    out.failure = "stance.threshold does not apply to stance.detector=adaptive (it sets its own; stance.adaptive_offset shifts it)";
+    out.failure =
+        "stance.threshold does not apply to stance.detector=adaptive (it sets its own; stance.adaptive_offset shifts "
+        "it)";
     return out;
   }
   if (s.detector != StanceDetectorKind::kPaper && s.detector != StanceDetectorKind::kLabels && W < 1) {
@@ -50,10 +52,15 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       break;
     }
     case StanceDetectorKind::kShoe:
-      out.statistic = shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
+      out.statistic =
+          shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
       break;
-    case StanceDetectorKind::kAred: out.statistic = ared_statistic(in.imu, W); break;
-    case StanceDetectorKind::kAmvd: out.statistic = amvd_statistic(in.imu, W); break;
+    case StanceDetectorKind::kAred:
+      out.statistic = ared_statistic(in.imu, W);
+      break;
+    case StanceDetectorKind::kAmvd:
+      out.statistic = amvd_statistic(in.imu, W);
+      break;
     case StanceDetectorKind::kMbgtd:
       if (W < 2) {
         out.failure = "MBGTD needs stance.lrt_window of at least 2 samples";
@@ -86,7 +93,8 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       break;
     }
     case StanceDetectorKind::kAdaptive: {
-      out.statistic = shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
+      out.statistic =
+          shoe_statistic(in.imu, W, s.shoe_sigma_a * s.shoe_sigma_a, s.shoe_sigma_w * s.shoe_sigma_w, s.shoe_gravity);
       const auto split = adaptive_split(out.statistic, 0.0);
       // One state only (no gait in the statistic): a foot that never swings is at rest.
       if (!split.two_classes || split.separation_dec < s.adaptive_min_separation_dec) {
@@ -105,7 +113,8 @@ StanceOutcome detect(const StanceSettings& s, const RunInput& in, double dt) {
       const auto it = in.labels ? in.labels->find(name) : StanceLabelSet::const_iterator{};
       if (name.empty() || !in.labels || it == in.labels->end()) {
         out.failure = name.empty() ? "stance.detector=labels needs stance.labels=<label variable>"
-                                   : "the recording has no stance labels '" + name + "' (it has: " + (known.empty() ? "none" : known) + ")";
+                                   : "the recording has no stance labels '" + name +
+                                         "' (it has: " + (known.empty() ? "none" : known) + ")";
         return out;
       }
       if (it->second.size() != in.imu.size()) {

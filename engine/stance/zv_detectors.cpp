@@ -16,7 +16,8 @@ template <class BlockSum>
 std::vector<double> block_statistic(std::size_t n, int window, BlockSum&& block_sum) {
   std::vector<double> T(n, 0.0);
   const auto w = static_cast<std::size_t>(std::max(window, 1));
-  for (std::size_t b = 0; b + w <= n; b += w) std::fill_n(T.begin() + static_cast<std::ptrdiff_t>(b), w, block_sum(b, w) / static_cast<double>(w));
+  for (std::size_t b = 0; b + w <= n; b += w)
+    std::fill_n(T.begin() + static_cast<std::ptrdiff_t>(b), w, block_sum(b, w) / static_cast<double>(w));
   return T;
 }
 
@@ -188,13 +189,15 @@ StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt
   std::vector<double> minima;
   const std::size_t step = std::max<std::size_t>(period / 2, 1);
   for (std::size_t b = 0; b + period <= n; b += step)
-    minima.push_back(*std::min_element(L.begin() + static_cast<std::ptrdiff_t>(b), L.begin() + static_cast<std::ptrdiff_t>(b + period)));
+    minima.push_back(*std::min_element(L.begin() + static_cast<std::ptrdiff_t>(b),
+                                       L.begin() + static_cast<std::ptrdiff_t>(b + period)));
   if (minima.empty()) minima.push_back(*std::min_element(L.begin(), L.end()));
   std::sort(minima.begin(), minima.end());
   // linear interpolation between order statistics (numpy.percentile's default)
   const double q = std::clamp(quantile, 0.0, 1.0) * static_cast<double>(minima.size() - 1);
   const auto i = static_cast<std::size_t>(q);
-  const double level = i + 1 < minima.size() ? minima[i] + (q - static_cast<double>(i)) * (minima[i + 1] - minima[i]) : minima[i];
+  const double level =
+      i + 1 < minima.size() ? minima[i] + (q - static_cast<double>(i)) * (minima[i + 1] - minima[i]) : minima[i];
   out.threshold = std::pow(10.0, level + offset_dec);
   out.period_s = static_cast<double>(period) * dt;
   out.windows = minima.size();
@@ -203,7 +206,8 @@ StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt
 
 std::vector<std::uint8_t> labels_below(const std::vector<double>& statistic, double threshold) {
   std::vector<std::uint8_t> out(statistic.size());
-  std::transform(statistic.begin(), statistic.end(), out.begin(), [&](double T) { return static_cast<std::uint8_t>(T < threshold); });
+  std::transform(statistic.begin(), statistic.end(), out.begin(),
+                 [&](double T) { return static_cast<std::uint8_t>(T < threshold); });
   return out;
 }
 

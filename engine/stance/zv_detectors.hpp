@@ -29,10 +29,10 @@ std::vector<double> vicon_statistic(const std::vector<Vec3>& pos, const ImuSerie
 /// "Threshold from the recording"): Otsu's two-class split of log10 T over the samples with
 /// T > 0, so a rescaled statistic (another unit, other noise sigmas) moves the split with it.
 struct AdaptiveSplit {
-  double threshold = 0.0;       ///< G in the statistic's unit: stance if T < G
-  double separation_dec = 0.0;  ///< mean log10 T of the upper class minus the lower [decades]
-  double stance_fraction = 0.0; ///< share of the samples below G [1]
-  bool two_classes = false;     ///< false: fewer than two distinct positive values
+  double threshold = 0.0;        ///< G in the statistic's unit: stance if T < G
+  double separation_dec = 0.0;   ///< mean log10 T of the upper class minus the lower [decades]
+  double stance_fraction = 0.0;  ///< share of the samples below G [1]
+  bool two_classes = false;      ///< false: fewer than two distinct positive values
 };
 /// offset_dec shifts the split by that many decades (one value for every recording).
 AdaptiveSplit adaptive_split(const std::vector<double>& statistic, double offset_dec);
@@ -43,9 +43,9 @@ AdaptiveSplit adaptive_split(const std::vector<double>& statistic, double offset
 /// stance's level; G = 10^(quantile of those minima + offset_dec). T = 0 counts as the smallest
 /// positive value; `dt` is the sample step [s]. 0 when no value is positive.
 struct StrideThreshold {
-  double threshold = 0.0;  ///< G in the statistic's unit
-  double period_s = 0.0;   ///< the stride period found [s]
-  std::size_t windows = 0; ///< stride windows whose minima were taken
+  double threshold = 0.0;   ///< G in the statistic's unit
+  double period_s = 0.0;    ///< the stride period found [s]
+  std::size_t windows = 0;  ///< stride windows whose minima were taken
 };
 StrideThreshold stride_threshold(const std::vector<double>& statistic, double dt, double quantile, double offset_dec,
                                  double min_period_s = 0.4, double max_period_s = 2.5);

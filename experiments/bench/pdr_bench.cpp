@@ -161,7 +161,13 @@ void BM_paper_sweep(benchmark::State& state) {
   fs::remove_all(out);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(runs));  // walk runs/s
 }
-BENCHMARK(BM_paper_sweep)->Name("paper_sweep")->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_paper_sweep)
+    ->Name("paper_sweep")
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 const std::string kPyshoeTrial = std::string(PDR_SHARED_DIR) + "/datasets/pyshoe-vicon/2017-11-22-11-22-03.mat";
 
@@ -202,8 +208,9 @@ void BM_pyshoe_statistic(benchmark::State& state, bool mbgtd) {
   const auto* rec = pyshoe_trial(state);
   if (!rec) return;
   for (auto _ : state)
-    benchmark::DoNotOptimize(mbgtd ? engine::mbgtd_statistic(rec->samples, 5)
-                                   : engine::shoe_statistic(rec->samples, 5, 0.00098 * 0.00098, 8.7266463e-5 * 8.7266463e-5, 9.8029));
+    benchmark::DoNotOptimize(
+        mbgtd ? engine::mbgtd_statistic(rec->samples, 5)
+              : engine::shoe_statistic(rec->samples, 5, 0.00098 * 0.00098, 8.7266463e-5 * 8.7266463e-5, 9.8029));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(rec->samples.size()));
 }
 BENCHMARK_CAPTURE(BM_pyshoe_statistic, mbgtd, true)->Name("pyshoe/mbgtd_W5")->Unit(benchmark::kMicrosecond);
@@ -213,8 +220,10 @@ BENCHMARK_CAPTURE(BM_pyshoe_statistic, shoe, false)->Name("pyshoe/shoe_W5")->Uni
 const bool registered = [] {
   for (auto make : engine::algorithm_factories()) {
     const std::string id = make()->id();
-    benchmark::RegisterBenchmark(("algorithm/real/" + id).c_str(), run_algorithm, id, true)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("algorithm/sim/" + id).c_str(), run_algorithm, id, false)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("algorithm/real/" + id).c_str(), run_algorithm, id, true)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("algorithm/sim/" + id).c_str(), run_algorithm, id, false)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("algorithm/xio/" + id).c_str(), run_on_xio, id)->Unit(benchmark::kMillisecond);
   }
   return true;

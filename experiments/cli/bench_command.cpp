@@ -68,7 +68,8 @@ int run_bench(const BenchOptions& o) {
   } while (Clock::now() - start < budget);
   const double cpu = thread_cpu_s() - cpu_start;
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  if (checksum != runs * first.diag.updates) throw std::runtime_error("bench: runs disagree (non-deterministic algorithm?)");
+  if (checksum != runs * first.diag.updates)
+    throw std::runtime_error("bench: runs disagree (non-deterministic algorithm?)");
   const double total = static_cast<double>(rec.samples.size()) * static_cast<double>(runs);
   nlohmann::json j;
   j["algorithm"] = algorithm->id();
@@ -83,12 +84,17 @@ int run_bench(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
-  auto* sub = app.add_subcommand("bench", "Time one algorithm on one recording (one thread) and print samples/s as JSON");
+  auto* sub =
+      app.add_subcommand("bench", "Time one algorithm on one recording (one thread) and print samples/s as JSON");
   sub->add_option("FILE", o->file, "Recording (prototype CSV or SI CSV with a header)")->required();
   sub->add_option("--algorithm,-a", o->algorithm, "Registered algorithm id (see `pdrbench algorithms`)");
-  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2); gaitmap: 1 left, 2 right foot")->check(CLI::Range(1, 2));
-  sub->add_option("--seconds", o->seconds, "How long to keep running the algorithm [s]")->check(CLI::Range(0.01, 3600.0));
-  sub->add_option("--format", o->format, "File format as for walk: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon), or a format description (YAML) file");
+  sub->add_option("--imu", o->imu, "IMU of a prototype file (1 or 2); gaitmap: 1 left, 2 right foot")
+      ->check(CLI::Range(1, 2));
+  sub->add_option("--seconds", o->seconds, "How long to keep running the algorithm [s]")
+      ->check(CLI::Range(0.01, 3600.0));
+  sub->add_option("--format", o->format,
+                  "File format as for walk: auto, iez, xio, si, a catalog dataset (gdin, gaitmap, fgo, pyshoe-vicon), "
+                  "or a format description (YAML) file");
   sub->add_option("--set", o->settings, "Algorithm parameter key=value in its field unit (repeatable)");
   sub->callback([o, &exit_code] { exit_code = run_bench(*o); });
 }

@@ -66,9 +66,11 @@ int check(const CheckCli& o) {
     if (!x.moved) continue;
     char line[256];
     std::snprintf(line, sizeof line, "%-10s %-18s %-4s %s: %.5f -> %.5f (%+.1f %%), %s p = %s, Holm p = %s",
-                  x.worse ? "WORSE" : x.rel > 0 ? "moved" : "better", x.algorithm.c_str(), x.config.c_str(),
-                  x.quantity.c_str(), x.mean_base, x.mean_now, 100.0 * x.rel, experiments::gate_test_name(x.test),
-                  format_p(x.p).c_str(), format_p(x.p_holm).c_str());
+                  x.worse     ? "WORSE"
+                  : x.rel > 0 ? "moved"
+                              : "better",
+                  x.algorithm.c_str(), x.config.c_str(), x.quantity.c_str(), x.mean_base, x.mean_now, 100.0 * x.rel,
+                  experiments::gate_test_name(x.test), format_p(x.p).c_str(), format_p(x.p_holm).c_str());
     std::cout << line << (x.significant ? "" : " (not significant)") << " [" << detail(x) << "]\n";
   }
   for (const auto& f : v.failures)
@@ -82,10 +84,9 @@ int check(const CheckCli& o) {
   }
   std::cout << "pdrbench check: " << v.cell_checks << " cell means compared and " << v.checks.size() - v.cell_checks
             << " per algorithm over all configurations ("
-            << (v.paired_cells == 0 ? "no walks shared with the baseline: Welch"
-                                    : v.paired_cells == v.baseline_cells
-                                          ? "same walks as the baseline: paired on per-walk differences"
-                                          : "some cells paired, the others Welch")
+            << (v.paired_cells == 0                  ? "no walks shared with the baseline: Welch"
+                : v.paired_cells == v.baseline_cells ? "same walks as the baseline: paired on per-walk differences"
+                                                     : "some cells paired, the others Welch")
             << "), " << v.moved << " moved by more than " << reports::fixed(100.0 * o.gate.tolerance, 1) << " %, "
             << v.regressions << " significantly worse (alpha " << reports::fixed(o.gate.alpha, 3)
             << ", Holm across the " << v.tested << " tested)"
@@ -97,12 +98,15 @@ int check(const CheckCli& o) {
 
 void add_check_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CheckCli>();
-  auto* sub = app.add_subcommand("check", "Compare a run with a baseline; exit 1 when a cell mean got significantly worse");
+  auto* sub =
+      app.add_subcommand("check", "Compare a run with a baseline; exit 1 when a cell mean got significantly worse");
   sub->add_option("RESULTS", o->results, "results.json of the run (or its folder)")->required();
-  sub->add_option("--baseline,-b", o->baseline, "results.json of the baseline, e.g. reports/baselines/paper.json")->required();
+  sub->add_option("--baseline,-b", o->baseline, "results.json of the baseline, e.g. reports/baselines/paper.json")
+      ->required();
   sub->add_option("--tolerance", o->gate.tolerance, "Relative worsening of a mean that counts (0.1 = 10 %)");
   sub->add_option("--alpha", o->gate.alpha, "Significance level, after Holm's adjustment across the cells");
-  sub->add_flag("--require-all", o->gate.require_all, "Fail (exit 1) when a cell or quantity of the run has nothing in the baseline to compare with");
+  sub->add_flag("--require-all", o->gate.require_all,
+                "Fail (exit 1) when a cell or quantity of the run has nothing in the baseline to compare with");
   sub->callback([o, &exit_code] { exit_code = check(*o); });
 }
 

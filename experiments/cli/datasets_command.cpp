@@ -33,10 +33,13 @@ void list(const std::string& dir) {
               << " files found in " << found.dir << "\n";
     if (!e.title.empty()) std::cout << "    " << e.title << "\n";
     std::cout << "    described in " << e.file << "\n";
-    if (!e.origin.empty()) std::cout << "    origin: " << e.origin << "; licence: " << (e.licence.empty() ? "not stated" : e.licence) << "\n";
+    if (!e.origin.empty())
+      std::cout << "    origin: " << e.origin << "; licence: " << (e.licence.empty() ? "not stated" : e.licence)
+                << "\n";
     if (!e.url.empty()) std::cout << "    url: " << e.url << "\n";
     for (const auto& f : found.files) std::cout << "    " << f.path << "\n";
-    for (const auto& p : found.problems) std::cout << "    not found: " << e.file << ":" << p.line << ": " << p.text << "\n";
+    for (const auto& p : found.problems)
+      std::cout << "    not found: " << e.file << ":" << p.line << ": " << p.text << "\n";
   }
 }
 
@@ -54,8 +57,8 @@ int verify(const DatasetsOptions& o, const std::string& dir) {
     hashed += check.bytes_hashed;
     if (!check.has_checksums) {
       ++unchecked;
-      std::cout << e->name << ": not verified: " << e->file << " has no checksums (write them with pdrbench datasets --checksums "
-                << e->name << ")\n";
+      std::cout << e->name << ": not verified: " << e->file
+                << " has no checksums (write them with pdrbench datasets --checksums " << e->name << ")\n";
     }
     std::size_t d_ok = 0, d_bad = 0, d_unlisted = 0;
     for (const auto& f : check.files) {
@@ -64,14 +67,17 @@ int verify(const DatasetsOptions& o, const std::string& dir) {
       if (!f.detail.empty()) std::cout << ": " << f.detail;
       if (f.state != experiments::FileState::ok && f.line) std::cout << " (" << e->file << ":" << f.line << ")";
       std::cout << "\n";
-      if (f.state == experiments::FileState::ok) ++d_ok;
-      else if (f.state == experiments::FileState::not_listed) ++d_unlisted;
-      else ++d_bad;
+      if (f.state == experiments::FileState::ok)
+        ++d_ok;
+      else if (f.state == experiments::FileState::not_listed)
+        ++d_unlisted;
+      else
+        ++d_bad;
     }
     if (check.has_checksums)
       std::cout << e->name << ": " << (check.ok() ? "ok" : "NOT OK") << ", " << d_ok << " of " << (d_ok + d_bad)
-                << " listed files ok" << (d_unlisted ? ", " + std::to_string(d_unlisted) + " found but not listed" : "") << " in "
-                << check.dir << "\n";
+                << " listed files ok" << (d_unlisted ? ", " + std::to_string(d_unlisted) + " found but not listed" : "")
+                << " in " << check.dir << "\n";
     ok += d_ok;
     bad += d_bad;
     unlisted += d_unlisted;
@@ -79,24 +85,34 @@ int verify(const DatasetsOptions& o, const std::string& dir) {
   std::ostringstream mb;
   mb << std::fixed << std::setprecision(1) << static_cast<double>(hashed) / 1e6;
   const bool all_ok = bad == 0 && unchecked == 0;
-  std::cout << "verify: " << (all_ok ? "ok" : "FAILED") << ": " << entries.size() << " datasets, " << ok << " files ok, " << bad
-            << " not ok, " << unlisted << " not listed, " << unchecked << " without checksums; " << mb.str() << " MB read\n";
+  std::cout << "verify: " << (all_ok ? "ok" : "FAILED") << ": " << entries.size() << " datasets, " << ok
+            << " files ok, " << bad << " not ok, " << unlisted << " not listed, " << unchecked << " without checksums; "
+            << mb.str() << " MB read\n";
   return all_ok ? 0 : 2;  // a copy that is not the published one is bad input, as elsewhere
 }
 
 }  // namespace
 
 void add_datasets_command(CLI::App& app, int& exit_code) {
-  auto* sub = app.add_subcommand("datasets", "List the dataset descriptions (configs/datasets/, --catalog DIR) and the files found on disk; --verify checks a copy against their checksums");
+  auto* sub = app.add_subcommand("datasets",
+                                 "List the dataset descriptions (configs/datasets/, --catalog DIR) and the files found "
+                                 "on disk; --verify checks a copy against their checksums");
   auto o = std::make_shared<DatasetsOptions>();
-  sub->add_option("--data-root", o->root, "Folder holding one folder per dataset (default $PDR_DATA_ROOT, else ../shared/datasets)");
-  sub->add_option("--catalog", o->catalogs, "Also read the dataset descriptions (*.yaml) of this folder, before the shipped ones (repeatable; also PDR_CATALOG)");
+  sub->add_option("--data-root", o->root,
+                  "Folder holding one folder per dataset (default $PDR_DATA_ROOT, else ../shared/datasets)");
+  sub->add_option("--catalog", o->catalogs,
+                  "Also read the dataset descriptions (*.yaml) of this folder, before the shipped ones (repeatable; "
+                  "also PDR_CATALOG)");
   auto* verify_opt = sub->add_option("--verify", o->verify,
-                                     "Check the local copy of these datasets (default: all) against the sizes and SHA-256 of their descriptions' checksums; exit 2 unless every listed file is ok")
+                                     "Check the local copy of these datasets (default: all) against the sizes and "
+                                     "SHA-256 of their descriptions' checksums; exit 2 unless every listed file is ok")
                          ->expected(0, -1);
   auto* sums_opt = sub->add_option("--checksums", o->checksums,
-                                   "Print the checksums: block (size, SHA-256) of this dataset's files found on disk, to paste into its description");
-  sub->add_option("--with", o->with, "With --checksums: also these files (globs relative to the dataset's folder, e.g. the truth files a format reads; repeatable)")
+                                   "Print the checksums: block (size, SHA-256) of this dataset's files found on disk, "
+                                   "to paste into its description");
+  sub->add_option("--with", o->with,
+                  "With --checksums: also these files (globs relative to the dataset's folder, e.g. the truth files a "
+                  "format reads; repeatable)")
       ->needs(sums_opt);
   verify_opt->excludes(sums_opt);
   sub->callback([&exit_code, o, verify_opt, sums_opt] {

@@ -33,7 +33,8 @@ int merge(const MergeCli& o) {
     auto part = reports::results_from_json(datasets::read_text_file(path), path);
     const auto tpath = (fs::path(d) / "trajectories.json").string();
     if (part.provenance.shard.empty())
-      throw std::invalid_argument(d + ": not a shard's results (merge combines the outputs of `pdrbench run --shard K/N`)");
+      throw std::invalid_argument(d +
+                                  ": not a shard's results (merge combines the outputs of `pdrbench run --shard K/N`)");
     if (part.figures) {
       if (!fs::is_regular_file(tpath))
         throw std::invalid_argument(d + ": no trajectories.json, which the figures (outputs.figures) are drawn from");

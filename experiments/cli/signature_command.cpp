@@ -69,8 +69,11 @@ nlohmann::json to_json(const experiments::SignatureSummary& s, const std::vector
   const auto& q = experiments::signature_quantities();
   for (std::size_t k = 0; k < q.size(); ++k) {
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
-    j["quantities"][q[k].key] = {{"unit", q[k].unit}, {"median", num(s.median[k])}, {"min", num(s.min[k])},
-                                 {"max", num(s.max[k])}, {"recordings", s.count[k]}};
+    j["quantities"][q[k].key] = {{"unit", q[k].unit},
+                                 {"median", num(s.median[k])},
+                                 {"min", num(s.min[k])},
+                                 {"max", num(s.max[k])},
+                                 {"recordings", s.count[k]}};
   }
   return j;
 }
@@ -136,7 +139,8 @@ nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::ve
     return experiments::summarize_signatures(rows);
   };
   std::printf("\nsigned ED of the ZUPT path by configuration (unclipped: accel >= +-4 g, gyro >= +-500 deg/s)\n");
-  std::printf("%-8s %-10s %-30s %-30s %s\n", "config", "clipping", "FILES median [min, max]", "--vs median [min, max]", "--vs median against the unclipped FILES");
+  std::printf("%-8s %-10s %-30s %-30s %s\n", "config", "clipping", "FILES median [min, max]", "--vs median [min, max]",
+              "--vs median against the unclipped FILES");
   nlohmann::json j = nlohmann::json::object();
   std::size_t inside = 0, judged = 0;
   for (const auto& [config, v] : by) {
@@ -152,8 +156,8 @@ nlohmann::json print_signed_ed(const std::vector<Measured>& files, const std::ve
     std::printf("%-8s %-10s %-30s %-30s %s\n", config.c_str(), unclipped(config) ? "unclipped" : "clipped",
                 cell(a, k).c_str(), cell(b, k).c_str(), verdict.c_str());
   }
-  std::printf("real range over the unclipped FILES: [%.4g, %.4g]; %zu of %zu unclipped --vs configurations inside\n", lo,
-              hi, inside, judged);
+  std::printf("real range over the unclipped FILES: [%.4g, %.4g]; %zu of %zu unclipped --vs configurations inside\n",
+              lo, hi, inside, judged);
   if (lo <= hi) j["real_range_unclipped"] = {lo, hi};
   return j;
 }
@@ -166,7 +170,8 @@ int run_signature(const SignatureOptions& o) {
   experiments::SignatureSummary b;
   if (two) b = experiments::summarize_signatures(values_of(set_b = measure_set(o.vs, o)));
   const auto& q = experiments::signature_quantities();
-  std::printf("%-26s %-10s %-32s %s\n", "quantity", "unit", "FILES median [min, max]", two ? "--vs median [min, max]" : "");
+  std::printf("%-26s %-10s %-32s %s\n", "quantity", "unit", "FILES median [min, max]",
+              two ? "--vs median [min, max]" : "");
   for (std::size_t k = 0; k < q.size(); ++k)
     std::printf("%-26s %-10s %-32s %-32s %s\n", q[k].key.c_str(), q[k].unit.c_str(), cell(a, k).c_str(),
                 two ? cell(b, k).c_str() : "", q[k].doc.c_str());
@@ -187,11 +192,14 @@ int run_signature(const SignatureOptions& o) {
 
 void add_signature_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SignatureOptions>();
-  auto* sub = app.add_subcommand("signature", "Measure the real walks' quantities (docs/methods/simulator.md s1) on recordings, side by side with another set");
+  auto* sub = app.add_subcommand(
+      "signature",
+      "Measure the real walks' quantities (docs/methods/simulator.md s1) on recordings, side by side with another set");
   sub->add_option("FILES", o->files, "Recordings (a CSV in one of the --format layouts)")->required();
   sub->add_option("--vs", o->vs, "Second set of recordings to compare with");
   sub->add_option("--imu", o->imu, "IMU of prototype files (1 or 2; default both)")->check(CLI::Range(1, 2));
-  sub->add_option("--format", o->format, "File format of both sets: auto, iez, xio, si, pyshoe-vicon, or a format description (YAML) file");
+  sub->add_option("--format", o->format,
+                  "File format of both sets: auto, iez, xio, si, pyshoe-vicon, or a format description (YAML) file");
   sub->add_option("--json", o->json, "Also write the summaries as JSON to this file");
   sub->add_flag("--by-config", o->by_config,
                 "Also compare each configuration's medians of the --vs set with the FILES range");

@@ -57,8 +57,10 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", o->seed, "Seed: walk i of seed s is always the same walk");
   sub->add_option("--first", o->first, "Index of the first walk")->check(CLI::Range(1, 99));
   sub->add_option("--out,-o", o->out, "Output directory")->required();
-  sub->add_option("--regime", o->regime, "seed (0.82-0.98 m/s, like the real walks) or normal (1.2-1.4 m/s, extrapolated)");
-  sub->add_option("--length", o->length, "Perimeter of the rectangular course, the walks' true length [m]")->check(CLI::Range(10.0, 1000.0));
+  sub->add_option("--regime", o->regime,
+                  "seed (0.82-0.98 m/s, like the real walks) or normal (1.2-1.4 m/s, extrapolated)");
+  sub->add_option("--length", o->length, "Perimeter of the rectangular course, the walks' true length [m]")
+      ->check(CLI::Range(10.0, 1000.0));
   sub->add_option("--dlpf", o->dlpf, "MPU-6050 DLPF_CFG 0..6")->check(CLI::Range(0, 6));
   sub->callback([o, &exit_code] { exit_code = run_simulate(*o); });
 }

@@ -24,9 +24,10 @@ using Json = nlohmann::ordered_json;
 std::vector<double> read_column(const std::string& path, std::size_t min_count, const char* test) {
   auto values = datasets::read_number_list(path);
   if (values.size() < min_count)
-    throw datasets::InputError(path, 0, std::string(test) + " needs at least " + std::to_string(min_count) +
-                                            (min_count == 1 ? " value" : " values") + ", found " +
-                                            std::to_string(values.size()));
+    throw datasets::InputError(path, 0,
+                               std::string(test) + " needs at least " + std::to_string(min_count) +
+                                   (min_count == 1 ? " value" : " values") + ", found " +
+                                   std::to_string(values.size()));
   return values;
 }
 
@@ -45,7 +46,8 @@ void print(const Json& j) { std::cout << j.dump() << "\n"; }
 void run_shapiro(const std::string& file) {
   const auto x = read_column(file, 3, "Shapiro-Wilk");
   if (x.size() > 5000)
-    throw datasets::InputError(file, 0, "Shapiro-Wilk is defined for at most 5000 values, found " + std::to_string(x.size()));
+    throw datasets::InputError(file, 0,
+                               "Shapiro-Wilk is defined for at most 5000 values, found " + std::to_string(x.size()));
   const auto r = naming_files(file, [&] { return stats::shapiro_wilk(x); });
   print(Json{{"n", r.n}, {"W", r.W}, {"p", r.p}});
 }
@@ -53,8 +55,15 @@ void run_shapiro(const std::string& file) {
 void run_welch(const std::string& file_a, const std::string& file_b) {
   const auto a = read_column(file_a, 2, "Welch t-test"), b = read_column(file_b, 2, "Welch t-test");
   const auto r = naming_files(file_a + ", " + file_b, [&] { return stats::welch_t_test(a, b, 0.95); });
-  print(Json{{"n_a", r.n_a}, {"n_b", r.n_b}, {"mean_a", r.mean_a}, {"mean_b", r.mean_b}, {"t", r.t},
-             {"df", r.df}, {"p", r.p}, {"ci_low", r.ci_low}, {"ci_high", r.ci_high}});
+  print(Json{{"n_a", r.n_a},
+             {"n_b", r.n_b},
+             {"mean_a", r.mean_a},
+             {"mean_b", r.mean_b},
+             {"t", r.t},
+             {"df", r.df},
+             {"p", r.p},
+             {"ci_low", r.ci_low},
+             {"ci_high", r.ci_high}});
 }
 
 /// Both columns of a paired test; they must be of the same length.
@@ -75,7 +84,8 @@ void run_paired(const std::string& file_a, const std::string& file_b) {
 
 void run_wilcoxon(const std::string& file_a, const std::string& file_b) {
   const auto [a, b] = read_pairs(file_a, file_b, 1, "Wilcoxon signed-rank test");
-  const auto r = naming_files(file_a + ", " + file_b, [&, &x = a, &y = b] { return stats::wilcoxon_signed_rank(x, y); });
+  const auto r =
+      naming_files(file_a + ", " + file_b, [&, &x = a, &y = b] { return stats::wilcoxon_signed_rank(x, y); });
   print(Json{{"n", r.n}, {"zeros", r.zeros}, {"V", r.V}, {"p", r.p}, {"exact", r.exact}});
 }
 
@@ -106,10 +116,14 @@ void add_stats_command(CLI::App& app, int& exit_code) {
   };
   for (const TwoSample& t : {TwoSample{"welch", "Welch two-sample t-test, 95 % interval of mean_a - mean_b", run_welch},
                              TwoSample{"paired", "Paired t-test of FILE_A - FILE_B (same length)", run_paired},
-                             TwoSample{"wilcoxon", "Wilcoxon signed-rank test of FILE_A - FILE_B (same length), as R's "
-                                                   "wilcox.test(paired = TRUE)", run_wilcoxon},
-                             TwoSample{"mannwhitney", "Mann-Whitney U, normal approximation with tie and continuity "
-                                                      "correction (R's wilcox.test exact = FALSE)", run_mann_whitney}}) {
+                             TwoSample{"wilcoxon",
+                                       "Wilcoxon signed-rank test of FILE_A - FILE_B (same length), as R's "
+                                       "wilcox.test(paired = TRUE)",
+                                       run_wilcoxon},
+                             TwoSample{"mannwhitney",
+                                       "Mann-Whitney U, normal approximation with tie and continuity "
+                                       "correction (R's wilcox.test exact = FALSE)",
+                                       run_mann_whitney}}) {
     auto* sub = stats->add_subcommand(t.name, t.doc);
     sub->add_option("FILE_A", (*files)[0], "First sample, one number per line")->required();
     sub->add_option("FILE_B", (*files)[1], "Second sample, one number per line")->required();

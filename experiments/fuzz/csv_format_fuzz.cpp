@@ -18,8 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto r = datasets::read_csv(text, name, format, engine::RangeConfig{3, 3});
       const bool timestamps = size % 2 == 1;
       fuzz::run_all_algorithms(r.samples, {{"time.use_timestamps", timestamps ? 1.0 : 0.0}, {"dt", 0.01}});
-    } catch (const datasets::InputError&) {
-    }
+    } catch (const datasets::InputError&) {}
   }
   return 0;
 }

@@ -17,12 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::optional<datasets::Recording> rows_way, format_way;
   try {
     rows_way = datasets::to_recording(datasets::parse_iez_csv(text, name), 2, config, name);
-  } catch (const datasets::InputError&) {
-  }
+  } catch (const datasets::InputError&) {}
   try {
     format_way = datasets::read_csv(text, name, datasets::iez_format(2), config);
-  } catch (const datasets::InputError&) {
-  }
+  } catch (const datasets::InputError&) {}
   if (rows_way && format_way) {
     if (rows_way->samples.size() != format_way->samples.size()) fuzz::finding("iez readers disagree on the rows");
     for (std::size_t k = 0; k < rows_way->samples.size(); ++k)

@@ -42,10 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)mat.has("x");
     try {
       (void)mat.read_string("best_detector");
-    } catch (const datasets::InputError&) {
-    }
-  } catch (const datasets::InputError&) {
-  }
+    } catch (const datasets::InputError&) {}
+  } catch (const datasets::InputError&) {}
   try {
     const auto rec = datasets::read_pyshoe_vicon(path);
     const auto& truth = std::get<datasets::TrajectoryTruth>(rec.truth);
@@ -53,7 +51,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& [name, labels] : rec.labels)
       if (labels.size() != rec.samples.size()) fuzz::finding("labels not one per sample");
     for (const auto& s : rec.samples)
-      if (!s.b_f.allFinite() || !s.b_omega.allFinite() || !std::isfinite(s.t_s)) fuzz::finding("non-finite sample accepted");
+      if (!s.b_f.allFinite() || !s.b_omega.allFinite() || !std::isfinite(s.t_s))
+        fuzz::finding("non-finite sample accepted");
     fuzz::run_all_algorithms(rec.samples, {{"dt", 0.005}});
     for (const auto& [name, labels] : rec.labels) {
       auto a = engine::make_algorithm("PYSHOE");
@@ -62,7 +61,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto r = a->run(datasets::run_input(rec));
       if (r.ok() && r.n_pos.size() != rec.samples.size()) fuzz::finding("PYSHOE: not one position per sample");
     }
-  } catch (const datasets::InputError&) {
-  }
+  } catch (const datasets::InputError&) {}
   return 0;
 }

@@ -15,7 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto c = experiments::parse_sweep_config(text, "/nonexistent/pdr-fuzz/sweep.yaml");
     for (const auto& a : c.algorithms)
       if (!experiments::build_algorithm(a)) fuzz::finding("an accepted algorithm entry does not build");
-  } catch (const datasets::InputError&) {
-  }
+  } catch (const datasets::InputError&) {}
   return 0;
 }

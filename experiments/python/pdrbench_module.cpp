@@ -49,8 +49,8 @@ struct Any {
   py::object obj;
 };
 // What each tag shows in help()'s signatures.
-#define PDR_SIGNATURE_TAG(tag, text)                         \
-  struct tag {                                               \
+#define PDR_SIGNATURE_TAG(tag, text)                           \
+  struct tag {                                                 \
     static constexpr auto name = py::detail::const_name(text); \
   }
 PDR_SIGNATURE_TAG(ArrayLikeTag, "numpy.typing.ArrayLike");
@@ -96,8 +96,8 @@ struct Recording {
 struct Result {
   engine::RunResult run;
   std::shared_ptr<const Recording> recording;  ///< what was run: its times and truth
-  py::dict metrics;     ///< walk's JSON record
-  py::dict parameters;  ///< every parameter after configuration, in its field unit
+  py::dict metrics;                            ///< walk's JSON record
+  py::dict parameters;                         ///< every parameter after configuration, in its field unit
   std::string algorithm;
 };
 
@@ -136,7 +136,8 @@ py::array mat3_view(const std::vector<engine::Mat3>& v, py::handle owner) {
 py::array flags_view(const std::vector<std::uint8_t>& v, py::handle owner) {
   static_assert(sizeof(bool) == sizeof(std::uint8_t));
   static const std::uint8_t kNone = 0;
-  py::array a(py::dtype("bool"), {static_cast<py::ssize_t>(v.size())}, {py::ssize_t{1}}, v.empty() ? &kNone : v.data(), owner);
+  py::array a(py::dtype("bool"), {static_cast<py::ssize_t>(v.size())}, {py::ssize_t{1}}, v.empty() ? &kNone : v.data(),
+              owner);
   a.attr("setflags")("write"_a = false);
   return a;
 }
@@ -154,9 +155,11 @@ py::array as_float64(const py::object& obj, const char* name, std::size_t cols, 
   }
   const std::string shape = cols == 0 ? "(N,)" : "(N, 3)";
   if (a.ndim() != (cols == 0 ? 1 : 2) || (cols != 0 && a.shape(1) != 3))
-    throw py::value_error(std::string(name) + " must have shape " + shape + ", got " + std::string(py::str(a.attr("shape"))));
+    throw py::value_error(std::string(name) + " must have shape " + shape + ", got " +
+                          std::string(py::str(a.attr("shape"))));
   if (n && a.shape(0) != *n)
-    throw py::value_error(std::string(name) + " has " + std::to_string(a.shape(0)) + " rows, " + ref + " has " + std::to_string(*n));
+    throw py::value_error(std::string(name) + " has " + std::to_string(a.shape(0)) + " rows, " + ref + " has " +
+                          std::to_string(*n));
   if (a.shape(0) == 0) throw py::value_error(std::string(name) + " is empty: a recording needs samples");
   return a;
 }
@@ -236,9 +239,11 @@ constexpr const char* kTakesParams = "a dict of parameter names to values in fie
 constexpr const char* kTakesAlgorithm = "a registered algorithm id (a str, see algorithms())";
 
 std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, std::optional<ArrayLike> accel_in,
-                                                 std::optional<ArrayLike> gyro_in, const Any<OptionalNumberTag>& rate_arg,
+                                                 std::optional<ArrayLike> gyro_in,
+                                                 const Any<OptionalNumberTag>& rate_arg,
                                                  const Any<OptionalTextTag>& config_arg,
-                                                 const Any<OptionalNumberTag>& true_length_arg, const Any<TextTag>& id_arg) {
+                                                 const Any<OptionalNumberTag>& true_length_arg,
+                                                 const Any<TextTag>& id_arg) {
   const auto rate_hz = optional_number(rate_arg.obj, "rate_hz", "a sample rate in Hz (a number) or None");
   const auto config = optional_text(config_arg.obj, "config", "a range configuration name such as 'C33' (str) or None");
   const auto true_length_m = optional_number(true_length_arg.obj, "true_length_m", "a length in m (a number) or None");
@@ -252,8 +257,10 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
     accel = frame_columns(frame, {"ax", "ay", "az"});
     gyro = frame_columns(frame, {"gx", "gy", "gz"});
     if (!accel || !gyro)
-      throw py::type_error("a Recording from one argument takes a DataFrame with columns ax, ay, az [m/s^2], gx, gy, gz "
-                           "[rad/s] and t [s] (or rate_hz=); got " + std::string(py::str(py::type::of(frame).attr("__name__"))));
+      throw py::type_error(
+          "a Recording from one argument takes a DataFrame with columns ax, ay, az [m/s^2], gx, gy, gz "
+          "[rad/s] and t [s] (or rate_hz=); got " +
+          std::string(py::str(py::type::of(frame).attr("__name__"))));
     t = frame_columns(frame, {"t"});
     if (t) t = (**t)["t"];
   } else {
@@ -287,8 +294,8 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
     s.t_s = ta ? ta->unchecked<double, 1>()(k) : static_cast<double>(k) / *rate_hz;
     if (!std::isfinite(s.t_s)) not_finite("t", k, -1, s.t_s);
     if (k > 0 && !(s.t_s > rec.samples[static_cast<std::size_t>(k) - 1].t_s))
-      throw py::value_error("t must increase: t[" + std::to_string(k) + "] = " + std::string(py::repr(py::float_(s.t_s))) +
-                            " after t[" + std::to_string(k - 1) + "] = " +
+      throw py::value_error("t must increase: t[" + std::to_string(k) + "] = " +
+                            std::string(py::repr(py::float_(s.t_s))) + " after t[" + std::to_string(k - 1) + "] = " +
                             std::string(py::repr(py::float_(rec.samples[static_cast<std::size_t>(k) - 1].t_s))));
     for (int i = 0; i < 3; ++i) {
       s.b_f[i] = fv(k, i);
@@ -314,12 +321,18 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
 
 py::object to_python(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
-    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(j.get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& e : j) l.append(to_python(e));
@@ -330,7 +343,8 @@ py::object to_python(const nlohmann::json& j) {
       for (const auto& [k, v] : j.items()) d[py::str(k)] = to_python(v);
       return d;
     }
-    default: throw std::logic_error("unexpected JSON value");
+    default:
+      throw std::logic_error("unexpected JSON value");
   }
 }
 
@@ -350,7 +364,8 @@ py::object parameter_value(const engine::ParameterInfo& p, double value_si) {
   if (p.type != engine::ParameterType::kNumber) return py::str(p.text);
   const double field = value_si / p.to_si;
   if (p.unit == "bool") return py::bool_(field != 0.0);
-  if ((p.unit == "samples" || p.unit == "steps" || p.unit == "code") && field == std::floor(field) && std::abs(field) < 1e15)
+  if ((p.unit == "samples" || p.unit == "steps" || p.unit == "code") && field == std::floor(field) &&
+      std::abs(field) < 1e15)
     return py::int_(static_cast<long long>(field));
   return py::float_(field);
 }
@@ -416,7 +431,8 @@ void imu_argument(const py::object& imu, experiments::WalkInput& in) {
     return;
   }
   if (!py::isinstance<py::int_>(imu) || py::isinstance<py::bool_>(imu))
-    throw py::type_error("imu must be 1, 2, 'left' or 'right', got " + std::string(py::str(py::type::of(imu).attr("__name__"))));
+    throw py::type_error("imu must be 1, 2, 'left' or 'right', got " +
+                         std::string(py::str(py::type::of(imu).attr("__name__"))));
   in.imu = imu.cast<int>();
 }
 
@@ -438,8 +454,14 @@ std::shared_ptr<Recording> load(const Any<PathTag>& path, const Any<FormatTag>& 
   const auto config = optional_text(config_arg.obj, "config", "a range configuration name such as 'C33' (str) or None");
   const auto true_length_m = optional_number(true_length_arg.obj, "true_length_m", "a length in m (a number) or None");
   const bool strict_time = flag_argument(strict_time_arg.obj, "strict_time");
-  experiments::WalkInput in{path_argument(path.obj, "path"), 1, format.value_or("auto"), config.value_or(""),
-                            true_length_m, strict_time, "", {}};
+  experiments::WalkInput in{path_argument(path.obj, "path"),
+                            1,
+                            format.value_or("auto"),
+                            config.value_or(""),
+                            true_length_m,
+                            strict_time,
+                            "",
+                            {}};
   imu_argument(imu.obj, in);
   auto out = std::make_shared<Recording>();
   {
@@ -470,7 +492,8 @@ Result run(const Any<TextTag>& algorithm_arg, const Any<RecordingTag>& recording
     a = experiments::make_algorithm_or_throw(algorithm);
     const auto* format = recording->format ? &*recording->format : nullptr;
     const auto notes = experiments::configure_walk_algorithm(*a, format, file, assignments, &recording->rec);
-    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "", recording->truth_from, notes);
+    walk = experiments::run_walk(*a, recording->rec, recording->rec.source, format ? format->name : "",
+                                 recording->truth_from, notes);
   }
   warn_all(walk.warnings);
   if (!walk.failure.empty()) throw py::value_error(walk.failure);
@@ -496,9 +519,13 @@ py::dict configured_parameters(const Any<TextTag>& algorithm_arg, const Any<Para
 std::vector<engine::Vec3> aligned_positions(const Result& r, const std::string& method,
                                             std::optional<double>* yaw_rad = nullptr) {
   experiments::TruthAlignment how{};
-  if (method == "ate") how = experiments::TruthAlignment::kAte;
-  else if (method == "pyshoe") how = experiments::TruthAlignment::kPyshoe;
-  else throw py::value_error("method must be 'ate' (the ATE's yaw and offset) or 'pyshoe' (PyShoe's ARMSE alignment), got '" + method + "'");
+  if (method == "ate")
+    how = experiments::TruthAlignment::kAte;
+  else if (method == "pyshoe")
+    how = experiments::TruthAlignment::kPyshoe;
+  else
+    throw py::value_error(
+        "method must be 'ate' (the ATE's yaw and offset) or 'pyshoe' (PyShoe's ARMSE alignment), got '" + method + "'");
   py::gil_scoped_release free;
   return experiments::estimate_in_truth_frame(r.recording->rec, r.run, how, yaw_rad);
 }
@@ -528,7 +555,8 @@ py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, boo
   const char* axis[] = {"x", "y", "z"};
   for (Eigen::Index i = 0; i < 3; ++i) cols[py::str(std::string("pos_") + axis[i] + "_m")] = column(pos, i);
   if (with_velocity && r.run.diag.n_vel.size() == pos.size())
-    for (Eigen::Index i = 0; i < 3; ++i) cols[py::str(std::string("vel_") + axis[i] + "_mps")] = column(r.run.diag.n_vel, i);
+    for (Eigen::Index i = 0; i < 3; ++i)
+      cols[py::str(std::string("vel_") + axis[i] + "_mps")] = column(r.run.diag.n_vel, i);
   const auto& C_nb = r.run.diag.C_nb;
   if (turn_yaw_rad && C_nb.size() == pos.size()) {
     const engine::Mat3 R = Eigen::AngleAxisd(*turn_yaw_rad, engine::Vec3::UnitZ()).toRotationMatrix();
@@ -544,7 +572,8 @@ py::object data_frame(const Result& r, const std::vector<engine::Vec3>& pos, boo
       ym(row) = std::atan2(C(1, 0), C(0, 0));  // ZYX yaw: the heading of body x
     }
     const char* names[] = {"q_w", "q_x", "q_y", "q_z"};
-    for (py::ssize_t i = 0; i < 4; ++i) cols[names[i]] = q[py::make_tuple(py::slice(py::none(), py::none(), py::none()), i)];
+    for (py::ssize_t i = 0; i < 4; ++i)
+      cols[names[i]] = q[py::make_tuple(py::slice(py::none(), py::none(), py::none()), i)];
     cols["yaw_rad"] = yaw;
   }
   py::array_t<bool> stance(static_cast<py::ssize_t>(pos.size()));
@@ -599,8 +628,10 @@ py::list simulate(const std::string& config, int walks, std::uint64_t seed, int 
       path.frame = "simulated course, z up";
       for (const auto& sample : rec.samples) path.t_s.push_back(sample.t_s);
       rec.truth = std::move(path);
-      rec.scalars = {{"path_length_m", truth.path_length_m}, {"speed_mps", truth.speed_mps},
-                     {"walking_time_s", truth.walking_time_s}, {"strides", truth.strides}};
+      rec.scalars = {{"path_length_m", truth.path_length_m},
+                     {"speed_mps", truth.speed_mps},
+                     {"walking_time_s", truth.walking_time_s},
+                     {"strides", truth.strides}};
     }
     out.append(py::cast(r));
   }
@@ -611,34 +642,47 @@ py::list simulate(const std::string& config, int walks, std::uint64_t seed, int 
 
 py::dict welch_dict(const stats::WelchResult& r) {
   return py::dict("n_a"_a = r.n_a, "n_b"_a = r.n_b, "mean_a"_a = r.mean_a, "mean_b"_a = r.mean_b, "t"_a = r.t,
-                  "df"_a = r.df, "p"_a = r.p, "p_less"_a = r.p_less, "p_greater"_a = r.p_greater,
-                  "ci_low"_a = r.ci_low, "ci_high"_a = r.ci_high, "conf_level"_a = r.conf_level);
+                  "df"_a = r.df, "p"_a = r.p, "p_less"_a = r.p_less, "p_greater"_a = r.p_greater, "ci_low"_a = r.ci_low,
+                  "ci_high"_a = r.ci_high, "conf_level"_a = r.conf_level);
 }
 
 void bind_stats(py::module_& m) {
-  m.def("shapiro", [](const std::vector<double>& x) {
+  m.def(
+      "shapiro",
+      [](const std::vector<double>& x) {
         const auto r = stats::shapiro_wilk(x);
         return py::dict("n"_a = r.n, "W"_a = r.W, "p"_a = r.p);
-      }, "x"_a, "Shapiro-Wilk normality test (Royston's AS R94, as R's shapiro.test); 3 to 5000 values.");
-  m.def("welch", [](const std::vector<double>& a, const std::vector<double>& b, double conf_level) {
+      },
+      "x"_a, "Shapiro-Wilk normality test (Royston's AS R94, as R's shapiro.test); 3 to 5000 values.");
+  m.def(
+      "welch",
+      [](const std::vector<double>& a, const std::vector<double>& b, double conf_level) {
         return welch_dict(stats::welch_t_test(a, b, conf_level));
-      }, "a"_a, "b"_a, "conf_level"_a = 0.95,
+      },
+      "a"_a, "b"_a, "conf_level"_a = 0.95,
       "Welch two-sample t-test (R's t.test(a, b)); the interval is of mean_a - mean_b.");
-  m.def("paired", [](const std::vector<double>& a, const std::vector<double>& b, double conf_level) {
+  m.def(
+      "paired",
+      [](const std::vector<double>& a, const std::vector<double>& b, double conf_level) {
         if (a.size() != b.size())
           throw py::value_error("paired t-test needs as many values in a (" + std::to_string(a.size()) + ") as in b (" +
                                 std::to_string(b.size()) + ")");
         const auto r = stats::paired_t_test(a, b, conf_level);
         return py::dict("n"_a = r.n, "mean_diff"_a = r.mean_diff, "t"_a = r.t, "df"_a = r.df, "p"_a = r.p,
                         "ci_low"_a = r.ci_low, "ci_high"_a = r.ci_high, "conf_level"_a = r.conf_level);
-      }, "a"_a, "b"_a, "conf_level"_a = 0.95, "Paired t-test of a - b (R's t.test(a, b, paired = TRUE)).");
-  m.def("mannwhitney", [](const std::vector<double>& a, const std::vector<double>& b) {
+      },
+      "a"_a, "b"_a, "conf_level"_a = 0.95, "Paired t-test of a - b (R's t.test(a, b, paired = TRUE)).");
+  m.def(
+      "mannwhitney",
+      [](const std::vector<double>& a, const std::vector<double>& b) {
         const auto r = stats::mann_whitney_u(a, b);
         return py::dict("n_a"_a = r.n_a, "n_b"_a = r.n_b, "U"_a = r.U, "p"_a = r.p);
-      }, "a"_a, "b"_a,
+      },
+      "a"_a, "b"_a,
       "Mann-Whitney U, normal approximation with tie and continuity correction (R's wilcox.test(exact = FALSE)).");
-  m.def("holm", [](const std::vector<double>& p) { return stats::holm_adjust(p); }, "p"_a,
-        "Holm's step-down adjusted p-values in input order (R's p.adjust(p, 'holm')).");
+  m.def(
+      "holm", [](const std::vector<double>& p) { return stats::holm_adjust(p); }, "p"_a,
+      "Holm's step-down adjusted p-values in input order (R's p.adjust(p, 'holm')).");
 }
 
 /// An __init__ for a class Python does not construct (help() then shows who makes it, not
@@ -651,16 +695,20 @@ void made_elsewhere(py::class_<C>& c, const char* maker) {
 /// The kinds of datasets::GroundTruth, arrays as views of the recording's memory.
 void bind_truth(py::module_& m) {
   using datasets::TrajectoryTruth, datasets::FootstepTruth;
-  py::class_<TrajectoryTruth> trajectory_class(m, "TrajectoryTruth", "True positions with their own timestamps (motion capture, simulation)");
+  py::class_<TrajectoryTruth> trajectory_class(m, "TrajectoryTruth",
+                                               "True positions with their own timestamps (motion capture, simulation)");
   made_elsewhere(trajectory_class, "Made by load() and simulate(): a Recording's truth.");
-  trajectory_class
-      .def_property_readonly("kind", [](const TrajectoryTruth&) { return "trajectory"; })
-      .def_property_readonly("t", [](py::object self) {
-        const auto& t = self.cast<const TrajectoryTruth&>().t_s;
-        return view(t.empty() ? nullptr : t.data(), t.size(), 0, sizeof(double), self);
-      }, "time of each position (K,) [s], on the IMU's clock")
-      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const TrajectoryTruth&>().pos_m, self); },
-                             "true positions K x 3 [m] in `frame`")
+  trajectory_class.def_property_readonly("kind", [](const TrajectoryTruth&) { return "trajectory"; })
+      .def_property_readonly(
+          "t",
+          [](py::object self) {
+            const auto& t = self.cast<const TrajectoryTruth&>().t_s;
+            return view(t.empty() ? nullptr : t.data(), t.size(), 0, sizeof(double), self);
+          },
+          "time of each position (K,) [s], on the IMU's clock")
+      .def_property_readonly(
+          "position", [](py::object self) { return vec3_view(self.cast<const TrajectoryTruth&>().pos_m, self); },
+          "true positions K x 3 [m] in `frame`")
       .def_readonly("per_imu_sample", &TrajectoryTruth::per_imu_sample, "position k belongs to IMU sample k")
       .def_readonly("z_up", &TrajectoryTruth::z_up)
       .def_readonly("left_handed", &TrajectoryTruth::left_handed,
@@ -670,30 +718,31 @@ void bind_truth(py::module_& m) {
         return "<pdrbench.TrajectoryTruth " + std::to_string(t.pos_m.size()) + " positions" +
                (t.per_imu_sample ? " (per IMU sample)" : "") + ", " + t.frame + ">";
       });
-  py::class_<FootstepTruth> footsteps_class(m, "FootstepTruth", "Measured floor positions of the foot's footfalls, per stride number");
+  py::class_<FootstepTruth> footsteps_class(m, "FootstepTruth",
+                                            "Measured floor positions of the foot's footfalls, per stride number");
   made_elsewhere(footsteps_class, "Made by load(): a Recording's truth.");
-  footsteps_class
-      .def_property_readonly("kind", [](const FootstepTruth&) { return "footsteps"; })
+  footsteps_class.def_property_readonly("kind", [](const FootstepTruth&) { return "footsteps"; })
       .def_readonly("stride", &FootstepTruth::stride)
-      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const FootstepTruth&>().pos_m, self); },
-                             "footfall positions K x 3 [m] in `frame`")
+      .def_property_readonly(
+          "position", [](py::object self) { return vec3_view(self.cast<const FootstepTruth&>().pos_m, self); },
+          "footfall positions K x 3 [m] in `frame`")
       .def_readonly("frame", &FootstepTruth::frame)
       .def("__repr__", [](const FootstepTruth& t) {
         return "<pdrbench.FootstepTruth " + std::to_string(t.pos_m.size()) + " footfalls, " + t.frame + ">";
       });
   py::class_<datasets::ClosedLoopTruth> closed_class(m, "ClosedLoopTruth", "The foot ends where it started");
   made_elsewhere(closed_class, "Made by load(): a Recording's truth.");
-  closed_class
-      .def_property_readonly("kind", [](const datasets::ClosedLoopTruth&) { return "closed_loop"; })
-      .def("__repr__", [](const datasets::ClosedLoopTruth&) { return "<pdrbench.ClosedLoopTruth: ends where it started>"; });
+  closed_class.def_property_readonly("kind", [](const datasets::ClosedLoopTruth&) { return "closed_loop"; })
+      .def("__repr__",
+           [](const datasets::ClosedLoopTruth&) { return "<pdrbench.ClosedLoopTruth: ends where it started>"; });
   py::class_<datasets::LengthTruth> length_class(m, "LengthTruth", "Only the walk's length is known");
   made_elsewhere(length_class, "Made by load(): a Recording's truth.");
-  length_class
-      .def_property_readonly("kind", [](const datasets::LengthTruth&) { return "length"; })
+  length_class.def_property_readonly("kind", [](const datasets::LengthTruth&) { return "length"; })
       .def_readonly("length_m", &datasets::LengthTruth::length_m, "[m]")
       .def_readonly("closed_loop", &datasets::LengthTruth::closed_loop)
       .def("__repr__", [](const datasets::LengthTruth& t) {
-        return "<pdrbench.LengthTruth " + std::string(py::str(py::float_(t.length_m))) + " m" + (t.closed_loop ? ", closed loop" : "") + ">";
+        return "<pdrbench.LengthTruth " + std::string(py::str(py::float_(t.length_m))) + " m" +
+               (t.closed_loop ? ", closed loop" : "") + ">";
       });
 }
 
@@ -719,125 +768,187 @@ PYBIND11_MODULE(_core, m) {
   bind_truth(m);
 
   py::class_<Recording, std::shared_ptr<Recording>>(m, "Recording", "One IMU's recording of one walk, SI units")
-      .def(py::init(&recording_from_arrays), "t"_a = py::none(), "accel"_a = py::none(), "gyro"_a = py::none(), py::kw_only(),
-           "rate_hz"_a = py::none(), "config"_a = py::none(), "true_length_m"_a = py::none(), "id"_a = "arrays",
+      .def(py::init(&recording_from_arrays), "t"_a = py::none(), "accel"_a = py::none(), "gyro"_a = py::none(),
+           py::kw_only(), "rate_hz"_a = py::none(), "config"_a = py::none(), "true_length_m"_a = py::none(),
+           "id"_a = "arrays",
            "A recording from arrays: t (N,) [s], accel (N, 3) [m/s^2], gyro (N, 3) [rad/s], body frame, as\n"
            "anything np.asarray(x, dtype=float64) reads (lists, float32, int64 t, DataFrames: accel by\n"
            "columns ax, ay, az and gyro by gx, gy, gz when it has them); or one DataFrame with columns\n"
            "t, ax, ay, az, gx, gy, gz. t must increase; the algorithms integrate over its steps (nominal\n"
            "step: its median step, or 1 / rate_hz when given). Without t, rate_hz [Hz] gives a fixed step.")
-      .def_property_readonly("t", [](py::object self) {
-        const auto& s = self.cast<const Recording&>().rec.samples;
-        return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
-      }, "timestamps (N,) [s]")
-      .def_property_readonly("accel", [](py::object self) {
-        const auto& s = self.cast<const Recording&>().rec.samples;
-        return view(s.empty() ? nullptr : s[0].b_f.data(), s.size(), 3, sizeof(engine::ImuSample), self);
-      }, "specific force N x 3 [m/s^2], body frame")
-      .def_property_readonly("gyro", [](py::object self) {
-        const auto& s = self.cast<const Recording&>().rec.samples;
-        return view(s.empty() ? nullptr : s[0].b_omega.data(), s.size(), 3, sizeof(engine::ImuSample), self);
-      }, "angular rate N x 3 [rad/s], body frame")
+      .def_property_readonly(
+          "t",
+          [](py::object self) {
+            const auto& s = self.cast<const Recording&>().rec.samples;
+            return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
+          },
+          "timestamps (N,) [s]")
+      .def_property_readonly(
+          "accel",
+          [](py::object self) {
+            const auto& s = self.cast<const Recording&>().rec.samples;
+            return view(s.empty() ? nullptr : s[0].b_f.data(), s.size(), 3, sizeof(engine::ImuSample), self);
+          },
+          "specific force N x 3 [m/s^2], body frame")
+      .def_property_readonly(
+          "gyro",
+          [](py::object self) {
+            const auto& s = self.cast<const Recording&>().rec.samples;
+            return view(s.empty() ? nullptr : s[0].b_omega.data(), s.size(), 3, sizeof(engine::ImuSample), self);
+          },
+          "angular rate N x 3 [rad/s], body frame")
       .def_property_readonly("id", [](const Recording& r) { return r.rec.id; })
       .def_property_readonly("source", [](const Recording& r) { return r.rec.source; })
       .def_property_readonly("imu", [](const Recording& r) { return r.rec.imu; })
-      .def_property_readonly("config", [](const Recording& r) -> std::optional<std::string> {
-        return r.rec.config ? std::optional(engine::config_code(*r.rec.config)) : std::nullopt;
-      }, "MPU-6050 range configuration C<accel><gyro>, or None")
-      .def_property_readonly("format", [](const Recording& r) -> std::optional<std::string> {
-        return r.format && !r.format->name.empty() ? std::optional(r.format->name) : std::nullopt;
-      }, "the file format it was read in (its algorithm defaults apply in run), or None for arrays")
-      .def_property_readonly("rate_hz", [](const Recording& r) -> std::optional<double> {
-        return r.format && r.format->nominal_rate_hz > 0.0 ? std::optional(r.format->nominal_rate_hz) : std::nullopt;
-      }, "nominal sample rate [Hz] of the format or the arrays (None when the format states none)")
-      .def_property("true_length_m", [](const Recording& r) { return r.rec.true_length_m; },
-                    [](Recording& r, double v) {
-                      if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("true_length_m must be a positive length in m");
-                      r.rec.true_length_m = v;
-                    }, "true length D_T of the walk [m], the denominator of EP and ED")
-      .def_property_readonly("clipped", [](const Recording& r) {
-        return py::dict("accel"_a = r.rec.clipped.accel_samples, "gyro"_a = r.rec.clipped.gyro_samples);
-      }, "samples with a saturated accelerometer / gyroscope axis")
-      .def_property_readonly("truth", [](py::object self) -> py::object {
-        return std::visit([&](const auto& g) -> py::object {
-          if constexpr (std::is_same_v<std::decay_t<decltype(g)>, std::monostate>) return py::none();
-          else return py::cast(&g, py::return_value_policy::reference_internal, self);
-        }, self.cast<const Recording&>().rec.truth);
-      }, "what the dataset knows of the true motion (TrajectoryTruth, FootstepTruth, ClosedLoopTruth, "
-         "LengthTruth), or None")
-      .def_property_readonly("labels", [](py::object self) {
-        py::dict d;
-        for (const auto& [name, v] : self.cast<const Recording&>().rec.labels) d[py::str(name)] = flags_view(v, self);
-        return d;
-      }, "per-sample stance labels stored with the recording, by name (True = at rest)")
-      .def_property_readonly("scalars", [](const Recording& r) { return r.rec.scalars; },
-                             "named numbers stored with the recording (a simulated walk: its true speed, strides, ...)")
+      .def_property_readonly(
+          "config",
+          [](const Recording& r) -> std::optional<std::string> {
+            return r.rec.config ? std::optional(engine::config_code(*r.rec.config)) : std::nullopt;
+          },
+          "MPU-6050 range configuration C<accel><gyro>, or None")
+      .def_property_readonly(
+          "format",
+          [](const Recording& r) -> std::optional<std::string> {
+            return r.format && !r.format->name.empty() ? std::optional(r.format->name) : std::nullopt;
+          },
+          "the file format it was read in (its algorithm defaults apply in run), or None for arrays")
+      .def_property_readonly(
+          "rate_hz",
+          [](const Recording& r) -> std::optional<double> {
+            return r.format && r.format->nominal_rate_hz > 0.0 ? std::optional(r.format->nominal_rate_hz)
+                                                               : std::nullopt;
+          },
+          "nominal sample rate [Hz] of the format or the arrays (None when the format states none)")
+      .def_property(
+          "true_length_m", [](const Recording& r) { return r.rec.true_length_m; },
+          [](Recording& r, double v) {
+            if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("true_length_m must be a positive length in m");
+            r.rec.true_length_m = v;
+          },
+          "true length D_T of the walk [m], the denominator of EP and ED")
+      .def_property_readonly(
+          "clipped",
+          [](const Recording& r) {
+            return py::dict("accel"_a = r.rec.clipped.accel_samples, "gyro"_a = r.rec.clipped.gyro_samples);
+          },
+          "samples with a saturated accelerometer / gyroscope axis")
+      .def_property_readonly(
+          "truth",
+          [](py::object self) -> py::object {
+            return std::visit(
+                [&](const auto& g) -> py::object {
+                  if constexpr (std::is_same_v<std::decay_t<decltype(g)>, std::monostate>)
+                    return py::none();
+                  else
+                    return py::cast(&g, py::return_value_policy::reference_internal, self);
+                },
+                self.cast<const Recording&>().rec.truth);
+          },
+          "what the dataset knows of the true motion (TrajectoryTruth, FootstepTruth, ClosedLoopTruth, "
+          "LengthTruth), or None")
+      .def_property_readonly(
+          "labels",
+          [](py::object self) {
+            py::dict d;
+            for (const auto& [name, v] : self.cast<const Recording&>().rec.labels)
+              d[py::str(name)] = flags_view(v, self);
+            return d;
+          },
+          "per-sample stance labels stored with the recording, by name (True = at rest)")
+      .def_property_readonly(
+          "scalars", [](const Recording& r) { return r.rec.scalars; },
+          "named numbers stored with the recording (a simulated walk: its true speed, strides, ...)")
       .def("__len__", [](const Recording& r) { return r.rec.samples.size(); })
       .def("__repr__", [](const Recording& r) {
         std::string format = r.format && !r.format->name.empty() ? ", format " + r.format->name : "";
-        if (r.format && r.format->nominal_rate_hz > 0.0) format += ", " + std::string(py::str(py::float_(r.format->nominal_rate_hz))) + " Hz";
-        return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples" + format + ">";
+        if (r.format && r.format->nominal_rate_hz > 0.0)
+          format += ", " + std::string(py::str(py::float_(r.format->nominal_rate_hz))) + " Hz";
+        return "<pdrbench.Recording " + r.rec.id + ": " + std::to_string(r.rec.samples.size()) + " samples" + format +
+               ">";
       });
 
-  py::class_<Result> result_class(m, "Result", "One algorithm's reconstruction of one recording (made by run or Algorithm.run)");
+  py::class_<Result> result_class(m, "Result",
+                                  "One algorithm's reconstruction of one recording (made by run or Algorithm.run)");
   made_elsewhere(result_class, "Made by run() and Algorithm.run().");
   result_class
-      .def_property_readonly("t", [](py::object self) {
-        const auto& s = self.cast<const Result&>().recording->rec.samples;
-        return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
-      }, "time of each sample (N,) [s], the recording's")
-      .def_property_readonly("velocity", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.n_vel, self); },
-                             "velocity N x 3 [m/s], navigation frame; 0 rows for algorithms that do not report it")
-      .def_property_readonly("recording", [](const Result& r) { return std::const_pointer_cast<Recording>(r.recording); },
-                             "the recording that was run")
-      .def("frame", [](const Result& r) { return data_frame(r, r.run.n_pos, true, 0.0); },
-           "A pandas DataFrame indexed by time t_s [s]: pos_x_m, pos_y_m, pos_z_m (navigation frame),\n"
-           "vel_x_mps, vel_y_mps, vel_z_mps (when the algorithm reports velocity), the attitude as the unit\n"
-           "quaternion q_w, q_x, q_y, q_z (body to navigation frame, scalar first, q_w >= 0; the rotation of\n"
-           "C_nb) and yaw_rad (its ZYX yaw, atan2(C_nb[1, 0], C_nb[0, 0]), in (-pi, pi]), and stance\n"
-           "(True = at rest).")
-      .def("aligned", [](const Result& r, const std::string& method) {
-        std::optional<double> yaw;
-        auto pos = aligned_positions(r, method, &yaw);
-        return data_frame(r, pos, false, yaw);
-      }, "method"_a = "ate",
-           "The estimate in its recording's trajectory-truth frame, as a DataFrame like frame() (positions,\n"
-           "attitude, stance; no velocity), by exactly the alignment the metrics use: method='ate' the\n"
-           "least-squares yaw and offset of ate_2d_m (truth interpolated to the samples), 'pyshoe' PyShoe's\n"
-           "start and heading alignment of armse_2d_m; a mirrored (left-handed) truth frame is applied.\n"
-           "Plots on truth.position with no further step. The attitude columns (q_w .. q_z, yaw_rad) are\n"
-           "turned by the same yaw, body to truth frame; for a mirrored truth (PyShoe's VICON) they are\n"
-           "left out: through a mirror no rotation takes the body to the truth's frame. ValueError without\n"
-           "a trajectory truth.")
-      .def("aligned_position", [](py::object self, const std::string& method) {
-        auto p = std::make_shared<std::vector<engine::Vec3>>(aligned_positions(self.cast<const Result&>(), method));
-        py::capsule owner(new std::shared_ptr<std::vector<engine::Vec3>>(p), [](void* q) {
-          delete static_cast<std::shared_ptr<std::vector<engine::Vec3>>*>(q);
-        });
-        return vec3_view(*p, owner);
-      }, "method"_a = "ate", "aligned()'s positions as an N x 3 array [m] in the truth's frame")
-      .def_property_readonly("position", [](py::object self) { return vec3_view(self.cast<const Result&>().run.n_pos, self); },
-                             "position N x 3 [m], navigation frame (z up), starting at 0")
-      .def_property_readonly("stance", [](py::object self) { return flags_view(self.cast<const Result&>().run.diag.stance, self); },
-                             "stance detector output per sample (True = foot at rest)")
-      .def_property_readonly("b_gyro", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_gyro, self); },
-                             "gyro-bias estimate N x 3 [rad/s]; 0 rows for algorithms without bias states")
-      .def_property_readonly("b_accel", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_accel, self); },
-                             "accelerometer-bias estimate N x 3 [m/s^2]; 0 rows for algorithms without bias states")
-      .def_property_readonly("P_trace", [](py::object self) {
-        const auto& p = self.cast<const Result&>().run.diag.P_trace;
-        return view(p.empty() ? nullptr : p.data(), p.size(), 0, sizeof(double), self);
-      }, "trace of the error covariance per sample")
-      .def_property_readonly("C_nb", [](py::object self) { return mat3_view(self.cast<const Result&>().run.diag.C_nb, self); },
-                             "attitude per sample N x 3 x 3, body to navigation frame (n_v = C_nb[k] @ b_v); a smoother's\n"
-                             "is the smoothed one; C_nb[-1] equals C_nb_final")
-      .def_property_readonly("C_nb_final", [](const Result& r) {
-        py::array_t<double> a({3, 3});
-        auto v = a.mutable_unchecked<2>();
-        for (py::ssize_t i = 0; i < 3; ++i)
-          for (py::ssize_t j = 0; j < 3; ++j) v(i, j) = r.run.C_nb_final(i, j);
-        return a;
-      }, "final attitude, body to navigation frame")
+      .def_property_readonly(
+          "t",
+          [](py::object self) {
+            const auto& s = self.cast<const Result&>().recording->rec.samples;
+            return view(s.empty() ? nullptr : &s[0].t_s, s.size(), 0, sizeof(engine::ImuSample), self);
+          },
+          "time of each sample (N,) [s], the recording's")
+      .def_property_readonly(
+          "velocity", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.n_vel, self); },
+          "velocity N x 3 [m/s], navigation frame; 0 rows for algorithms that do not report it")
+      .def_property_readonly(
+          "recording", [](const Result& r) { return std::const_pointer_cast<Recording>(r.recording); },
+          "the recording that was run")
+      .def(
+          "frame", [](const Result& r) { return data_frame(r, r.run.n_pos, true, 0.0); },
+          "A pandas DataFrame indexed by time t_s [s]: pos_x_m, pos_y_m, pos_z_m (navigation frame),\n"
+          "vel_x_mps, vel_y_mps, vel_z_mps (when the algorithm reports velocity), the attitude as the unit\n"
+          "quaternion q_w, q_x, q_y, q_z (body to navigation frame, scalar first, q_w >= 0; the rotation of\n"
+          "C_nb) and yaw_rad (its ZYX yaw, atan2(C_nb[1, 0], C_nb[0, 0]), in (-pi, pi]), and stance\n"
+          "(True = at rest).")
+      .def(
+          "aligned",
+          [](const Result& r, const std::string& method) {
+            std::optional<double> yaw;
+            auto pos = aligned_positions(r, method, &yaw);
+            return data_frame(r, pos, false, yaw);
+          },
+          "method"_a = "ate",
+          "The estimate in its recording's trajectory-truth frame, as a DataFrame like frame() (positions,\n"
+          "attitude, stance; no velocity), by exactly the alignment the metrics use: method='ate' the\n"
+          "least-squares yaw and offset of ate_2d_m (truth interpolated to the samples), 'pyshoe' PyShoe's\n"
+          "start and heading alignment of armse_2d_m; a mirrored (left-handed) truth frame is applied.\n"
+          "Plots on truth.position with no further step. The attitude columns (q_w .. q_z, yaw_rad) are\n"
+          "turned by the same yaw, body to truth frame; for a mirrored truth (PyShoe's VICON) they are\n"
+          "left out: through a mirror no rotation takes the body to the truth's frame. ValueError without\n"
+          "a trajectory truth.")
+      .def(
+          "aligned_position",
+          [](py::object self, const std::string& method) {
+            auto p = std::make_shared<std::vector<engine::Vec3>>(aligned_positions(self.cast<const Result&>(), method));
+            py::capsule owner(new std::shared_ptr<std::vector<engine::Vec3>>(p),
+                              [](void* q) { delete static_cast<std::shared_ptr<std::vector<engine::Vec3>>*>(q); });
+            return vec3_view(*p, owner);
+          },
+          "method"_a = "ate", "aligned()'s positions as an N x 3 array [m] in the truth's frame")
+      .def_property_readonly(
+          "position", [](py::object self) { return vec3_view(self.cast<const Result&>().run.n_pos, self); },
+          "position N x 3 [m], navigation frame (z up), starting at 0")
+      .def_property_readonly(
+          "stance", [](py::object self) { return flags_view(self.cast<const Result&>().run.diag.stance, self); },
+          "stance detector output per sample (True = foot at rest)")
+      .def_property_readonly(
+          "b_gyro", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_gyro, self); },
+          "gyro-bias estimate N x 3 [rad/s]; 0 rows for algorithms without bias states")
+      .def_property_readonly(
+          "b_accel", [](py::object self) { return vec3_view(self.cast<const Result&>().run.diag.b_accel, self); },
+          "accelerometer-bias estimate N x 3 [m/s^2]; 0 rows for algorithms without bias states")
+      .def_property_readonly(
+          "P_trace",
+          [](py::object self) {
+            const auto& p = self.cast<const Result&>().run.diag.P_trace;
+            return view(p.empty() ? nullptr : p.data(), p.size(), 0, sizeof(double), self);
+          },
+          "trace of the error covariance per sample")
+      .def_property_readonly(
+          "C_nb", [](py::object self) { return mat3_view(self.cast<const Result&>().run.diag.C_nb, self); },
+          "attitude per sample N x 3 x 3, body to navigation frame (n_v = C_nb[k] @ b_v); a smoother's\n"
+          "is the smoothed one; C_nb[-1] equals C_nb_final")
+      .def_property_readonly(
+          "C_nb_final",
+          [](const Result& r) {
+            py::array_t<double> a({3, 3});
+            auto v = a.mutable_unchecked<2>();
+            for (py::ssize_t i = 0; i < 3; ++i)
+              for (py::ssize_t j = 0; j < 3; ++j) v(i, j) = r.run.C_nb_final(i, j);
+            return a;
+          },
+          "final attitude, body to navigation frame")
       .def_readonly("metrics", &Result::metrics, "the record `pdrbench walk` prints (EP, ED, distance_m, ...)")
       .def_readonly("parameters", &Result::parameters,
                     "every parameter as run, in its field unit: str for choices and names, bool, int for counts, float")
@@ -859,7 +970,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("_configured_parameters", &configured_parameters, "algorithm"_a, "params"_a = py::none(),
         "Every parameter of `algorithm` after `params`, typed; ValueError for an unknown key or a bad value.");
   m.def("sweep", &sweep, "config_path"_a, "out"_a = py::none(), "threads"_a = 0,
-        "Runs a sweep config as `pdrbench run` does; returns results.json as a dict (writes the outputs to `out` if given).");
+        "Runs a sweep config as `pdrbench run` does; returns results.json as a dict (writes the outputs to `out` if "
+        "given).");
   m.def("simulate", &simulate, "config"_a = "C33", "walks"_a = 1, "seed"_a = 1, py::kw_only(), "imu"_a = 1,
         "regime"_a = "seed", "length_m"_a = 22.1,
         "Simulated walks 1 .. walks of a seed, with their truth, as the sweep's simulated datasets make them.");

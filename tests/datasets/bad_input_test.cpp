@@ -91,8 +91,7 @@ TEST_CASE("counts outside int16 are refused", "[bad_input]") {
   require_input_error(run_pdrbench(d, {"walk", g}), g + ":1", "-32769 is outside the int16 range");
 }
 
-TEST_CASE("timestamps going back or jumping: a warning with the gap, an error with --strict-time",
-          "[bad_input]") {
+TEST_CASE("timestamps going back or jumping: a warning with the gap, an error with --strict-time", "[bad_input]") {
   TempDir d;
   // 400 samples at rest; sample 300 is stamped 20 ms before its predecessor, sample 350 1.5 s late.
   const auto t_ms = [](std::size_t k) -> std::int64_t {
@@ -100,21 +99,27 @@ TEST_CASE("timestamps going back or jumping: a warning with the gap, an error wi
     if (k == 300) return t - 30;
     return k >= 350 ? t + 1500 : t;
   };
-  const auto f = d.write("conf-0000-time.csv", prototype_text(400, [](std::size_t) { return kRestC00; }, t_ms));
+  const auto f = d.write("conf-0000-time.csv", prototype_text(
+                                                   400, [](std::size_t) { return kRestC00; }, t_ms));
   const auto warned = run_pdrbench(d, {"walk", f});
   INFO("stderr: " << warned.err);
   CHECK(warned.exit_code == 0);
-  CHECK_THAT(warned.err, Contains("pdrbench: warning: " + f + ":301: timestamp goes back by 0.02 s, from 2.99 s to 2.97 s") &&
-                             Contains("; 1 more such step (in all 1 back, 1 jump)"));
+  CHECK_THAT(warned.err,
+             Contains("pdrbench: warning: " + f + ":301: timestamp goes back by 0.02 s, from 2.99 s to 2.97 s") &&
+                 Contains("; 1 more such step (in all 1 back, 1 jump)"));
   require_input_error(run_pdrbench(d, {"walk", f, "--strict-time"}), f + ":301", "timestamp goes back by 0.02 s");
 
-  const auto jump = [](std::size_t k) -> std::int64_t { return static_cast<std::int64_t>(10 * k) + (k >= 350 ? 1500 : 0); };
-  const auto g = d.write("conf-0000-jump.csv", prototype_text(400, [](std::size_t) { return kRestC00; }, jump));
+  const auto jump = [](std::size_t k) -> std::int64_t {
+    return static_cast<std::int64_t>(10 * k) + (k >= 350 ? 1500 : 0);
+  };
+  const auto g = d.write("conf-0000-jump.csv", prototype_text(
+                                                   400, [](std::size_t) { return kRestC00; }, jump));
   require_input_error(run_pdrbench(d, {"walk", g, "--strict-time"}), g + ":351",
                       "timestamp jumps by 1.51 s (nominal step 0.01 s), from 3.49 s to 5 s");
   // Jitter as in the real walks (every 7th step 24 ms instead of 10 ms) is neither.
   const auto jitter = [](std::size_t k) -> std::int64_t { return static_cast<std::int64_t>(10 * k + 14 * (k / 7)); };
-  const auto h = d.write("conf-0000-jitter.csv", prototype_text(400, [](std::size_t) { return kRestC00; }, jitter));
+  const auto h = d.write("conf-0000-jitter.csv", prototype_text(
+                                                     400, [](std::size_t) { return kRestC00; }, jitter));
   const auto fine = run_pdrbench(d, {"walk", h, "--strict-time"});
   CHECK(fine.exit_code == 0);
   CHECK_THAT(fine.err, !Contains("timestamp"));
@@ -127,7 +132,8 @@ TEST_CASE("fewer samples than the alignment needs: the walk fails with that reas
   INFO("stderr: " << r.err);
   REQUIRE(r.signal == 0);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains(f) && Contains("9IEZ failed: too few samples: 150, the alignment needs 200 at rest plus one"));
+  CHECK_THAT(r.err,
+             Contains(f) && Contains("9IEZ failed: too few samples: 150, the alignment needs 200 at rest plus one"));
 }
 
 TEST_CASE("a walk that is never stationary fails: no zero-velocity update", "[bad_input]") {
@@ -151,7 +157,9 @@ TEST_CASE("an all-zero accelerometer fails naming the cause: no gravity", "[bad_
   INFO("stderr: " << r.err);
   REQUIRE(r.signal == 0);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains(f) && Contains("9IEZ failed: no gravity in the accelerometer: |f| is at most 0 m/s^2 in every sample"));
+  CHECK_THAT(
+      r.err,
+      Contains(f) && Contains("9IEZ failed: no gravity in the accelerometer: |f| is at most 0 m/s^2 in every sample"));
 }
 
 TEST_CASE("a walk that never moves is a valid walk of zero length", "[bad_input]") {

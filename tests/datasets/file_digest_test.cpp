@@ -39,7 +39,8 @@ TEST_CASE("A file's SHA-256 is read in chunks and equals the digest of its bytes
 
 TEST_CASE("A file that cannot be read is an InputError naming it, never a crash", "[datasets][digest][bad_input]") {
   const pdr::test::TempDir dir;
-  CHECK_THROWS_WITH(sha256_file(dir.file("none.csv")), Catch::Contains(dir.file("none.csv")) && Catch::Contains("No such file"));
+  CHECK_THROWS_WITH(sha256_file(dir.file("none.csv")),
+                    Catch::Contains(dir.file("none.csv")) && Catch::Contains("No such file"));
   dir.write("sub/x", "x");
   CHECK_THROWS_WITH(sha256_file(dir.file("sub")), Catch::Contains("is a folder, not a file"));
   CHECK_THROWS_AS(sha256_file(dir.file("sub")), InputError);

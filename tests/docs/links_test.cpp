@@ -92,8 +92,7 @@ std::vector<fs::path> pages() {
 // "" when the link resolves, else what is wrong with it.
 std::string problem(const Link& l) {
   const std::string& t = l.target;
-  if (t.rfind("http://", 0) == 0 || t.rfind("https://", 0) == 0 || t.rfind("mailto:", 0) == 0)
-    return "";
+  if (t.rfind("http://", 0) == 0 || t.rfind("https://", 0) == 0 || t.rfind("mailto:", 0) == 0) return "";
   const auto hash = t.find('#');
   const std::string file = t.substr(0, hash);
   const fs::path target = file.empty() ? l.page : (l.page.parent_path() / file).lexically_normal();
@@ -122,8 +121,8 @@ std::vector<fs::path> source_files() {
   for (const char* folder : {"engine", "stats", "datasets", "reports", "experiments", "tests", "configs", ".ci"}) {
     for (const auto& e : fs::recursive_directory_iterator(kRoot / folder)) {
       const auto ext = e.path().extension();
-      if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".py" || ext == ".sh" ||
-                                  ext == ".yaml" || ext == ".txt" || ext.empty()))
+      if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".py" || ext == ".sh" || ext == ".yaml" ||
+                                  ext == ".txt" || ext.empty()))
         out.push_back(e.path());
     }
   }

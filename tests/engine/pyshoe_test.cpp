@@ -81,9 +81,11 @@ TEST_CASE("PYSHOE reproduces PyShoe on the three reference trials", "[engine][py
       double worst = 0.0;
       for (std::size_t j = 0; j < traj.size(); ++j)
         for (std::size_t c = 0; c < 3; ++c)
-          worst = std::max(worst, std::abs(a.estimate[100 * j][static_cast<Eigen::Index>(c)] - traj[j][c].get<double>()));
+          worst =
+              std::max(worst, std::abs(a.estimate[100 * j][static_cast<Eigen::Index>(c)] - traj[j][c].get<double>()));
       for (std::size_t c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(a.estimate.back()[static_cast<Eigen::Index>(c)] - r["final_aligned_pos"][c].get<double>()));
+        worst = std::max(
+            worst, std::abs(a.estimate.back()[static_cast<Eigen::Index>(c)] - r["final_aligned_pos"][c].get<double>()));
       CHECK(worst < 1e-9);  // m (docs/methods/pyshoe.md: reproduced within 1e-9 m)
       CHECK(std::abs(pyshoe_armse(a.estimate, a.truth, 2) - r["armse_2d"].get<double>()) < 1e-12);
       CHECK(std::abs(pyshoe_armse(a.estimate, a.truth, 3) - r["armse_3d"].get<double>()) < 1e-12);
@@ -114,8 +116,10 @@ TEST_CASE("PyShoe's detectors reproduce the stored labels of all 56 trials x 5 d
       const auto out = detect(s, input_of(rec), 0.005);
       REQUIRE(out.failure.empty());
       ++cases;
-      if (out.stance == rec.labels.at(std::string("zv_") + det + "_opt")) ++equal;
-      else WARN(f << " " << det << ": labels differ");
+      if (out.stance == rec.labels.at(std::string("zv_") + det + "_opt"))
+        ++equal;
+      else
+        WARN(f << " " << det << ": labels differ");
     }
   }
   CHECK(cases == 280);
@@ -165,8 +169,8 @@ TEST_CASE("PYSHOE+RTS on the 56 VICON trials: closer to the truth than PYSHOE, v
                                  << trials_better << " of 56; stance |v| 99th percentile smoothed " << v99
                                  << ", filtered " << f99 << " m/s");
   CHECK(smoothed_armse < filtered_armse);  // measured 54.7 vs 58.9 mm
-  CHECK(trials_better > 28);              // measured 43 of 56
-  CHECK(v99 < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s (as the IEZ test)
+  CHECK(trials_better > 28);               // measured 43 of 56
+  CHECK(v99 < 0.05);                       // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s (as the IEZ test)
   CHECK(v99 < f99);
 }
 
@@ -185,6 +189,7 @@ TEST_CASE("PYSHOE+RTS on simulated walks: closer to the truth than PYSHOE, veloc
   const auto& sum = c.mean;
   CHECK(sum[1].horizontal < sum[0].horizontal);  // measured 197.4 vs 200.5 mm
   CHECK(sum[1].swing < sum[0].swing);            // measured 49.5 vs 139.6 mm
-  CHECK(c.worst_stance_speed_smoothed < 0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s; measured 0.020 (filtered 0.067)
+  CHECK(c.worst_stance_speed_smoothed <
+        0.05);  // m/s: 5 x the ZUPT noise sigma_zupt = 0.01 m/s; measured 0.020 (filtered 0.067)
   CHECK(c.worst_stance_speed_smoothed < c.worst_stance_speed_filtered);
 }

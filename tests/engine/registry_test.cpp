@@ -47,7 +47,8 @@ std::vector<AlgorithmFactory> battery_factories() {
 }
 /// Names the algorithm and where to look in every failure it causes.
 std::string failing(const Algorithm& a) {
-  return "algorithm " + a.id() + " (the file under engine/algorithms/ defining its factory) fails the shared battery "
+  return "algorithm " + a.id() +
+         " (the file under engine/algorithms/ defining its factory) fails the shared battery "
          "of tests/engine/registry_test.cpp";
 }
 void for_each_algorithm(const std::function<void(const Algorithm&)>& f) {
@@ -111,13 +112,14 @@ TEST_CASE("battery: a foot at rest stays put", "[engine][battery]") {
     const std::size_t tail = a.id() == "GAITMAP" ? 7 : 0;
     CHECK(r.diag.stance_samples + tail >= imu.size() - settle);  // all at rest after settling
     double worst = 0.0;
-    for (std::size_t k = settle; k < r.n_pos.size(); ++k) worst = std::max(worst, (r.n_pos[k] - r.n_pos[settle]).norm());
+    for (std::size_t k = settle; k < r.n_pos.size(); ++k)
+      worst = std::max(worst, (r.n_pos[k] - r.n_pos[settle]).norm());
     // GAITMAP never aligns to gravity and its error model has no half-acceleration term, so a
     // tilted foot at rest drifts by 0.5 g sin(tilt) / fs per second (docs/methods/gaitmap-rts.md
     // "Inputs and frames"): 0.38 m over these 20 s at 0.4 rad; held to that rate, 5 % above.
     const double drift = 0.5 * pdr::test::kG * std::sin(0.4) / 100.0 * 20.0 * 1.05;  // m
-    CHECK(worst < (a.id() == "GAITMAP" ? drift : 1e-3));  // m, over 20 s of noisy rest
-    CHECK(r.n_pos[settle].norm() < 5e-3);    // m, XIO's start-up drift (9 mm on x-io's 400 Hz short walk, s13)
+    CHECK(worst < (a.id() == "GAITMAP" ? drift : 1e-3));                             // m, over 20 s of noisy rest
+    CHECK(r.n_pos[settle].norm() < 5e-3);  // m, XIO's start-up drift (9 mm on x-io's 400 Hz short walk, s13)
     // The fixture has no sensor bias: an estimated accelerometer bias stays near that truth.
     // 0.02 m/s^2 (2 mg) is 7x what the 15-state filters estimate here and a fifth of what a
     // gravity constant off by 1 % (9.7 or 9.9 m/s^2) pushes into it (0.09-0.11 m/s^2).
@@ -209,7 +211,10 @@ TEST_CASE("battery: simulated walks with turns, stance roll and sensor errors", 
     // 0.401 (PyShoe's MicroStrain noise and SHOE threshold on an MPU-6050; 0.31 before).
     // GAITMAP (at threshold 1e10, above): 0.129; no alignment to gravity and an open-loop filter
     // (docs/methods/gaitmap-rts.md).
-    const double bound = a.id() == "XIO" ? 0.435 : a.id().rfind("PYSHOE", 0) == 0 ? 0.451 : a.id() == "GAITMAP" ? 0.179 : 0.1;  // and PYSHOE+RTS
+    const double bound = a.id() == "XIO"                  ? 0.435
+                         : a.id().rfind("PYSHOE", 0) == 0 ? 0.451
+                         : a.id() == "GAITMAP"            ? 0.179
+                                                          : 0.1;  // and PYSHOE+RTS
     CHECK(abs_ed < bound);
   });
 }
@@ -282,8 +287,10 @@ TEST_CASE("battery: a foot at rest keeps its attitude, levelled by gravity", "[e
     CHECK(worst_turn < 0.015);  // rad, as the tilt: nothing turns a foot at rest
     // GAITMAP never aligns to gravity: its attitude starts at the sensor frame and stays there
     // (docs/methods/gaitmap-rts.md "Inputs and frames"), so the foot's 0.4 rad pitch remains.
-    if (a.id() == "GAITMAP") CHECK(worst_tilt == Approx(0.4).margin(0.015));
-    else CHECK(worst_tilt < 0.015);  // rad
+    if (a.id() == "GAITMAP")
+      CHECK(worst_tilt == Approx(0.4).margin(0.015));
+    else
+      CHECK(worst_tilt < 0.015);  // rad
   });
 }
 
@@ -393,7 +400,8 @@ TEST_CASE("battery: every algorithm with every stance detector walks straight", 
   // AMVD and MBGTD need W = 15 (0.15 s at 100 Hz): over 5 samples the smooth sinusoidal swing
   // acceleration looks constant; then AMVD rest p50 0.0027 / swing p5 0.34 m^2/s^4, MBGTD
   // 0.65 / 9.0 m/s^2. Without a setting: the detector's default (tuned on PyShoe's data).
-  const std::map<std::string, std::pair<double, int>> tuned{{"ared", {0.02, 5}}, {"amvd", {0.03, 15}}, {"mbgtd", {3.0, 15}}};
+  const std::map<std::string, std::pair<double, int>> tuned{
+      {"ared", {0.02, 5}}, {"amvd", {0.03, 15}}, {"mbgtd", {3.0, 15}}};
   for (auto make : battery_factories())
     for (const char* det : kStanceDetectorNames) {
       auto a = for_fixtures(make);
@@ -417,13 +425,16 @@ TEST_CASE("battery: every algorithm with every stance detector walks straight", 
         const auto bad = a->run(in);
         CHECK_THAT(bad.diag.failure, Catch::Matchers::Contains("no stance labels 'zv_nope' (it has: walk_rest)"));
       }
-      if (std::string(det) == "vicon") CHECK_THAT(a->run(imu).diag.failure, Catch::Matchers::Contains("needs a truth position"));
+      if (std::string(det) == "vicon")
+        CHECK_THAT(a->run(imu).diag.failure, Catch::Matchers::Contains("needs a truth position"));
     }
 }
 
-TEST_CASE("battery: absurd finite readings fail the run instead of returning non-finite positions", "[engine][battery]") {
+TEST_CASE("battery: absurd finite readings fail the run instead of returning non-finite positions",
+          "[engine][battery]") {
   auto imu = pdr::test::make_rest(5.0, 0.0, 0.0, 0.0);
-  for (std::size_t k = 250; k < imu.size(); ++k) imu[k].b_f.x() = 1e308;  // m/s^2, finite: the velocity overflows (libFuzzer, MAT path)
+  for (std::size_t k = 250; k < imu.size(); ++k)
+    imu[k].b_f.x() = 1e308;  // m/s^2, finite: the velocity overflows (libFuzzer, MAT path)
   for_each_algorithm([&](const Algorithm& a) {
     const auto r = a.run(imu);
     if (!r.ok()) return;
@@ -438,7 +449,8 @@ TEST_CASE("every algorithm takes the stance component's parameters", "[engine][r
     INFO(failing(*a));
     bool detector = false, threshold = false;
     for (const auto& p : a->parameters()) {
-      if (p.key == "stance.detector") detector = p.type == ParameterType::kChoice && p.choices.size() == kStanceDetectorNames.size();
+      if (p.key == "stance.detector")
+        detector = p.type == ParameterType::kChoice && p.choices.size() == kStanceDetectorNames.size();
       if (p.key == "stance.threshold") threshold = p.from_recording;
     }
     CHECK(detector);

@@ -51,16 +51,18 @@ std::string write_walks(const TempDir& d) {
 /// to this text: line 3 path, 5 the algorithm id, 7 the threshold, 8 configurations, 10 alpha).
 std::string config_text(const std::string& walks, const std::string& replace = "", const std::string& with = "") {
   std::string s =
-      "datasets:\n"                                        // 1
-      "  - kind: real\n"                                   // 2
-      "    path: " + walks + "\n"                          // 3
-      "algorithms:\n"                                      // 4
-      "  - id: 9IEZ\n"                                     // 5
-      "    parameters:\n"                                  // 6
-      "      stance.gyro_threshold: 0.6 # rad/s\n"         // 7
-      "configurations: [C00]\n"                            // 8
-      "statistics:\n"                                      // 9
-      "  alpha: 0.05\n";                                   // 10
+      "datasets:\n"       // 1
+      "  - kind: real\n"  // 2
+      "    path: " +
+      walks +
+      "\n"                                          // 3
+      "algorithms:\n"                               // 4
+      "  - id: 9IEZ\n"                              // 5
+      "    parameters:\n"                           // 6
+      "      stance.gyro_threshold: 0.6 # rad/s\n"  // 7
+      "configurations: [C00]\n"                     // 8
+      "statistics:\n"                               // 9
+      "  alpha: 0.05\n";                            // 10
   if (!replace.empty()) {
     const auto at = s.find(replace);
     REQUIRE(at != std::string::npos);
@@ -97,14 +99,17 @@ TEST_CASE("sweep config: wrong types name file:line", "[bad_input]") {
                        "configurations must be a list");
   require_config_error(d, config_text(walks, "0.6 # rad/s", "[0.6] # rad/s"), 7, "needs one value");
   // Found by fuzz_sweep_config: a list as a key threw yaml-cpp's bad conversion without file:line.
-  require_config_error(d, config_text(walks, "statistics:", "[statistics]: 1\nstatistics:"), 9, "a key must be a single value");
-  require_config_error(d, config_text(walks, "      stance.", "      [stance]: 1\n      stance."), 7, "a parameter name must be a single value");
+  require_config_error(d, config_text(walks, "statistics:", "[statistics]: 1\nstatistics:"), 9,
+                       "a key must be a single value");
+  require_config_error(d, config_text(walks, "      stance.", "      [stance]: 1\n      stance."), 7,
+                       "a parameter name must be a single value");
 }
 
 TEST_CASE("sweep config: unknown algorithm ids and configuration codes", "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);
-  require_config_error(d, config_text(walks, "id: 9IEZ", "id: 12IEZ"), 5, "unknown algorithm '12IEZ' (registered: 9IEZ");
+  require_config_error(d, config_text(walks, "id: 9IEZ", "id: 12IEZ"), 5,
+                       "unknown algorithm '12IEZ' (registered: 9IEZ");
   require_config_error(d, config_text(walks, "[C00]", "[C00, C44]"), 8, "unknown configuration 'C44'");
 }
 
@@ -120,8 +125,10 @@ TEST_CASE("sweep config: invalid values name file:line", "[bad_input]") {
   require_config_error(d, config_text(walks, "0.6 # rad/s", "-0.6 # rad/s"), 7, "must not be negative");
   require_config_error(d, config_text(walks, "alpha: 0.05", "alpha: 1.5"), 10, "alpha must lie in (0, 1)");
   require_config_error(d, config_text(walks, "alpha: 0.05", "alpha: 0"), 10, "alpha must lie in (0, 1)");
-  require_config_error(d, config_text(walks, "0.6 # rad/s", "0.6 # deg/s"), 7, "is given in rad/s, but the comment says deg/s");
-  require_config_error(d, config_text(walks, "algorithms:", "algorithms: [\n"), 6, "not valid YAML");  // where the parser notices
+  require_config_error(d, config_text(walks, "0.6 # rad/s", "0.6 # deg/s"), 7,
+                       "is given in rad/s, but the comment says deg/s");
+  require_config_error(d, config_text(walks, "algorithms:", "algorithms: [\n"), 6,
+                       "not valid YAML");  // where the parser notices
 }
 
 TEST_CASE("an unwritable --out is refused before any work starts", "[bad_input]") {
@@ -138,8 +145,7 @@ TEST_CASE("an unwritable --out is refused before any work starts", "[bad_input]"
   CHECK(r.out.empty());
 }
 
-TEST_CASE("walks the filter cannot use are recorded as failed with their reason, the sweep goes on",
-          "[bad_input]") {
+TEST_CASE("walks the filter cannot use are recorded as failed with their reason, the sweep goes on", "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);
   const auto cfg = d.write("sweep.yaml", config_text(walks));
@@ -151,7 +157,8 @@ TEST_CASE("walks the filter cannot use are recorded as failed with their reason,
   const auto j = nlohmann::json::parse(pdr::test::slurp(d.file("out/results.json")));
   CHECK(j["failed_walks"] == 3);
   std::map<std::string, std::string> failure;
-  for (const auto& w : j["walks"]) failure[w["walk"].get<std::string>()] = w["failure"].is_null() ? "" : w["failure"].get<std::string>();
+  for (const auto& w : j["walks"])
+    failure[w["walk"].get<std::string>()] = w["failure"].is_null() ? "" : w["failure"].get<std::string>();
   CHECK(failure.at("conf-0000-rest-a.csv#imu1").empty());
   CHECK_THAT(failure.at("conf-0000-spin.csv#imu1"), Contains("no zero-velocity update"));
   CHECK_THAT(failure.at("conf-0000-dead.csv#imu1"), Contains("no gravity in the accelerometer"));
@@ -166,7 +173,8 @@ TEST_CASE("walks the filter cannot use are recorded as failed with their reason,
 TEST_CASE("a malformed file in a sweep's data folder stops the sweep naming file:line", "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);
-  const auto bad = d.write("walks/conf-0000-typo.csv", prototype_text(10, kRestC00) + "100,0,0,16384,0,0,0,0,0,1638x,0,0,0\n");
+  const auto bad =
+      d.write("walks/conf-0000-typo.csv", prototype_text(10, kRestC00) + "100,0,0,16384,0,0,0,0,0,1638x,0,0,0\n");
   const auto cfg = d.write("sweep.yaml", config_text(walks));
   const auto r = run_pdrbench(d, {"run", cfg, "--out", d.file("out"), "--threads", "1"});
   INFO("stderr: " << r.err);
@@ -179,8 +187,11 @@ TEST_CASE("a malformed file in a sweep's data folder stops the sweep naming file
 TEST_CASE("timestamps going back in a sweep's walk: a warning, an error with run --strict-time", "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);
-  const auto back = [](std::size_t k) -> std::int64_t { return static_cast<std::int64_t>(10 * k) - (k >= 300 ? 50 : 0); };
-  const auto f = d.write("walks/conf-0000-back.csv", prototype_text(400, [](std::size_t) { return kRestC00; }, back));
+  const auto back = [](std::size_t k) -> std::int64_t {
+    return static_cast<std::int64_t>(10 * k) - (k >= 300 ? 50 : 0);
+  };
+  const auto f = d.write("walks/conf-0000-back.csv", prototype_text(
+                                                         400, [](std::size_t) { return kRestC00; }, back));
   const auto cfg = d.write("sweep.yaml", config_text(walks));
   const auto warned = run_pdrbench(d, {"run", cfg, "--out", d.file("out"), "--threads", "1"});
   INFO("stderr: " << warned.err);
@@ -228,9 +239,13 @@ void check_interrupted(int sig) {
 }
 }  // namespace
 
-TEST_CASE("an interrupted sweep (SIGINT) leaves no half-written result file", "[bad_input]") { check_interrupted(SIGINT); }
+TEST_CASE("an interrupted sweep (SIGINT) leaves no half-written result file", "[bad_input]") {
+  check_interrupted(SIGINT);
+}
 
-TEST_CASE("a terminated sweep (SIGTERM) leaves no half-written result file", "[bad_input]") { check_interrupted(SIGTERM); }
+TEST_CASE("a terminated sweep (SIGTERM) leaves no half-written result file", "[bad_input]") {
+  check_interrupted(SIGTERM);
+}
 
 TEST_CASE("walk --trajectory naming a folder or an unwritable path is exit 2, nothing left behind", "[bad_input]") {
   TempDir d;
@@ -246,11 +261,13 @@ TEST_CASE("walk --trajectory naming a folder or an unwritable path is exit 2, no
   const auto missing = d.file("no/such/folder/traj.csv");
   const auto m = run_pdrbench(d, {"walk", f, "--trajectory", missing});
   CHECK(m.exit_code == 2);
-  CHECK_THAT(m.err, Contains("cannot write " + missing + ": cannot create " + missing + ".tmp.") && Contains("No such file or directory"));
+  CHECK_THAT(m.err, Contains("cannot write " + missing + ": cannot create " + missing + ".tmp.") &&
+                        Contains("No such file or directory"));
   CHECK(temporaries(d.path()).empty());
 }
 
-TEST_CASE("a sweep output that cannot be written is exit 2 naming it, no output and no temporary survives", "[bad_input]") {
+TEST_CASE("a sweep output that cannot be written is exit 2 naming it, no output and no temporary survives",
+          "[bad_input]") {
   TempDir d;
   const auto walks = write_walks(d);
   const auto cfg = d.write("sweep.yaml", config_text(walks));
@@ -300,7 +317,8 @@ TEST_CASE("a truncated MAT trial is exit 2 naming the byte and variable, in walk
   const auto cut = d.write("trials/cut.mat", text.substr(0, text.size() * 6 / 10));
   const auto r = run_pdrbench(d, {"walk", cut});
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains("pdrbench: error: " + cut + ": truncated at byte 468072 inside variable 'imu' (it ends at byte 571648)"));
+  CHECK_THAT(r.err, Contains("pdrbench: error: " + cut +
+                             ": truncated at byte 468072 inside variable 'imu' (it ends at byte 571648)"));
   CHECK(r.out.empty());
   const auto b = run_pdrbench(d, {"bench", cut, "--algorithm", "9IEZ", "--seconds", "0.01"});
   CHECK(b.exit_code == 2);

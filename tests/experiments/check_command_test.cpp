@@ -63,8 +63,11 @@ TEST_CASE("check: the paper sweep matches its committed baseline, paired on the 
   const auto r = run_pdrbench(dir, {"check", dir.file("run/results.json"), "--baseline", kBaseline});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("32 cell means compared and 8 per algorithm over all configurations (same walks as the baseline: paired") &&
-                        Catch::Contains(", 0 significantly worse"));
+  CHECK_THAT(
+      r.out,
+      Catch::Contains(
+          "32 cell means compared and 8 per algorithm over all configurations (same walks as the baseline: paired") &&
+          Catch::Contains(", 0 significantly worse"));
 }
 
 TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulated walks") {
@@ -90,7 +93,8 @@ TEST_CASE("check: the sensitivity table's key rows fail the gate on the simulate
   const std::string from = "{label: " + row.algorithm + ", id: " + row.algorithm + "}";
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), "{label: " + row.algorithm + ", id: " + row.algorithm + ", parameters: " + row.parameters);
+  text.replace(at, from.size(),
+               "{label: " + row.algorithm + ", id: " + row.algorithm + ", parameters: " + row.parameters);
   const auto cfg = dir.write("degraded.yaml", text);
   REQUIRE(run_pdrbench(dir, {"run", cfg, "--out", dir.file("run")}).exit_code == 0);
   const auto r = run_pdrbench(dir, {"check", dir.file("run"), "--baseline", kBaseline});
@@ -130,9 +134,8 @@ TEST_CASE("check: a mean worse by more than the tolerance but not significantly 
   // Walks alternately x2.05 and x0.25: the mean EP rises about 27 % (> 10 %), the differences
   // change sign from walk to walk (paired t p = 0.20 by scipy.stats.ttest_rel, before Holm).
   TempDir dir;
-  const auto r = check_changed(dir, [](nlohmann::json& w, int i) {
-    w["EP"] = w["EP"].get<double>() * (i % 2 == 0 ? 2.05 : 0.25);
-  });
+  const auto r = check_changed(
+      dir, [](nlohmann::json& w, int i) { w["EP"] = w["EP"].get<double>() * (i % 2 == 0 ? 2.05 : 0.25); });
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("moved      9IEZ               C33  EP") && Catch::Contains("(not significant)") &&
                         Catch::Contains("1 moved by more than 10.0 %, 0 significantly worse"));
@@ -164,9 +167,8 @@ TEST_CASE("check: differences far from normal are judged by Wilcoxon's signed-ra
   TempDir dir;
   // Three walks four times worse, the other 27 by 5 %: the differences are heavily skewed, so
   // Shapiro-Wilk rejects and the signed-rank test judges instead of the t-test.
-  const auto r = check_changed(dir, [](nlohmann::json& w, int i) {
-    w["EP"] = w["EP"].get<double>() * (i % 10 == 0 ? 4.0 : 1.05);
-  });
+  const auto r = check_changed(
+      dir, [](nlohmann::json& w, int i) { w["EP"] = w["EP"].get<double>() * (i % 10 == 0 ? 4.0 : 1.05); });
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.out, Catch::Contains(kWorseLine) && Catch::Contains("Wilcoxon p = < 1e-4") &&
                         Catch::Contains("1 significantly worse"));
@@ -219,15 +221,17 @@ const std::string kFieldBaseline = std::string(PDR_SOURCE_DIR) + "/reports/basel
 TEST_CASE("check: the field gate matches its committed baseline, each dataset on its own truth figure", "[shared]") {
   TempDir dir;
   const std::string cfg = std::string(PDR_SOURCE_DIR) + "/configs/field-gate.yaml";
-  REQUIRE(run_pdrbench(dir, {"run", cfg, "--data-root", pdr::test::shared_dir() + "/datasets", "--out", dir.file("run")})
-              .exit_code == 0);
+  REQUIRE(
+      run_pdrbench(dir, {"run", cfg, "--data-root", pdr::test::shared_dir() + "/datasets", "--out", dir.file("run")})
+          .exit_code == 0);
   const auto r = run_pdrbench(dir, {"check", dir.file("run"), "--baseline", kFieldBaseline});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
   // 4 algorithms x 5 datasets, one figure each; per algorithm: ATE 2D pooled over the three
   // trajectory datasets, the footstep error and the loop's displacement.
-  CHECK_THAT(r.out, Catch::Contains("20 cell means compared and 12 per algorithm over all configurations (same walks") &&
-                        Catch::Contains(", 0 significantly worse"));
+  CHECK_THAT(r.out,
+             Catch::Contains("20 cell means compared and 12 per algorithm over all configurations (same walks") &&
+                 Catch::Contains(", 0 significantly worse"));
 }
 
 TEST_CASE("check: on catalog datasets the truth figure is gated, not EP or ED") {
@@ -264,9 +268,11 @@ TEST_CASE("check: walks that ran in the baseline and fail now fail the gate") {
     if (i < 2) w["failure"] = "diverged: non-finite state at sample 7";
   });
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.out, Catch::Contains("FAILED     9IEZ C33: 2 more of its 30 walks fail than in the baseline (") &&
-                        Catch::Contains("diverged: non-finite state at sample 7)") &&
-                        Catch::Contains("0 significantly worse (alpha 0.050, Holm across the 0 tested), 1 cells with walks failing"));
+  CHECK_THAT(
+      r.out,
+      Catch::Contains("FAILED     9IEZ C33: 2 more of its 30 walks fail than in the baseline (") &&
+          Catch::Contains("diverged: non-finite state at sample 7)") &&
+          Catch::Contains("0 significantly worse (alpha 0.050, Holm across the 0 tested), 1 cells with walks failing"));
 }
 
 TEST_CASE("check: cells the baseline lacks are listed as not compared, --require-all fails on them") {
@@ -284,7 +290,8 @@ TEST_CASE("check: cells the baseline lacks are listed as not compared, --require
   const auto r = run_pdrbench(dir, {"check", path, "--baseline", kBaseline});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("Not compared (4; nothing guards them):\n  9IEZ-new C00: no such cell in the baseline\n") &&
+  CHECK_THAT(r.out, Catch::Contains(
+                        "Not compared (4; nothing guards them):\n  9IEZ-new C00: no such cell in the baseline\n") &&
                         Catch::Contains("  9IEZ-new C33: no such cell in the baseline\n") &&
                         Catch::Contains("32 cell means compared") && Catch::Contains(", 4 not compared\n"));
   const auto strict = run_pdrbench(dir, {"check", path, "--baseline", kBaseline, "--require-all"});

@@ -48,7 +48,8 @@ TEST_CASE("config: the paper's experiment as configs/paper.yaml states it") {
 }
 
 TEST_CASE("config: parameters in field units, validated once") {
-  const auto c = parse_sweep_config(kHead + "  - {label: B, id: 9IEZ, parameters: {stance.gyro_threshold: 0.3}}\nconfigurations: [C33]\n", "t.yaml");
+  const auto c = parse_sweep_config(
+      kHead + "  - {label: B, id: 9IEZ, parameters: {stance.gyro_threshold: 0.3}}\nconfigurations: [C33]\n", "t.yaml");
   REQUIRE(c.algorithms.size() == 2);
   const auto alg = pdr::experiments::build_algorithm(c.algorithms[1]);
   for (const auto& p : alg->parameters())
@@ -59,18 +60,24 @@ TEST_CASE("config: errors name the line") {
   std::string msg;
   CHECK(error_line(kHead + "configurations: [C33]\nbogus: 1\n", &msg) == 7);
   CHECK_THAT(msg, Catch::Contains("unknown key 'bogus'"));
-  CHECK(error_line("datasets:\n  - kind: simulated\n    wlaks: 3\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n") == 3);
+  CHECK(error_line("datasets:\n  - kind: simulated\n    wlaks: 3\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n") ==
+        3);
   CHECK(error_line(kHead + "configurations: [C33, C44]\n", &msg) == 6);
   CHECK_THAT(msg, Catch::Contains("C44"));
   CHECK(error_line("datasets: [{kind: simulated}]\nalgorithms:\n  - {id: 10IEZ}\nconfigurations: [C33]\n", &msg) == 3);
   CHECK_THAT(msg, Catch::Contains("registered"));
-  CHECK(error_line(kHead + "  - {label: B, id: 9IEZ, parameters: {stance.gyro_threshold: -0.6}}\nconfigurations: [C33]\n", &msg) == 6);
+  CHECK(
+      error_line(kHead + "  - {label: B, id: 9IEZ, parameters: {stance.gyro_threshold: -0.6}}\nconfigurations: [C33]\n",
+                 &msg) == 6);
   CHECK_THAT(msg, Catch::Contains("negative"));
   CHECK(error_line(kHead + "configurations: [C33]\nstatistics: {alpha: 1.5}\n", &msg) == 7);
   CHECK_THAT(msg, Catch::Contains("(0, 1)"));
   CHECK(error_line(kHead + "  - {label: A, id: 9IEZ+MAD}\nconfigurations: [C33]\n", &msg) == 6);
   CHECK_THAT(msg, Catch::Contains("twice"));
-  CHECK(error_line("datasets:\n  - kind: real\n    path: /nonexistent/walks\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n", &msg) == 3);
+  CHECK(
+      error_line(
+          "datasets:\n  - kind: real\n    path: /nonexistent/walks\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n",
+          &msg) == 3);
   CHECK_THAT(msg, Catch::Contains("/nonexistent/walks"));
   CHECK(error_line(kHead + "configurations: [C33]\nstatistics: {outliers: {k: -3}}\n") == 7);
   CHECK(error_line(kHead + "configurations: [C33]\nstatistics:\n  comparisons: [{a: A@C33, b: A@C00}]\n", &msg) == 8);
@@ -87,15 +94,16 @@ TEST_CASE("config: a unit written beside a parameter must be its unit") {
 }
 
 TEST_CASE("config: --data replaces the folder of real walks", "[shared]") {
-  const auto c = parse_sweep_config("datasets: [{kind: real, path: /nonexistent}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n",
-                                    "t.yaml", pdr::test::shared_dir() + "/datasets/iez");
+  const auto c = parse_sweep_config(
+      "datasets: [{kind: real, path: /nonexistent}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n", "t.yaml",
+      pdr::test::shared_dir() + "/datasets/iez");
   CHECK(c.datasets[0].path == pdr::test::shared_dir() + "/datasets/iez");
 }
 
 TEST_CASE("config: a catalog dataset by name, found below the data root", "[shared]") {
   const auto root = pdr::test::shared_dir() + "/datasets";
-  const auto c = parse_sweep_config("datasets:\n  - {name: gdin}\n  - {name: xio}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml",
-                                    std::nullopt, root);
+  const auto c = parse_sweep_config("datasets:\n  - {name: gdin}\n  - {name: xio}\nalgorithms: [{id: 9IEZ}]\n",
+                                    "f.yaml", std::nullopt, root);
   REQUIRE(c.datasets.size() == 2);
   CHECK(c.datasets[0].kind == DatasetKind::kCatalog);
   CHECK(c.datasets[0].files.size() == 13);
@@ -107,20 +115,24 @@ TEST_CASE("config: a catalog dataset by name, found below the data root", "[shar
   } catch (const pdr::datasets::InputError& e) {
     msg = e.what();
   }
-  CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("unknown dataset 'gdim'") && Catch::Contains("pyshoe-vicon"));
+  CHECK_THAT(
+      msg, Catch::Contains("f.yaml:2") && Catch::Contains("unknown dataset 'gdim'") && Catch::Contains("pyshoe-vicon"));
   msg.clear();
   try {
-    parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, root + "/iez");
+    parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt,
+                       root + "/iez");
   } catch (const pdr::datasets::InputError& e) {
     msg = e.what();
   }
   CHECK_THAT(msg, Catch::Contains("f.yaml:2") && Catch::Contains("no files of dataset gdin in " + root + "/iez/gdin"));
   // A root that is no folder at all is refused before any dataset is looked for.
-  CHECK_THROWS_WITH(parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, "/nonexistent"),
+  CHECK_THROWS_WITH(parse_sweep_config("datasets:\n  - {name: gdin}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml",
+                                       std::nullopt, "/nonexistent"),
                     Catch::Contains("data root /nonexistent (--data-root) does not exist"));
   msg.clear();
   try {
-    parse_sweep_config("datasets:\n  - {name: gdin, walks: 3}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt, root);
+    parse_sweep_config("datasets:\n  - {name: gdin, walks: 3}\nalgorithms: [{id: 9IEZ}]\n", "f.yaml", std::nullopt,
+                       root);
   } catch (const pdr::datasets::InputError& e) {
     msg = e.what();
   }
@@ -145,7 +157,7 @@ TEST_CASE("config: a grid's best_by names the metric of the best-value table, ch
   const std::string head = "datasets:\n  - kind: simulated\n    walks: 3\nconfigurations: [C33]\nalgorithms:\n";
   const std::string grid = "  - label: A\n    id: PYSHOE\n    grid: {stance.threshold: [1e6, 1e7]}\n";
   const auto plain = parse_sweep_config(head + grid, "t.yaml");
-  REQUIRE(plain.algorithms.size() == 3);  // the entry's default run and two grid values
+  REQUIRE(plain.algorithms.size() == 3);             // the entry's default run and two grid values
   CHECK(plain.algorithms[0].best_by == "armse_2d");  // the default
   const auto three = parse_sweep_config(head + grid + "    best_by: armse_3d  # m\n", "t.yaml");
   CHECK(three.algorithms[1].best_by == "armse_3d");
@@ -181,8 +193,8 @@ TEST_CASE("config: configs/pyshoe-single.yaml gives every ZUPT filter PyShoe's o
   const auto ared = values(grid, "PYSHOE/ared");
   REQUIRE(shoe.size() == 144);  // PyShoe's SHOE grid (pyshoe-grid.yaml's header)
   REQUIRE(ared.size() == 112);
-  for (const char* id : {"PYSHOE", "PYSHOE+RTS", "9IEZ", "9IEZ+MAD", "15IEZ+ZARU", "15IEZ+ZARU+MAD", "9IEZ+RTS",
-                         "15IEZ+ZARU+RTS"})
+  for (const char* id :
+       {"PYSHOE", "PYSHOE+RTS", "9IEZ", "9IEZ+MAD", "15IEZ+ZARU", "15IEZ+ZARU+MAD", "9IEZ+RTS", "15IEZ+ZARU+RTS"})
     CHECK(values(single, std::string(id) + "/shoe") == shoe);
   for (const char* id : {"15IEZ+ZARU", "15IEZ+ZARU+RTS"}) CHECK(values(single, std::string(id) + "/ared") == ared);
   CHECK(single.algorithms.size() == 8 * (shoe.size() + 1) + 2 * (ared.size() + 1));  // + each entry's default run

@@ -13,7 +13,8 @@
 
 using namespace pdr::experiments;
 
-TEST_CASE("The catalog holds the six datasets, each with its ground truth and the owners' figures", "[experiments][catalog]") {
+TEST_CASE("The catalog holds the six datasets, each with its ground truth and the owners' figures",
+          "[experiments][catalog]") {
   const auto& c = dataset_catalog();
   std::vector<std::string> names;
   for (const auto& e : c) names.push_back(e.name);
@@ -63,8 +64,9 @@ TEST_CASE("A data root given explicitly must be a folder", "[experiments][catalo
 }
 
 TEST_CASE("A description with an unknown key or a bad value names file and line", "[experiments][catalog]") {
-  const std::string good = "name: d\ntitle: t\norigin: o\nlicence: MIT\ncitation: c\nfolder: d\nfiles: [a.csv]\nformat: fgo\n"
-                           "rate: 60 # Hz\ntruth: {kind: trajectory, source: s}\n";
+  const std::string good =
+      "name: d\ntitle: t\norigin: o\nlicence: MIT\ncitation: c\nfolder: d\nfiles: [a.csv]\nformat: fgo\n"
+      "rate: 60 # Hz\ntruth: {kind: trajectory, source: s}\n";
   CHECK(*parse_catalog_entry(good, "d.yaml").rate_hz == 60.0);
   CHECK_THROWS_WITH(parse_catalog_entry(good + "colour: red\n", "d.yaml"),
                     Catch::Contains("d.yaml:11") && Catch::Contains("unknown key 'colour'"));
@@ -78,17 +80,21 @@ TEST_CASE("A description with an unknown key or a bad value names file and line"
                     Catch::Contains("either value or per_file"));
   CHECK_THROWS_WITH(parse_catalog_entry("name: d\nfiles: a.csv\ntruth:\n  length_m: 20 # ft\n", "d.yaml"),
                     Catch::Contains("d.yaml:4") && Catch::Contains("says ft"));
-  CHECK_THROWS_WITH(parse_catalog_entry("name: d\nfiles: a.csv\nfloor: bumpy\n", "d.yaml"), Catch::Contains("d.yaml:3"));
+  CHECK_THROWS_WITH(parse_catalog_entry("name: d\nfiles: a.csv\nfloor: bumpy\n", "d.yaml"),
+                    Catch::Contains("d.yaml:3"));
   CHECK_THROWS_WITH(parse_catalog_entry("files: a.csv\n", "d.yaml"), Catch::Contains("missing name"));
 }
 
-TEST_CASE("A user's description: files beside it by a glob, a truth for the dataset and per file", "[experiments][catalog]") {
+TEST_CASE("A user's description: files beside it by a glob, a truth for the dataset and per file",
+          "[experiments][catalog]") {
   const pdr::test::TempDir dir;
   dir.write("walks/a_rf.txt", "x");
   dir.write("walks/b_rf.txt", "x");
   dir.write("walks/c_lf.txt", "x");
-  const auto path = dir.write("my.yaml", "name: mine\nfiles:\n  - walks/*_rf.txt\n  - {path: walks/c_lf.txt, truth: {length_m: 20}}  # m\n"
-                                         "truth: {closed_loop: true}\n");
+  const auto path =
+      dir.write("my.yaml",
+                "name: mine\nfiles:\n  - walks/*_rf.txt\n  - {path: walks/c_lf.txt, truth: {length_m: 20}}  # m\n"
+                "truth: {closed_loop: true}\n");
   const auto e = read_dataset_description(path);
   CHECK(e.truth.kind == "closed_loop");
   const auto found = find_dataset_files(e, "/unused");
@@ -113,7 +119,8 @@ TEST_CASE("A user's description: files beside it by a glob, a truth for the data
   CHECK_FALSE(truth_for_file(e, "/elsewhere/z_xx.txt").has_value());
 }
 
-TEST_CASE("A glob matching nothing says so, a folder where a file is expected says it is a folder", "[experiments][catalog]") {
+TEST_CASE("A glob matching nothing says so, a folder where a file is expected says it is a folder",
+          "[experiments][catalog]") {
   const pdr::test::TempDir dir;
   dir.write("walks/sub/x.txt", "x");
   const auto path = dir.write("my.yaml", "name: mine\nfiles:\n  - walks/*_rf.txt\n  - walks/sub\n  - walks/gone.csv\n");
@@ -137,7 +144,8 @@ TEST_CASE("Catalog folders given with --catalog come first and must exist", "[ex
   CHECK(find_dataset_files(*find_dataset("mine"), "/unused").files.size() == 1);
   CHECK(find_dataset("iez") != nullptr);  // the shipped ones after it
   set_catalog_dirs({dir.file("nothing-here")});
-  CHECK_THROWS_WITH(dataset_catalog(), Catch::Contains("nothing-here") && Catch::Contains("does not exist (from --catalog)"));
+  CHECK_THROWS_WITH(dataset_catalog(),
+                    Catch::Contains("nothing-here") && Catch::Contains("does not exist (from --catalog)"));
   set_catalog_dirs({});
   CHECK(find_dataset("mine") == nullptr);
 }
@@ -171,8 +179,11 @@ FileState state_of(const DatasetCheck& c, const std::string& file) {
 
 TEST_CASE("Checksums and url: parsed, each malformed entry named by file and line", "[experiments][catalog]") {
   const std::string head = "name: d\nurl: https://example.org/d\nfiles: a.csv\nchecksums:\n";
-  const auto e = parse_catalog_entry(head + "  - {file: a.csv, bytes: 3, sha256: " + kAbc + "}\n"
-                                            "  - {file: sub/b.csv, bytes: 0, sha256: " + std::string(64, 'E') + "}\n", "d.yaml");
+  const auto e = parse_catalog_entry(head + "  - {file: a.csv, bytes: 3, sha256: " + kAbc +
+                                         "}\n"
+                                         "  - {file: sub/b.csv, bytes: 0, sha256: " +
+                                         std::string(64, 'E') + "}\n",
+                                     "d.yaml");
   CHECK(e.url == "https://example.org/d");
   REQUIRE(e.checksums.size() == 2);
   CHECK(e.checksums[0].file == "a.csv");
@@ -184,18 +195,23 @@ TEST_CASE("Checksums and url: parsed, each malformed entry named by file and lin
                     Catch::Contains("d.yaml:5") && Catch::Contains("64 hex digits, got 63"));
   CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: -3, sha256: " + kAbc + "}\n"),
                     Catch::Contains("d.yaml:5") && Catch::Contains("must not be negative"));
-  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3, sha256: " + kAbc + "}\n  - {file: ./a.csv, bytes: 3, sha256: " + kAbc + "}\n"),
-                    Catch::Contains("d.yaml:6") && Catch::Contains("a.csv twice (first at line 5)"));
-  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3, sha: " + kAbc + "}\n"), Catch::Contains("d.yaml:5") && Catch::Contains("'sha'"));
-  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3}\n"), Catch::Contains("d.yaml:5") && Catch::Contains("needs sha256"));
-  CHECK_THROWS_WITH(bad("  - {file: ../a.csv, bytes: 3, sha256: " + kAbc + "}\n"), Catch::Contains("d.yaml:5") && Catch::Contains("no .."));
+  CHECK_THROWS_WITH(
+      bad("  - {file: a.csv, bytes: 3, sha256: " + kAbc + "}\n  - {file: ./a.csv, bytes: 3, sha256: " + kAbc + "}\n"),
+      Catch::Contains("d.yaml:6") && Catch::Contains("a.csv twice (first at line 5)"));
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3, sha: " + kAbc + "}\n"),
+                    Catch::Contains("d.yaml:5") && Catch::Contains("'sha'"));
+  CHECK_THROWS_WITH(bad("  - {file: a.csv, bytes: 3}\n"),
+                    Catch::Contains("d.yaml:5") && Catch::Contains("needs sha256"));
+  CHECK_THROWS_WITH(bad("  - {file: ../a.csv, bytes: 3, sha256: " + kAbc + "}\n"),
+                    Catch::Contains("d.yaml:5") && Catch::Contains("no .."));
   CHECK_THROWS_WITH(bad("  - {file: '*.csv', bytes: 3, sha256: " + kAbc + "}\n"), Catch::Contains("no glob"));
   CHECK_THROWS_WITH(bad("  []\n"), Catch::Contains("d.yaml:5") && Catch::Contains("non-empty list"));
   CHECK_THROWS_WITH(parse_catalog_entry("name: d\nfiles: a.csv\nurl: github.com/x/y\n", "d.yaml"),
                     Catch::Contains("d.yaml:3") && Catch::Contains("https://"));
 }
 
-TEST_CASE("Verify: ok, one byte changed, truncated, grown, deleted, a folder, and a file not listed", "[experiments][catalog]") {
+TEST_CASE("Verify: ok, one byte changed, truncated, grown, deleted, a folder, and a file not listed",
+          "[experiments][catalog]") {
   const ChecksummedFolder f;
   const auto fresh = f.verify();
   CHECK(fresh.has_checksums);
@@ -229,20 +245,22 @@ TEST_CASE("Verify: ok, one byte changed, truncated, grown, deleted, a folder, an
   c = f.verify();
   CHECK(state_of(c, "walks/c.csv") == FileState::not_listed);
   CHECK(c.files.back().line == 2);  // the files: pattern that found it
-  CHECK(c.ok());  // said, but only the listed files decide
+  CHECK(c.ok());                    // said, but only the listed files decide
 }
 
 TEST_CASE("Verify: a description without checksums is not ok", "[experiments][catalog]") {
   const pdr::test::TempDir dir;
   dir.write("a.csv", "abc");
-  const auto c = verify_dataset_files(read_dataset_description(dir.write("my.yaml", "name: mine\nfiles: a.csv\n")), "/unused");
+  const auto c =
+      verify_dataset_files(read_dataset_description(dir.write("my.yaml", "name: mine\nfiles: a.csv\n")), "/unused");
   CHECK_FALSE(c.has_checksums);
   CHECK_FALSE(c.ok());
   REQUIRE(c.files.size() == 1);
   CHECK(c.files[0].state == FileState::not_listed);
 }
 
-TEST_CASE("Verify: a file without read permission is unreadable, not missing and not a crash", "[experiments][catalog][bad_input]") {
+TEST_CASE("Verify: a file without read permission is unreadable, not missing and not a crash",
+          "[experiments][catalog][bad_input]") {
   const ChecksummedFolder f;
   namespace fs = std::filesystem;
   fs::permissions(f.dir.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
@@ -282,12 +300,14 @@ TEST_CASE("Every shipped description names its public origin and verifies agains
   }
 }
 
-TEST_CASE("A truth file's description: unknown keys, units and kinds named by file and line", "[experiments][catalog][bad_input]") {
+TEST_CASE("A truth file's description: unknown keys, units and kinds named by file and line",
+          "[experiments][catalog][bad_input]") {
   const auto parse = [](const std::string& truth) {
     return parse_catalog_entry("name: mine\nformat: si\nfiles: \"*.csv\"\ntruth:\n" + truth, "/d/mine.yaml", "/d");
   };
-  const auto ok = parse("  kind: trajectory\n  file: {path: \"{name}_gt.csv\", columns: {t: 1, x: 2, y: 3, z: 4}, time_unit: ms, "
-                        "position_unit: cm, header: false}\n");
+  const auto ok = parse(
+      "  kind: trajectory\n  file: {path: \"{name}_gt.csv\", columns: {t: 1, x: 2, y: 3, z: 4}, time_unit: ms, "
+      "position_unit: cm, header: false}\n");
   REQUIRE(ok.truth.file);
   CHECK(ok.truth.file->time_scale_s == 1e-3);
   CHECK(ok.truth.file->position_scale_m == 1e-2);
@@ -296,9 +316,11 @@ TEST_CASE("A truth file's description: unknown keys, units and kinds named by fi
                     Catch::Contains("/d/mine.yaml:6") && Catch::Contains("needs kind: trajectory or kind: footsteps"));
   CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, units: mm}\n"),
                     Catch::Contains("/d/mine.yaml:6") && Catch::Contains("units"));
-  CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, position_unit: ft}\n"),
-                    Catch::Contains("unknown unit 'ft' (m, cm, mm)"));
-  CHECK_THROWS_WITH(parse("  kind: footsteps\n  file: {path: a.csv, columns: {x: 1, y: 2}}\n"), Catch::Contains("needs stride"));
+  CHECK_THROWS_WITH(
+      parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, position_unit: ft}\n"),
+      Catch::Contains("unknown unit 'ft' (m, cm, mm)"));
+  CHECK_THROWS_WITH(parse("  kind: footsteps\n  file: {path: a.csv, columns: {x: 1, y: 2}}\n"),
+                    Catch::Contains("needs stride"));
   CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: a.csv, columns: {x: 1, y: 2, z: 3}, time_unit: s}\n"),
                     Catch::Contains("time_unit without a time column"));
   CHECK_THROWS_WITH(parse("  kind: trajectory\n  file: {path: sub/a.csv, columns: {x: 1, y: 2, z: 3}}\n"),

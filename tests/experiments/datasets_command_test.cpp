@@ -44,7 +44,8 @@ TEST_CASE("datasets --verify: ok, changed, truncated, missing and not listed, wi
   auto r = c.run("--verify", "mine");
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("ok          mine/a.csv: 9 bytes") && Catch::Contains("mine: ok, 2 of 2 listed files ok"));
+  CHECK_THAT(r.out,
+             Catch::Contains("ok          mine/a.csv: 9 bytes") && Catch::Contains("mine: ok, 2 of 2 listed files ok"));
   CHECK_THAT(r.out, Catch::Contains("verify: ok: 1 datasets, 2 files ok, 0 not ok"));
 
   c.dir.write("data/mine/a.csv", "t,ax\n0,2\n");  // one byte other
@@ -72,7 +73,8 @@ TEST_CASE("datasets --verify: ok, changed, truncated, missing and not listed, wi
   CHECK_THAT(r.out, Catch::Contains("not listed  mine/extra.csv") && Catch::Contains("1 found but not listed"));
 }
 
-TEST_CASE("datasets --verify: no checksums, an unknown name and a malformed entry are exit 2", "[cli][catalog][bad_input]") {
+TEST_CASE("datasets --verify: no checksums, an unknown name and a malformed entry are exit 2",
+          "[cli][catalog][bad_input]") {
   TempDir dir;
   dir.write("data/mine/a.csv", "x");
   dir.write("cat/mine.yaml", "name: mine\nfolder: mine\nfiles: a.csv\n");
@@ -88,7 +90,8 @@ TEST_CASE("datasets --verify: no checksums, an unknown name and a malformed entr
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("no dataset named 'nosuch'"));
 
-  dir.write("cat/mine.yaml", "name: mine\nfolder: mine\nfiles: a.csv\nchecksums:\n  - {file: a.csv, bytes: 1, sha256: abc}\n");
+  dir.write("cat/mine.yaml",
+            "name: mine\nfolder: mine\nfiles: a.csv\nchecksums:\n  - {file: a.csv, bytes: 1, sha256: abc}\n");
   args[2] = "mine";
   r = run_pdrbench(dir, args);
   CHECK(r.exit_code == 2);
@@ -100,5 +103,6 @@ TEST_CASE("datasets --verify over every shipped dataset and the local copies", "
   const auto r = run_pdrbench(dir, {"datasets", "--verify", "--data-root", pdr::test::shared_dir() + "/datasets"});
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("verify: ok: 6 datasets, 103 files ok, 0 not ok, 0 not listed, 0 without checksums"));
+  CHECK_THAT(r.out,
+             Catch::Contains("verify: ok: 6 datasets, 103 files ok, 0 not ok, 0 not listed, 0 without checksums"));
 }

@@ -34,7 +34,8 @@ nominal_rate: 200 # Hz
 algorithm:
   dt: 0.005 # s
   time.use_timestamps: true
-)", "dir/logger.yaml");
+)",
+                                   "dir/logger.yaml");
   CHECK(f.name == "logger");
   CHECK(f.delimiter == ';');
   CHECK(f.skip_lines == 2);
@@ -68,32 +69,41 @@ TEST_CASE("raw counts with a range index", "[experiments][format_file]") {
 }
 
 TEST_CASE("format descriptions: errors name file and line", "[experiments][format_file]") {
-  const std::string base = "time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n";
+  const std::string base =
+      "time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n";
   CHECK(error_of(base).empty());
   CHECK_THAT(error_of(base + "colour: red\n"), Catch::Contains("my.yaml:4") && Catch::Contains("unknown key 'colour'"));
-  CHECK_THAT(error_of("time: {column: 1, units: s}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
+  CHECK_THAT(error_of("time: {column: 1, units: s}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], "
+                      "unit: rad/s}\n"),
              Catch::Contains("my.yaml:1") && Catch::Contains("unknown key 'units'"));
   CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: g}\n"),
              Catch::Contains("my.yaml:3") && Catch::Contains("unknown unit 'g'"));
-  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
-             Catch::Contains("my.yaml:2") && Catch::Contains("3 columns"));
-  CHECK_THAT(error_of("time: {column: 0}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
-             Catch::Contains("my.yaml:1") && Catch::Contains("start at 1"));
-  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g, signs: [1, 2, 1]}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
+  CHECK_THAT(
+      error_of("time: {column: 1}\naccel: {columns: [2, 3], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
+      Catch::Contains("my.yaml:2") && Catch::Contains("3 columns"));
+  CHECK_THAT(
+      error_of("time: {column: 0}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
+      Catch::Contains("my.yaml:1") && Catch::Contains("start at 1"));
+  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g, signs: [1, 2, 1]}\ngyro: {columns: [5, "
+                      "6, 7], unit: rad/s}\n"),
              Catch::Contains("my.yaml:2") && Catch::Contains("1 or -1"));
-  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: counts, range: 4}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
+  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: counts, range: 4}\ngyro: {columns: [5, 6, "
+                      "7], unit: rad/s}\n"),
              Catch::Contains("my.yaml:2") && Catch::Contains("0..3"));
-  CHECK_THAT(error_of("time: {column: t}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
-             Catch::Contains("no header"));
+  CHECK_THAT(
+      error_of("time: {column: t}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"),
+      Catch::Contains("no header"));
   CHECK_THAT(error_of(base + "delimiter: ab\n"), Catch::Contains("my.yaml:4") && Catch::Contains("one character"));
   CHECK_THAT(error_of("time: [1\n"), Catch::Contains("my.yaml:"));
   CHECK_THAT(error_of("accel: {columns: [2, 3, 4], unit: g}\n"), Catch::Contains("missing time"));
 }
 
-TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's description", "[experiments][format_file][shared]") {
+TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's description",
+          "[experiments][format_file][shared]") {
   const auto walk = pdr::test::shared_file("datasets/xio/short_walk.csv");
   pdr::test::TempDir d;
-  const auto run = pdr::test::run_pdrbench(d, {"walk", walk, "--format", "xio", "-a", "15IEZ+ZARU", "--true-length", "25"});
+  const auto run =
+      pdr::test::run_pdrbench(d, {"walk", walk, "--format", "xio", "-a", "15IEZ+ZARU", "--true-length", "25"});
   INFO("stderr: " << run.err);
   REQUIRE(run.exit_code == 0);
   const auto j = nlohmann::json::parse(run.out);
@@ -131,7 +141,8 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
                             "  time.use_timestamps: true\n"
                             "  alignment.seconds: 2 # s\n"
                             "  stance.window_s: 0.1 # s\n");
-  const auto mine = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "15IEZ+ZARU", "--true-length", "25"});
+  const auto mine =
+      pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "15IEZ+ZARU", "--true-length", "25"});
   INFO("stderr: " << mine.err);
   REQUIRE(mine.exit_code == 0);
   const auto k = nlohmann::json::parse(mine.out);
@@ -140,8 +151,9 @@ TEST_CASE("pdrbench walk on the x-io short walk, built-in format and a user's de
   CHECK(k["displacement_3d_m"] == j["displacement_3d_m"]);
 }
 
-TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm, format keys XIO lacks are skipped, typos are not",
-          "[experiments][format_file][shared]") {
+TEST_CASE(
+    "pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm, format keys XIO lacks are skipped, typos are not",
+    "[experiments][format_file][shared]") {
   pdr::test::TempDir d;
   const auto short_walk = pdr::test::run_pdrbench(
       d, {"walk", pdr::test::shared_file("datasets/xio/short_walk.csv"), "--format", "xio", "-a", "XIO"});
@@ -156,18 +168,21 @@ TEST_CASE("pdrbench walk -a XIO on the x-io walks: x-io's 82 and 421 mm, format 
   CHECK(std::round(nlohmann::json::parse(long_walk.out)["displacement_3d_m"].get<double>() * 1e3) == 421.0);
 
   const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n0.01,0,0,9.81,0,0,0\n");
-  const auto yaml = d.write("f.yaml", "header: true\ntime: {column: 1}\naccel: {columns: [2, 3, 4], unit: m/s^2}\n"
-                                      "gyro: {columns: [5, 6, 7], unit: rad/s}\nalgorithm: {stance.windw_s: 0.1}\n");
+  const auto yaml = d.write("f.yaml",
+                            "header: true\ntime: {column: 1}\naccel: {columns: [2, 3, 4], unit: m/s^2}\n"
+                            "gyro: {columns: [5, 6, 7], unit: rad/s}\nalgorithm: {stance.windw_s: 0.1}\n");
   const auto typo = pdr::test::run_pdrbench(d, {"walk", csv, "--format", yaml, "-a", "XIO"});
   CHECK(typo.exit_code == 2);
   CHECK_THAT(typo.err, Catch::Contains("unknown parameter 'stance.windw_s'"));
 }
 
-TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detector=labels, bad labels exit 2 with file:line",
-          "[experiments][format_file]") {
+TEST_CASE(
+    "stance labels from a CSV column: walk runs on them with stance.detector=labels, bad labels exit 2 with file:line",
+    "[experiments][format_file]") {
   pdr::test::TempDir d;
-  const auto yaml = d.write("l.yaml", "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"
-                                      "gyro: {columns: [gx, gy, gz], unit: rad/s}\nlabels: {zv_foot: zv, other: 9}\n");
+  const auto yaml = d.write("l.yaml",
+                            "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"
+                            "gyro: {columns: [gx, gy, gz], unit: rad/s}\nlabels: {zv_foot: zv, other: 9}\n");
   const auto f = parse_format_yaml(pdr::test::slurp(yaml), yaml);
   REQUIRE(f.labels.size() == 2);
   CHECK(f.labels[0].name == "zv_foot");
@@ -182,47 +197,54 @@ TEST_CASE("stance labels from a CSV column: walk runs on them with stance.detect
     csv += std::to_string(k * 0.005) + ",0,0,-9.8029,0,0,0," + std::to_string(zv) + ",1\n";
   }
   const auto walk = d.write("w.csv", csv);
-  const auto run = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
-                                               "--set", "stance.labels=zv_foot"});
+  const auto run = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set",
+                                               "stance.detector=labels", "--set", "stance.labels=zv_foot"});
   INFO("stderr: " << run.err);
   REQUIRE(run.exit_code == 0);
   const auto j = nlohmann::json::parse(run.out);
   CHECK(j["stationary_samples"] == ones);
   CHECK(j["updates"] == ones - 1);  // zv[0] is never used (docs/methods/pyshoe.md s4.5)
   // The other label column (all ones) gives another count: the labels, not a detector, decide.
-  const auto all = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
-                                               "--set", "stance.labels=other"});
+  const auto all = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set",
+                                               "stance.detector=labels", "--set", "stance.labels=other"});
   REQUIRE(all.exit_code == 0);
   CHECK(nlohmann::json::parse(all.out)["stationary_samples"] == 300);
-  const auto missing = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
-                                                   "--set", "stance.labels=zv_hand"});
+  const auto missing = pdr::test::run_pdrbench(d, {"walk", walk, "--format", yaml, "-a", "PYSHOE", "--set",
+                                                   "stance.detector=labels", "--set", "stance.labels=zv_hand"});
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.err, Catch::Contains("no stance labels 'zv_hand' (it has: other, zv_foot)"));
 
-  const auto bad_walk = d.write("bad.csv", "t,ax,ay,az,gx,gy,gz,zv,other\n0,0,0,-9.8029,0,0,0,1,1\n0.005,0,0,-9.8029,0,0,0,7,1\n");
-  const auto b = pdr::test::run_pdrbench(d, {"walk", bad_walk, "--format", yaml, "-a", "PYSHOE", "--set", "stance.detector=labels",
-                                             "--set", "stance.labels=zv_foot"});
+  const auto bad_walk =
+      d.write("bad.csv", "t,ax,ay,az,gx,gy,gz,zv,other\n0,0,0,-9.8029,0,0,0,1,1\n0.005,0,0,-9.8029,0,0,0,7,1\n");
+  const auto b = pdr::test::run_pdrbench(d, {"walk", bad_walk, "--format", yaml, "-a", "PYSHOE", "--set",
+                                             "stance.detector=labels", "--set", "stance.labels=zv_foot"});
   CHECK(b.exit_code == 2);
-  CHECK_THAT(b.err, Catch::Contains(bad_walk + ":3: stance labels 'zv_foot' (column 'zv') must be 0 or 1 (1 = at rest), got 7"));
+  CHECK_THAT(b.err, Catch::Contains(bad_walk +
+                                    ":3: stance labels 'zv_foot' (column 'zv') must be 0 or 1 (1 = at rest), got 7"));
   const auto short_walk = d.write("short.csv", csv + "1.5,0,0,-9.8029,0,0,0\n");  // the last row lacks its labels
   const auto s = pdr::test::run_pdrbench(d, {"walk", short_walk, "--format", yaml, "-a", "PYSHOE"});
   CHECK(s.exit_code == 2);
   CHECK_THAT(s.err, Catch::Contains(short_walk + ":302: expected 9 columns, found 7"));
-  const auto dup = d.write("dup.yaml", "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"
-                                       "gyro: {columns: [gx, gy, gz], unit: rad/s}\nlabels: {zv: zv, zv: 9}\n");
+  const auto dup = d.write("dup.yaml",
+                           "header: true\ntime: {column: t}\naccel: {columns: [ax, ay, az], unit: m/s^2}\n"
+                           "gyro: {columns: [gx, gy, gz], unit: rad/s}\nlabels: {zv: zv, zv: 9}\n");
   CHECK_THAT(error_of(pdr::test::slurp(dup)), Catch::Contains("my.yaml:5"));
-  CHECK_THAT(error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"
-                      "labels: [8]\n"),
-             Catch::Contains("my.yaml:4") && Catch::Contains("labels must be a map"));
+  CHECK_THAT(
+      error_of("time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\n"
+               "labels: [8]\n"),
+      Catch::Contains("my.yaml:4") && Catch::Contains("labels must be a map"));
 }
 
-TEST_CASE("walk --format: unknown names and bad description files exit 2 naming file:line", "[experiments][format_file]") {
+TEST_CASE("walk --format: unknown names and bad description files exit 2 naming file:line",
+          "[experiments][format_file]") {
   pdr::test::TempDir d;
   const auto csv = d.write("w.csv", "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n");
   const auto bad = pdr::test::run_pdrbench(d, {"walk", csv, "--format", "nope"});
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("unknown --format 'nope'"));
-  const auto yaml = d.write("f.yaml", "time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\nrate: 1\n");
+  const auto yaml = d.write(
+      "f.yaml",
+      "time: {column: 1}\naccel: {columns: [2, 3, 4], unit: g}\ngyro: {columns: [5, 6, 7], unit: rad/s}\nrate: 1\n");
   const auto r = pdr::test::run_pdrbench(d, {"walk", csv, "--format", yaml});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains(yaml + ":4: unknown key 'rate'"));

@@ -53,7 +53,7 @@ SweepResults sweep(const std::vector<CellValues>& cells, const std::string& pref
 }
 
 const pdr::experiments::GateCheck& check_of(const pdr::experiments::GateVerdict& v, const std::string& config,
-                                           const std::string& quantity) {
+                                            const std::string& quantity) {
   for (const auto& x : v.checks)
     if (x.config == config && x.quantity == quantity) return x;
   FAIL("no check of " << config << " " << quantity);
@@ -191,7 +191,7 @@ TEST_CASE("gate: Holm's adjustment across the means turns a lone p < alpha into 
   CHECK(c2.moved);
   CHECK_FALSE(c2.significant);
   CHECK_FALSE(c2.worse);
-  CHECK_FALSE(c3.moved);  // +0.6 %
+  CHECK_FALSE(c3.moved);   // +0.6 %
   CHECK_FALSE(all.moved);  // +8.7 % over all configurations, within 10 %
   CHECK(v.moved == 2);
   CHECK(v.regressions == 1);

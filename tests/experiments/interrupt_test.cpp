@@ -46,7 +46,8 @@ TEST_CASE("a signal inside DeferInterrupts ends the process only after the scope
 }
 
 TEST_CASE("DeferInterrupts restores the previous handlers", "[interrupt]") {
-  struct sigaction before {}, after {};
+  struct sigaction before {
+  }, after{};
   ::sigaction(SIGINT, nullptr, &before);
   { pdr::experiments::DeferInterrupts hold; }
   ::sigaction(SIGINT, nullptr, &after);

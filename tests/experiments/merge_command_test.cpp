@@ -37,8 +37,8 @@ void check_three_shards(const std::string& config, std::vector<std::string> data
     CHECK_FALSE(std::filesystem::exists(dir.file("shard" + std::to_string(k) + "/tables.md")));
     CHECK(std::filesystem::exists(dir.file("shard" + std::to_string(k) + "/trajectories.json")));
   }
-  const auto m = run_pdrbench(dir, {"merge", dir.file("shard3"), dir.file("shard1"), dir.file("shard2"), "--out",
-                                    dir.file("merged")});
+  const auto m = run_pdrbench(
+      dir, {"merge", dir.file("shard3"), dir.file("shard1"), dir.file("shard2"), "--out", dir.file("merged")});
   INFO(m.err);
   REQUIRE(m.exit_code == 0);
   CHECK(m.out == full.out);  // Tables III and IV on stdout
@@ -48,7 +48,8 @@ void check_three_shards(const std::string& config, std::vector<std::string> data
   CHECK(a["cells"] == b["cells"]);
   CHECK(a["welch_all_pairs"] == b["welch_all_pairs"]);
   CHECK(a["comparisons"] == b["comparisons"]);
-  for (const char* f : {"tables.md", "walks.csv", "index.html", "figures/trajectories_C03.svg", "figures/box_EP_by_configuration.svg"})
+  for (const char* f :
+       {"tables.md", "walks.csv", "index.html", "figures/trajectories_C03.svg", "figures/box_EP_by_configuration.svg"})
     CHECK(slurp(dir.file(std::string("full/") + f)) == slurp(dir.file(std::string("merged/") + f)));
   // a missing shard is an error naming it, and leaves no output folder
   const auto bad = run_pdrbench(dir, {"merge", dir.file("shard1"), dir.file("shard3"), "--out", dir.file("bad")});
@@ -56,8 +57,8 @@ void check_three_shards(const std::string& config, std::vector<std::string> data
   CHECK_THAT(bad.err, Catch::Contains("shard 2/3: no results.json"));
   CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
   std::filesystem::remove(dir.file("shard2/results.json"));  // a shard that failed before its last write
-  const auto failed = run_pdrbench(dir, {"merge", dir.file("shard1"), dir.file("shard2"), dir.file("shard3"), "--out",
-                                         dir.file("bad")});
+  const auto failed = run_pdrbench(
+      dir, {"merge", dir.file("shard1"), dir.file("shard2"), dir.file("shard3"), "--out", dir.file("bad")});
   CHECK(failed.exit_code == 2);
   CHECK_THAT(failed.err, Catch::Contains("shard 2/3: no results.json") && Catch::Contains(dir.file("shard2")));
   CHECK_FALSE(std::filesystem::exists(dir.file("bad")));
@@ -98,7 +99,8 @@ TEST_CASE("merge: figures: false in the config, no figures in the merge, as in o
   const auto cfg = dir.write("small.yaml", shrunk);
   REQUIRE(run_pdrbench(dir, {"run", cfg, "--out", dir.file("full")}).exit_code == 0);
   for (const char* k : {"1", "2"})
-    REQUIRE(run_pdrbench(dir, {"run", cfg, "--shard", std::string(k) + "/2", "--out", dir.file(std::string("s") + k)}).exit_code == 0);
+    REQUIRE(run_pdrbench(dir, {"run", cfg, "--shard", std::string(k) + "/2", "--out", dir.file(std::string("s") + k)})
+                .exit_code == 0);
   CHECK_FALSE(std::filesystem::exists(dir.file("s1/trajectories.json")));  // no figures to draw
   const auto m = run_pdrbench(dir, {"merge", dir.file("s1"), dir.file("s2"), "--out", dir.file("merged")});
   INFO(m.err);

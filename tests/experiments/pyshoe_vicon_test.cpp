@@ -31,9 +31,9 @@ TEST_CASE("walk --format pyshoe-vicon prints PyShoe's stance count and ARMSE", "
   const auto traj = dir.file("t.csv");
   for (const char* threshold : {"2.75e6", "G_shoe_opt"}) {  // as written, or the trial's stored value
     INFO(threshold);
-    const auto r = run_pdrbench(dir, {"walk", file, "--format", "pyshoe-vicon", "--algorithm", "PYSHOE", "--set",
-                                      "stance.detector=shoe", "--set", std::string("stance.threshold=") + threshold,
-                                      "--trajectory", traj});
+    const auto r = run_pdrbench(
+        dir, {"walk", file, "--format", "pyshoe-vicon", "--algorithm", "PYSHOE", "--set", "stance.detector=shoe",
+              "--set", std::string("stance.threshold=") + threshold, "--trajectory", traj});
     INFO("stderr: " << r.err);
     REQUIRE(r.exit_code == 0);
     const auto j = nlohmann::json::parse(r.out);
@@ -53,24 +53,27 @@ TEST_CASE("the trials' format aligns the IEZ filters on PyShoe's 0.1 s start win
   // filters' default 1 s averages the motion into the attitude and the gyro bias.
   TempDir dir;
   const auto walk = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args{"walk", pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-52-02.mat"),
-                                  "--format", "pyshoe-vicon", "--algorithm", "9IEZ", "--set", "stance.detector=shoe",
-                                  "--set", "stance.threshold=3.25e7"};
+    std::vector<std::string> args{
+        "walk",        pdr::test::shared_file("datasets/pyshoe-vicon/2017-11-22-11-52-02.mat"),
+        "--format",    "pyshoe-vicon",
+        "--algorithm", "9IEZ",
+        "--set",       "stance.detector=shoe",
+        "--set",       "stance.threshold=3.25e7"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = run_pdrbench(dir, args);
     INFO("stderr: " << r.err);
     REQUIRE(r.exit_code == 0);
     return nlohmann::json::parse(r.out)["armse_2d_m"].get<double>();
   };
-  CHECK(walk({}) < 0.1);                                    // m; measured 0.040
+  CHECK(walk({}) < 0.1);                                // m; measured 0.040
   CHECK(walk({"--set", "alignment.seconds=1"}) > 1.0);  // m; measured 3.14
 }
 
 TEST_CASE("bench takes --format and --set as walk does", "[experiments][pyshoe][shared]") {
   TempDir dir;
-  const auto r = run_pdrbench(dir, {"bench", pdr::test::shared_file(kTrial), "--format", "pyshoe-vicon", "--algorithm",
-                                    "PYSHOE", "--set", "stance.detector=labels", "--set", "stance.labels=zv_ared_opt",
-                                    "--seconds", "0.05"});
+  const auto r =
+      run_pdrbench(dir, {"bench", pdr::test::shared_file(kTrial), "--format", "pyshoe-vicon", "--algorithm", "PYSHOE",
+                         "--set", "stance.detector=labels", "--set", "stance.labels=zv_ared_opt", "--seconds", "0.05"});
   INFO("stderr: " << r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -91,10 +94,12 @@ TEST_CASE("bad detector settings and recordings exit 2 naming the variable", "[e
     return run_pdrbench(dir, args);
   };
   require_exit2(walk(good, {"stance.detector=shooe"}),
-                "parameter stance.detector is one of paper, shoe, ared, amvd, mbgtd, vicon, labels, gaitmap, adaptive, got 'shooe'");
+                "parameter stance.detector is one of paper, shoe, ared, amvd, mbgtd, vicon, labels, gaitmap, adaptive, "
+                "got 'shooe'");
   require_exit2(walk(good, {"stance.threshold=-2.75e6"}), "parameter stance.threshold must not be negative");
   require_exit2(walk(good, {"stance.threshold=G_nope_opt"}),
-                "trial.mat: parameter stance.threshold names the recording value 'G_nope_opt', which the recording does not have");
+                "trial.mat: parameter stance.threshold names the recording value 'G_nope_opt', which the recording "
+                "does not have");
   require_exit2(walk(good, {"stance.detector=labels", "stance.labels=zv_vicon_opt"}),
                 "no stance labels 'zv_vicon_opt' (it has: zv_shoe_opt)");
   const pdr::test::MatVar short_labels{"zv_shoe_opt", 1, 399, std::vector<std::int64_t>(399, 1)};
@@ -111,9 +116,11 @@ TEST_CASE("a grid expands into labelled runs", "[experiments][pyshoe][config]") 
   TempDir dir;
   const auto mat = dir.file("trial.mat");
   pdr::test::write_mat(mat, pdr::test::pyshoe_trial(400));
-  const std::string text = "datasets:\n  - kind: files\n    format: pyshoe-vicon\n    config: C33\n    files:\n      - {path: " + mat +
-                           "}\nalgorithms:\n  - label: P\n    id: PYSHOE\n    grid: {stance.threshold: {from: 1e6, to: 1e8, count: 3, scale: log}}\n"
-                           "  - label: Q\n    id: PYSHOE\n    grid: {stance.threshold: [0.5, G_shoe_opt]}\nconfigurations: [C33]\n";
+  const std::string text =
+      "datasets:\n  - kind: files\n    format: pyshoe-vicon\n    config: C33\n    files:\n      - {path: " + mat +
+      "}\nalgorithms:\n  - label: P\n    id: PYSHOE\n    grid: {stance.threshold: {from: 1e6, to: 1e8, count: 3, "
+      "scale: log}}\n"
+      "  - label: Q\n    id: PYSHOE\n    grid: {stance.threshold: [0.5, G_shoe_opt]}\nconfigurations: [C33]\n";
   const auto c = pdr::experiments::parse_sweep_config(text, dir.file("s.yaml"));
   REQUIRE(c.algorithms.size() == 7);  // each entry first at its own setting, then its grid
   CHECK(c.algorithms[0].label == "P[default]");
@@ -123,7 +130,9 @@ TEST_CASE("a grid expands into labelled runs", "[experiments][pyshoe][config]") 
   CHECK(c.algorithms[2].grid_value == "1e+07");
   CHECK(c.algorithms[3].grid_base == "P");
   CHECK(c.algorithms[6].label == "Q[stance.threshold=G_shoe_opt]");
-  const std::string bad = "datasets:\n  - kind: files\n    format: pyshoe-vicon\n    config: C33\n    files:\n      - {path: " + mat +
-                          "}\nalgorithms:\n  - label: P\n    id: PYSHOE\n    grid: {stance.threshold: [1, -2]}\nconfigurations: [C33]\n";
-  CHECK_THROWS_WITH(pdr::experiments::parse_sweep_config(bad, dir.file("b.yaml")), Contains("b.yaml:10") && Contains("must not be negative"));
+  const std::string bad =
+      "datasets:\n  - kind: files\n    format: pyshoe-vicon\n    config: C33\n    files:\n      - {path: " + mat +
+      "}\nalgorithms:\n  - label: P\n    id: PYSHOE\n    grid: {stance.threshold: [1, -2]}\nconfigurations: [C33]\n";
+  CHECK_THROWS_WITH(pdr::experiments::parse_sweep_config(bad, dir.file("b.yaml")),
+                    Contains("b.yaml:10") && Contains("must not be negative"));
 }

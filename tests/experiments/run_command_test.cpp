@@ -42,7 +42,8 @@ TEST_CASE("run: real walks write every output and print Tables III and IV", "[sh
 TEST_CASE("run: an unwritable --out is refused before any work") {
   TempDir dir;
   const auto blocker = dir.write("file", "x");
-  const auto r = run_pdrbench(dir, {"run", std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml", "--out", blocker + "/sub"});
+  const auto r =
+      run_pdrbench(dir, {"run", std::string(PDR_SOURCE_DIR) + "/configs/paper.yaml", "--out", blocker + "/sub"});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("output folder"));
   CHECK(r.out.empty());
@@ -50,13 +51,16 @@ TEST_CASE("run: an unwritable --out is refused before any work") {
 
 TEST_CASE("run: a bad config exits 2 naming file and line") {
   TempDir dir;
-  const auto cfg = dir.write("bad.yaml", "datasets: [{kind: simulated}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C99]\n");
+  const auto cfg =
+      dir.write("bad.yaml", "datasets: [{kind: simulated}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C99]\n");
   const auto r = run_pdrbench(dir, {"run", cfg, "--out", dir.file("out")});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("bad.yaml:3") && Catch::Contains("C99"));
 }
 
-TEST_CASE("run: a user folder (format file, description with a closed-loop truth, sweep) gives every walk's final displacement, EP and ED empty") {
+TEST_CASE(
+    "run: a user folder (format file, description with a closed-loop truth, sweep) gives every walk's final "
+    "displacement, EP and ED empty") {
   // Simulated walks written in a foreign layout: tabs, a packet counter, g and deg/s.
   const pdr::test::TempDir d;
   pdr::datasets::sim::SimulationRequest req;
@@ -75,11 +79,14 @@ TEST_CASE("run: a user folder (format file, description with a closed-loop truth
     d.write("walks/trial0" + std::to_string(i) + "_rf.txt", text);
   }
   d.write("walks/notes_lf.txt", "not matched by the glob\n");
-  d.write("my-format.yaml", "name: my-logger\ndelimiter: \"\\t\"\nheader: true\ntime: {column: PacketCounter, unit: samples}\n"
-                            "nominal_rate: 100  # Hz\naccel: {columns: [Acc_X, Acc_Y, Acc_Z], unit: g, g: 9.80665}\n"
-                            "gyro: {columns: [Gyr_X, Gyr_Y, Gyr_Z], unit: deg/s}\n");
-  d.write("my-walks.yaml", "name: my-walks\nformat: my-format.yaml\nfiles: \"walks/*_rf.txt\"\ntruth: {closed_loop: true}\n");
-  const auto sweep = d.write("sweep.yaml", "datasets: [{description: my-walks.yaml}]\nalgorithms: [{id: 9IEZ}, {id: 15IEZ+ZARU}]\n");
+  d.write("my-format.yaml",
+          "name: my-logger\ndelimiter: \"\\t\"\nheader: true\ntime: {column: PacketCounter, unit: samples}\n"
+          "nominal_rate: 100  # Hz\naccel: {columns: [Acc_X, Acc_Y, Acc_Z], unit: g, g: 9.80665}\n"
+          "gyro: {columns: [Gyr_X, Gyr_Y, Gyr_Z], unit: deg/s}\n");
+  d.write("my-walks.yaml",
+          "name: my-walks\nformat: my-format.yaml\nfiles: \"walks/*_rf.txt\"\ntruth: {closed_loop: true}\n");
+  const auto sweep =
+      d.write("sweep.yaml", "datasets: [{description: my-walks.yaml}]\nalgorithms: [{id: 9IEZ}, {id: 15IEZ+ZARU}]\n");
   const auto r = run_pdrbench(d, {"run", sweep, "--out", d.file("out")});
   INFO("stderr: " << r.err);
   REQUIRE(r.exit_code == 0);
@@ -111,9 +118,12 @@ TEST_CASE("run: a user folder (format file, description with a closed-loop truth
 TEST_CASE("run: a tab-separated file read with the default delimiter names the delimiter it tried") {
   const pdr::test::TempDir d;
   d.write("w.txt", "PacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n0\t0\t0\t1\t0\t0\t0\n");
-  const auto fmt = d.write("f.yaml", "header: true\ntime: {column: PacketCounter, unit: samples}\nnominal_rate: 100  # Hz\n"
-                                     "accel: {columns: [Acc_X, Acc_Y, Acc_Z], unit: g}\ngyro: {columns: [Gyr_X, Gyr_Y, Gyr_Z], unit: deg/s}\n");
+  const auto fmt = d.write(
+      "f.yaml",
+      "header: true\ntime: {column: PacketCounter, unit: samples}\nnominal_rate: 100  # Hz\n"
+      "accel: {columns: [Acc_X, Acc_Y, Acc_Z], unit: g}\ngyro: {columns: [Gyr_X, Gyr_Y, Gyr_Z], unit: deg/s}\n");
   const auto r = run_pdrbench(d, {"walk", d.file("w.txt"), "--format", fmt});
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("header lacks column 'PacketCounter'") && Catch::Contains("one field when split at ','"));
+  CHECK_THAT(r.err,
+             Catch::Contains("header lacks column 'PacketCounter'") && Catch::Contains("one field when split at ','"));
 }

@@ -58,15 +58,17 @@ TEST_CASE("runner: a narrower gyro range clips what the wide one recorded", "[sh
     REQUIRE(narrow.samples[k].b_omega.cwiseAbs().maxCoeff() <= limit * (32768.0 / 32767.0) + 1e-12);
     // Below the limit the value is the wide reading re-quantised: within half an LSB of 250 deg/s.
     if (narrow.samples[k].b_omega.cwiseAbs().maxCoeff() < 0.9 * limit)
-      REQUIRE((narrow.samples[k].b_omega - wide.samples[k].b_omega).cwiseAbs().maxCoeff() <= 0.5 / 131.0 * 3.14159265358979323846 / 180.0 + 1e-12);
+      REQUIRE((narrow.samples[k].b_omega - wide.samples[k].b_omega).cwiseAbs().maxCoeff() <=
+              0.5 / 131.0 * 3.14159265358979323846 / 180.0 + 1e-12);
   }
   CHECK_THROWS_AS(emulate_narrower(file, 1, {3, 0}, {3, 3}), std::invalid_argument);
 }
 
 TEST_CASE("runner: real walks grouped by configuration, results do not depend on threads", "[shared]") {
-  auto c = parse_sweep_config("datasets: [{kind: real, imus: [1, 2]}]\nalgorithms: [{id: 9IEZ}, {id: 15IEZ+ZARU}]\n"
-                              "configurations: [C33, C03]\noutputs: {trajectory_stride: 7}\n",
-                              std::string(PDR_SOURCE_DIR) + "/configs/t.yaml", pdr::test::shared_dir() + "/datasets/iez");
+  auto c = parse_sweep_config(
+      "datasets: [{kind: real, imus: [1, 2]}]\nalgorithms: [{id: 9IEZ}, {id: 15IEZ+ZARU}]\n"
+      "configurations: [C33, C03]\noutputs: {trajectory_stride: 7}\n",
+      std::string(PDR_SOURCE_DIR) + "/configs/t.yaml", pdr::test::shared_dir() + "/datasets/iez");
   const auto refs = list_recordings(c);
   REQUIRE(refs.size() == 4);
   CHECK(pdr::engine::config_code(refs[0].config) == "C33");
@@ -112,8 +114,9 @@ TEST_CASE("runner: a file format's algorithm defaults apply first, the sweep's p
     return run_sweep(c, RunOptions{}).walks.at(0);
   };
   const auto plain = run("  - {id: 9IEZ}\n");
-  const auto listed = run("  - {id: 9IEZ, parameters: {dt: 0.0025, time.use_timestamps: true, alignment.seconds: 2, "
-                          "stance.window_s: 0.1}}\n");
+  const auto listed =
+      run("  - {id: 9IEZ, parameters: {dt: 0.0025, time.use_timestamps: true, alignment.seconds: 2, "
+          "stance.window_s: 0.1}}\n");
   const auto fixed_step = run("  - {id: 9IEZ, parameters: {time.use_timestamps: false}}\n");
   REQUIRE(plain.failure.empty());
   CHECK(plain.EP == listed.EP);
@@ -124,8 +127,8 @@ TEST_CASE("runner: a file format's algorithm defaults apply first, the sweep's p
 
 TEST_CASE("runner: a format's setting an algorithm has no parameter for is named once in the results", "[shared]") {
   const std::string file = pdr::test::shared_file("datasets/xio/short_walk.csv");
-  const auto c = parse_sweep_config("datasets: [{kind: files, name: xio-twice, format: xio, files: [" + file + ", " + file +
-                                        "]}]\nalgorithms: [{id: XIO}, {id: 9IEZ}]\n",
+  const auto c = parse_sweep_config("datasets: [{kind: files, name: xio-twice, format: xio, files: [" + file + ", " +
+                                        file + "]}]\nalgorithms: [{id: XIO}, {id: 9IEZ}]\n",
                                     std::string(PDR_SOURCE_DIR) + "/configs/t.yaml");
   const auto r = run_sweep(c, RunOptions{});
   CHECK(r.provenance.settings_not_applied ==
@@ -139,7 +142,8 @@ namespace {
 std::string fgo_root(const std::filesystem::path& root) {
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root / "fgo");
-  std::ofstream l(root / "fgo" / "imuMeasLeft.csv"), r(root / "fgo" / "imuMeasRight.csv"), gt(root / "fgo" / "positionGt.csv");
+  std::ofstream l(root / "fgo" / "imuMeasLeft.csv"), r(root / "fgo" / "imuMeasRight.csv"),
+      gt(root / "fgo" / "positionGt.csv");
   const char* header = "time_index,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z,is_zero_vel\n";
   l << header;
   r << header;
@@ -153,7 +157,8 @@ std::string fgo_root(const std::filesystem::path& root) {
 }
 }  // namespace
 
-TEST_CASE("runner: a catalog dataset forms its own column, a file that cannot be read fails its walks with the reason") {
+TEST_CASE(
+    "runner: a catalog dataset forms its own column, a file that cannot be read fails its walks with the reason") {
   const auto root = fgo_root(std::filesystem::temp_directory_path() / "pdr_runner_fgo");
   const std::string yaml = "name: t\ndatasets: [{name: fgo}]\nalgorithms: [{id: 9IEZ}]\n";
   const auto c = parse_sweep_config(yaml, "t.yaml", std::nullopt, root);
@@ -171,7 +176,8 @@ TEST_CASE("runner: a catalog dataset forms its own column, a file that cannot be
   CHECK(*left.truth_value("ate_3d_m") == Approx(0.0).margin(1e-9));  // at rest: the truth's point after translation
   const auto& right = r.walks[1];
   CHECK_FALSE(right.ok());
-  CHECK_THAT(right.failure, Catch::Contains("cannot load") && Catch::Contains("imuMeasRight.csv:5") && Catch::Contains("9.8x"));
+  CHECK_THAT(right.failure,
+             Catch::Contains("cannot load") && Catch::Contains("imuMeasRight.csv:5") && Catch::Contains("9.8x"));
   CHECK(right.walk_id == "fgo/imuMeasRight.csv");
   REQUIRE(r.field_datasets.size() == 1);
   CHECK(r.field_datasets[0].published.size() == 2);
@@ -186,7 +192,8 @@ std::string exact(double v) {
 }
 }  // namespace
 
-TEST_CASE("runner: a user's truth file beside each walk scores as the same truth held in memory", "[experiments][catalog]") {
+TEST_CASE("runner: a user's truth file beside each walk scores as the same truth held in memory",
+          "[experiments][catalog]") {
   // A user's folder in a foreign layout: ';'-separated, time in ms, g and deg/s, the truth in mm
   // with its own clock starting at the first IMU sample (time_offset).
   namespace sim = pdr::datasets::sim;
@@ -202,17 +209,21 @@ TEST_CASE("runner: a user's truth file beside each walk scores as the same truth
     imu += "\n";
   }
   for (std::size_t k = 0; k < walk.truth.t_s.size(); ++k)
-    gt += exact(walk.truth.t_s[k] * 1e3) + ";" + exact(walk.truth.n_pos[k].x() * 1e3) + ";" + exact(walk.truth.n_pos[k].y() * 1e3) +
-          ";" + exact(walk.truth.n_pos[k].z() * 1e3) + "\n";
+    gt += exact(walk.truth.t_s[k] * 1e3) + ";" + exact(walk.truth.n_pos[k].x() * 1e3) + ";" +
+          exact(walk.truth.n_pos[k].y() * 1e3) + ";" + exact(walk.truth.n_pos[k].z() * 1e3) + "\n";
   const auto file = dir.write("walk_01.csv", imu);
   dir.write("walk_01_gt.csv", gt);
-  dir.write("logger.yaml", "delimiter: \";\"\nheader: true\ntime: {column: ms, unit: ms}\n"
-                           "accel: {columns: [ax, ay, az], unit: g, g: 9.81}\ngyro: {columns: [gx, gy, gz], unit: deg/s}\n"
-                           "nominal_rate: 100 # Hz\n");
-  dir.write("mine.yaml", "name: mine\nformat: logger.yaml\nfiles: \"walk_??.csv\"\ntruth:\n  kind: trajectory\n  file:\n"
-                         "    path: \"{name}_gt.csv\"\n    delimiter: \";\"\n    columns: {t: time, x: X, y: Y, z: Z}\n"
-                         "    time_unit: ms\n    time_offset: " + exact(rec.samples.front().t_s) + " # s\n"
-                         "    position_unit: mm\n    frame: simulator's navigation frame, z up\n");
+  dir.write("logger.yaml",
+            "delimiter: \";\"\nheader: true\ntime: {column: ms, unit: ms}\n"
+            "accel: {columns: [ax, ay, az], unit: g, g: 9.81}\ngyro: {columns: [gx, gy, gz], unit: deg/s}\n"
+            "nominal_rate: 100 # Hz\n");
+  dir.write("mine.yaml",
+            "name: mine\nformat: logger.yaml\nfiles: \"walk_??.csv\"\ntruth:\n  kind: trajectory\n  file:\n"
+            "    path: \"{name}_gt.csv\"\n    delimiter: \";\"\n    columns: {t: time, x: X, y: Y, z: Z}\n"
+            "    time_unit: ms\n    time_offset: " +
+                exact(rec.samples.front().t_s) +
+                " # s\n"
+                "    position_unit: mm\n    frame: simulator's navigation frame, z up\n");
   const auto sweep = dir.write("sweep.yaml", "datasets: [{description: mine.yaml}]\nalgorithms: [{id: 15IEZ+ZARU}]\n");
   const auto r = run_sweep(load_sweep_config(sweep), RunOptions{});
   REQUIRE(r.walks.size() == 1);

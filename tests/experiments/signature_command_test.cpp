@@ -15,9 +15,9 @@ TEST_CASE("signature: a real walk beside simulated ones, table and JSON", "[shar
   TempDir dir;
   REQUIRE(run_pdrbench(dir, {"simulate", "-c", "C33", "-n", "3", "--seed", "1", "-o", dir.file("sim")}).exit_code == 0);
   const std::string real = pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv");
-  const auto r = run_pdrbench(dir, {"signature", real, "--vs", dir.file("sim/conf-3333-sim1-01.csv"),
-                                    dir.file("sim/conf-3333-sim1-02.csv"), dir.file("sim/conf-3333-sim1-03.csv"),
-                                    "--json", dir.file("sig.json")});
+  const auto r = run_pdrbench(
+      dir, {"signature", real, "--vs", dir.file("sim/conf-3333-sim1-01.csv"), dir.file("sim/conf-3333-sim1-02.csv"),
+            dir.file("sim/conf-3333-sim1-03.csv"), "--json", dir.file("sig.json")});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("stance_fraction") && Catch::Contains("--vs median"));
@@ -38,10 +38,11 @@ TEST_CASE("signature --by-config: each configuration's medians against the first
   TempDir dir;
   for (const std::string c : {"C03", "C30"})
     REQUIRE(run_pdrbench(dir, {"simulate", "-c", c, "-n", "2", "--seed", "1", "-o", dir.file("sim")}).exit_code == 0);
-  const auto r = run_pdrbench(dir, {"signature", pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv"),
-                                    "--vs", dir.file("sim/conf-0303-sim1-01.csv"), dir.file("sim/conf-0303-sim1-02.csv"),
-                                    dir.file("sim/conf-3030-sim1-01.csv"), dir.file("sim/conf-3030-sim1-02.csv"),
-                                    "--by-config", "--json", dir.file("sig.json")});
+  const auto r =
+      run_pdrbench(dir, {"signature", pdr::test::shared_file("datasets/iez/conf-3333-coleta04-02-06-21-5ds_03.csv"),
+                         "--vs", dir.file("sim/conf-0303-sim1-01.csv"), dir.file("sim/conf-0303-sim1-02.csv"),
+                         dir.file("sim/conf-3030-sim1-01.csv"), dir.file("sim/conf-3030-sim1-02.csv"), "--by-config",
+                         "--json", dir.file("sig.json")});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("configuration medians outside the FILES range (2 configurations)"));

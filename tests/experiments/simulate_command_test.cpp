@@ -12,7 +12,8 @@ using pdr::test::TempDir;
 
 TEST_CASE("simulate: named prototype files with their truth, read back by walk") {
   TempDir dir;
-  const auto r = run_pdrbench(dir, {"simulate", "--config", "C30", "--walks", "2", "--seed", "7", "--out", dir.file("sim")});
+  const auto r =
+      run_pdrbench(dir, {"simulate", "--config", "C30", "--walks", "2", "--seed", "7", "--out", dir.file("sim")});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   for (const std::string n : {"01", "02"}) {
@@ -28,7 +29,7 @@ TEST_CASE("simulate: named prototype files with their truth, read back by walk")
     INFO(w.err);
     REQUIRE(w.exit_code == 0);
     const auto j = nlohmann::json::parse(w.out);
-    CHECK(j["config"] == "C30");  // from the file name
+    CHECK(j["config"] == "C30");                 // from the file name
     CHECK(j["clipped"]["gyro"].get<int>() > 0);  // +-250 deg/s clips the toe-off, as on the real walks
     CHECK(std::abs(j["ED"].get<double>()) < 0.5);
   }

@@ -21,7 +21,8 @@ double figure(const experiments::TruthFigures& f, const std::string& key) {
 }
 }  // namespace
 
-TEST_CASE("Trajectory truth: a mirrored (left-handed) truth is compared after negating its y", "[experiments][truth_report]") {
+TEST_CASE("Trajectory truth: a mirrored (left-handed) truth is compared after negating its y",
+          "[experiments][truth_report]") {
   auto rec = recording(50, 100.0);
   engine::RunResult run;
   datasets::TrajectoryTruth t;
@@ -43,7 +44,8 @@ TEST_CASE("Trajectory truth: a mirrored (left-handed) truth is compared after ne
   CHECK(figure(experiments::truth_figures(rec, run), "ate_2d_m") > 0.05);
 }
 
-TEST_CASE("The estimate in the truth's frame: the metrics' own alignment, the mirror applied", "[experiments][truth_report]") {
+TEST_CASE("The estimate in the truth's frame: the metrics' own alignment, the mirror applied",
+          "[experiments][truth_report]") {
   auto rec = recording(400, 100.0);  // beyond PyShoe's fallback index of 300 samples
   engine::RunResult run;
   datasets::TrajectoryTruth t;

@@ -17,7 +17,8 @@ TEST_CASE("walk --format gaitmap prints the trajectory truth figures, --trajecto
   TempDir d;
   const auto imu = pdr::test::shared_file("datasets/gaitmap/imu_sample.csv");
   const auto out = d.file("t.csv");
-  const auto r = run_pdrbench(d, {"walk", imu, "--format", "gaitmap", "--imu", "2", "--algorithm", "15IEZ+ZARU", "--trajectory", out});
+  const auto r = run_pdrbench(
+      d, {"walk", imu, "--format", "gaitmap", "--imu", "2", "--algorithm", "15IEZ+ZARU", "--trajectory", out});
   INFO("stderr: " << r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -44,30 +45,33 @@ TEST_CASE("walk --format gaitmap prints the trajectory truth figures, --trajecto
 
 TEST_CASE("walk --format gdin prints the footstep figures, a missing footstep file is exit 2", "[shared]") {
   TempDir d;
-  const auto r = run_pdrbench(d, {"walk", pdr::test::shared_file("datasets/gdin/SensorConnectData_31.csv"), "--format", "gdin",
-                                  "--algorithm", "15IEZ+ZARU"});
+  const auto r = run_pdrbench(d, {"walk", pdr::test::shared_file("datasets/gdin/SensorConnectData_31.csv"), "--format",
+                                  "gdin", "--algorithm", "15IEZ+ZARU"});
   REQUIRE(r.exit_code == 0);
   const auto g = nlohmann::json::parse(r.out).at("ground_truth");
   CHECK(g.at("kind") == "footsteps");
   CHECK(g.at("strides_expected") == 33);
   CHECK(g.at("strides_matched") == 33);
   CHECK(g.at("footstep_error_mean_m").get<double>() < 1.0);  // the owners' PyShoe+LSTM: 0.3122 m
-  const auto copy = d.write("SensorConnectData_31.csv", "Time,d:scaledAccelX,d:scaledAccelY,d:scaledAccelZ,d:scaledGyroX,"
-                                                        "d:scaledGyroY,d:scaledGyroZ\n0,0,0,-1,0,0,0\n");
+  const auto copy = d.write("SensorConnectData_31.csv",
+                            "Time,d:scaledAccelX,d:scaledAccelY,d:scaledAccelZ,d:scaledGyroX,"
+                            "d:scaledGyroY,d:scaledGyroZ\n0,0,0,-1,0,0,0\n");
   const auto bad = run_pdrbench(d, {"walk", copy, "--format", "gdin"});
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("SensorConnectData_31.gcp.csv does not exist"));
 }
 
-TEST_CASE("walk: D_T is --true-length, else the recording's own track, else none: EP and ED null with the reason", "[pyshoe]") {
+TEST_CASE("walk: D_T is --true-length, else the recording's own track, else none: EP and ED null with the reason",
+          "[pyshoe]") {
   TempDir d;
   // A PyShoe trial whose VICON track runs 3 m along x, then 4 m along y: a 7 m horizontal path.
   const std::size_t n = 401;
   auto vars = pdr::test::pyshoe_trial(n);
-  auto& gt = std::get<std::vector<double>>(std::find_if(vars.begin(), vars.end(), [](const auto& v) { return v.name == "gt"; })->values);
+  auto& gt = std::get<std::vector<double>>(
+      std::find_if(vars.begin(), vars.end(), [](const auto& v) { return v.name == "gt"; })->values);
   for (std::size_t k = 0; k < n; ++k) {
     gt[k] = 3.0 * static_cast<double>(std::min<std::size_t>(k, 200)) / 200.0;  // x, column-major
-    gt[n + k] = k > 200 ? 4.0 * static_cast<double>(k - 200) / 200.0 : 0.0;      // y
+    gt[n + k] = k > 200 ? 4.0 * static_cast<double>(k - 200) / 200.0 : 0.0;    // y
   }
   const auto mat = d.file("track.mat");
   pdr::test::write_mat(mat, vars);
@@ -94,7 +98,8 @@ TEST_CASE("walk: D_T is --true-length, else the recording's own track, else none
   CHECK_THAT(j.at("EP_ED_missing").get<std::string>(), Catch::Contains("no walk length"));
   CHECK(j.at("ground_truth").at("from") == "none");
   // A description says the file's length: walk takes it, and says where it came from.
-  const auto desc = d.write("mine.yaml", "name: mine\nformat: si\nfiles: rest*.csv\ntruth: {closed_loop: true, length_m: 20}  # m\n");
+  const auto desc =
+      d.write("mine.yaml", "name: mine\nformat: si\nfiles: rest*.csv\ntruth: {closed_loop: true, length_m: 20}  # m\n");
   const auto with = run_pdrbench(d, {"walk", d.file("rest.csv"), "--dataset", desc, "--algorithm", "PYSHOE"});
   INFO("stderr: " << with.err);
   REQUIRE(with.exit_code == 0);

@@ -39,9 +39,9 @@ TEST_CASE("walk configuration: the parameter file, then the format's settings, t
   const std::string params = std::string(PDR_SOURCE_DIR) + "/configs/algorithms.yaml";
   auto b = experiments::make_algorithm_or_throw("9IEZ");
   experiments::configure_walk_algorithm(*b, &f, params, {});
-  CHECK(parameter(*b, "dt") == 0.0025);  // the format's step over the file's 0.01 s
+  CHECK(parameter(*b, "dt") == 0.0025);            // the format's step over the file's 0.01 s
   CHECK(parameter(*b, "ekf.sigma_zupt") == 0.01);  // the file's other values stay
-  for (const char* id : {"XIO", "PYSHOE"}) {  // common dt 0.01, PYSHOE's own section dt 0.005
+  for (const char* id : {"XIO", "PYSHOE"}) {       // common dt 0.01, PYSHOE's own section dt 0.005
     INFO(id);
     auto c = experiments::make_algorithm_or_throw(id);
     experiments::configure_walk_algorithm(*c, &f, params, {});
@@ -63,7 +63,7 @@ TEST_CASE("walk record: the metrics walk prints, format null for arrays", "[expe
   CHECK(j["config"].is_null());
   CHECK(j["samples"] == 600);
   CHECK(j["stationary_samples"] == 600);  // at rest throughout
-  CHECK(j["EP"].is_null());  // no walk length: none assumed
+  CHECK(j["EP"].is_null());               // no walk length: none assumed
   auto known = rec;
   known.true_length_m = 22.1;
   const auto k = experiments::run_walk(*a, known, "rest.csv", "").record;
@@ -107,7 +107,8 @@ TEST_CASE("walk: time_steps reports the policy the algorithm applies (XIO keeps 
   CHECK_THAT(xio.warnings[0], Catch::EndsWith("1 time steps backwards; policy keep"));
 }
 
-TEST_CASE("walk configuration: a setting an algorithm has no parameter for is named, never dropped", "[experiments][walk]") {
+TEST_CASE("walk configuration: a setting an algorithm has no parameter for is named, never dropped",
+          "[experiments][walk]") {
   const auto xio = datasets::xio_format();  // dt, time.use_timestamps, alignment.seconds, stance.window_s
   auto paper = experiments::make_algorithm_or_throw("15IEZ+ZARU");
   CHECK(experiments::configure_walk_algorithm(*paper, &xio, "", {}).empty());  // declares all four
@@ -118,7 +119,8 @@ TEST_CASE("walk configuration: a setting an algorithm has no parameter for is na
   const std::string params = std::string(PDR_SOURCE_DIR) + "/configs/algorithms.yaml";
   const auto from_file = experiments::configure_walk_algorithm(*x, nullptr, params, {});
   REQUIRE_FALSE(from_file.empty());  // the file's common keys XIO lacks, each with its line
-  for (const auto& n : from_file) CHECK_THAT(n, Catch::Contains("configs/algorithms.yaml:") && Catch::Contains("not applied: XIO"));
+  for (const auto& n : from_file)
+    CHECK_THAT(n, Catch::Contains("configs/algorithms.yaml:") && Catch::Contains("not applied: XIO"));
   // walk's record and warnings carry them
   const auto w = experiments::run_walk(*x, at_rest(600), "rest.csv", "xio", "", notes);
   CHECK(w.record["settings_not_applied"] == nlohmann::json(notes));
@@ -147,7 +149,8 @@ struct FactsReader : engine::Algorithm {
 };
 }  // namespace
 
-TEST_CASE("walk: a new algorithm gets the recording's step, timestamps and alignment without declaring them", "[experiments][walk]") {
+TEST_CASE("walk: a new algorithm gets the recording's step, timestamps and alignment without declaring them",
+          "[experiments][walk]") {
   auto f = datasets::xio_format();
   f.algorithm_settings.pop_back();  // stance.window_s: a detector key, not a fact of the recording
   FactsReader a;

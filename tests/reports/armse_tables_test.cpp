@@ -32,7 +32,8 @@ SweepResults grid_sweep(const std::string& best_by) {
   SweepResults r;
   if (!best_by.empty()) r.grid_best_by["G"] = best_by;
   // Rounded to mm the three 2-D figures tie (32 mm): PyShoe's rounded rule would take the last.
-  r.walks = {grid_run("t1", "1e6", 0.03240, 0.050), grid_run("t1", "1e7", 0.03210, 0.060), grid_run("t1", "1e8", 0.03249, 0.040)};
+  r.walks = {grid_run("t1", "1e6", 0.03240, 0.050), grid_run("t1", "1e7", 0.03210, 0.060),
+             grid_run("t1", "1e8", 0.03249, 0.040)};
   r.walks[0].truth = {{"ate_2d_m", 0.2}};
   r.walks[1].truth = {{"ate_2d_m", 0.1}};
   r.walks[2].truth = {{"ate_2d_m", 0.3}};
@@ -54,7 +55,8 @@ WalkRecord run(const std::string& base, const std::string& value, const std::str
 }
 }  // namespace
 
-TEST_CASE("armse table: mean and median per entry, a NaN ARMSE is counted as failed, not averaged", "[reports][armse]") {
+TEST_CASE("armse table: mean and median per entry, a NaN ARMSE is counted as failed, not averaged",
+          "[reports][armse]") {
   SweepResults r;
   r.walks = {trial("P", "a", 0.010, 0.020), trial("P", "b", 0.030, 0.040), trial("P", "c", 0.050, 0.060),
              trial("P", "d", std::nan(""), 0.1)};
@@ -129,14 +131,19 @@ TEST_CASE("threshold search: one value for all recordings, tuned per recording, 
   CHECK_THAT(md, Catch::Contains("| P/shoe | t2 | 1e8 | armse_2d | 50.000 mm |"));
   // leave t1 out: chosen on t2, 1e8, scores 51 on t1; leave t2 out: 1e6, 75 on t2: mean 63.
   // No default run: (i) "-"; one dataset: leave one dataset out "-".
-  CHECK_THAT(md, Catch::Contains("| P/shoe | armse_2d | 2 | - | 1e7 | 45.000 mm | 63.000 mm | - | 40.000 mm | 40.000 mm |"));
+  CHECK_THAT(
+      md, Catch::Contains("| P/shoe | armse_2d | 2 | - | 1e7 | 45.000 mm | 63.000 mm | - | 40.000 mm | 40.000 mm |"));
   // ared: leave t1 out chooses 0.2 on t2, which failed on t1; leave t2 out chooses 0.1 (70 on t2)
-  CHECK_THAT(md, Catch::Contains("| P/ared | armse_2d | 2 | - | 0.1 | 55.000 mm | 70.000 mm (1 failed) | - | 20.500 mm | 20.500 mm |"));
+  CHECK_THAT(md,
+             Catch::Contains(
+                 "| P/ared | armse_2d | 2 | - | 0.1 | 55.000 mm | 70.000 mm (1 failed) | - | 20.500 mm | 20.500 mm |"));
   // over both entries: t1 min(30, 40) = 30, t2 min(50, 1) = 1
-  CHECK_THAT(md, Catch::Contains("| PYSHOE, best entry per recording | armse_2d | 2 | | | | | | 15.500 mm | 15.500 mm |"));
+  CHECK_THAT(md,
+             Catch::Contains("| PYSHOE, best entry per recording | armse_2d | 2 | | | | | | 15.500 mm | 15.500 mm |"));
 }
 
-TEST_CASE("protocols: default, best single, leave one recording / dataset out, oracle, worked by hand", "[reports][armse]") {
+TEST_CASE("protocols: default, best single, leave one recording / dataset out, oracle, worked by hand",
+          "[reports][armse]") {
   // ARMSE 2D [m]   a1 (A)  a2 (A)  b1 (B)
   //   v1           0.020   0.010   0.100   sum 0.130: the best single value, mean 43.333 mm
   //   v2           0.030   0.200   0.030   sum 0.260
@@ -160,20 +167,23 @@ TEST_CASE("protocols: default, best single, leave one recording / dataset out, o
   }
   const auto md = grid_best_markdown(r);
   INFO(md);
-  CHECK_THAT(md, Catch::Contains("| G | armse_2d | 3 | 50.000 mm | v1 | 43.333 mm | 106.667 mm | 110.000 mm | 20.000 mm | 20.000 mm |"));
+  CHECK_THAT(
+      md, Catch::Contains(
+              "| G | armse_2d | 3 | 50.000 mm | v1 | 43.333 mm | 106.667 mm | 110.000 mm | 20.000 mm | 20.000 mm |"));
   CHECK_THAT(md, Catch::Contains("| G | a2 | v1 | armse_2d | 10.000 mm |"));  // the default run is no grid value
   // a failed default run is counted, not averaged
   r.walks[0].failure = "diverged";
   CHECK_THAT(grid_best_markdown(r), Catch::Contains("| G | armse_2d | 3 | 50.000 mm (1 failed) | v1 |"));
 }
 
-TEST_CASE("choose_grid_value: smallest sum over the chosen recordings, complete values only, ties to the later", "[reports][armse]") {
+TEST_CASE("choose_grid_value: smallest sum over the chosen recordings, complete values only, ties to the later",
+          "[reports][armse]") {
   const double nan = std::nan("");
   const std::vector<std::vector<double>> f{{1.0, 2.0, nan}, {2.0, 1.0, 5.0}, {0.5, 2.5, 1.0}};
-  CHECK(choose_grid_value(f, {0, 1}) == 2);   // sums 3, 3, 3: the last
+  CHECK(choose_grid_value(f, {0, 1}) == 2);  // sums 3, 3, 3: the last
   CHECK(choose_grid_value(f, {0}) == 2);
   CHECK(choose_grid_value(f, {1}) == 1);
-  CHECK(choose_grid_value(f, {1, 2}) == 2);   // value 0 lacks recording 2
+  CHECK(choose_grid_value(f, {1, 2}) == 2);  // value 0 lacks recording 2
   CHECK(choose_grid_value({{nan}}, {0}) == -1);
   CHECK(choose_grid_value(f, {}) == -1);
 }

@@ -109,7 +109,8 @@ TEST_CASE("figures: at least 16 algorithms get colours apart by more than 20 CIE
     }
   CHECK(closest > 20.0);
   // And a 16-algorithm figure draws 16 colours.
-  const auto figs = make_figures(one_dataset(16, "closed_loop", "final_displacement_3d_m", [](std::size_t) { return 1.0; }));
+  const auto figs =
+      make_figures(one_dataset(16, "closed_loop", "final_displacement_3d_m", [](std::size_t) { return 1.0; }));
   const auto& svg = named(figs, "trajectory_d.svg").svg;
   std::set<std::string> strokes;
   for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) {
@@ -120,11 +121,12 @@ TEST_CASE("figures: at least 16 algorithms get colours apart by more than 20 CIE
 }
 
 TEST_CASE("figures: a listed-files loop gets its trajectory figure with start, end and displacement, and a box plot") {
-  const auto r = one_dataset(2, "closed_loop", "final_displacement_3d_m", [](std::size_t a) { return 0.1 + 0.1 * double(a); });
+  const auto r =
+      one_dataset(2, "closed_loop", "final_displacement_3d_m", [](std::size_t a) { return 0.1 + 0.1 * double(a); });
   const auto figs = make_figures(r);
   REQUIRE(figs.size() == 2);  // no paper column: no Figs. 4-13
   const auto& traj = named(figs, "trajectory_d.svg");
-  CHECK(count(traj.svg, "<polyline") == 2);  // the first walk, each algorithm
+  CHECK(count(traj.svg, "<polyline") == 2);         // the first walk, each algorithm
   CHECK(count(traj.svg, "stroke-dasharray") == 2);  // end to start, per algorithm
   CHECK(count(traj.svg, "<circle") == 2);
   CHECK_THAT(traj.caption, Catch::Contains("final displacement"));
@@ -133,12 +135,14 @@ TEST_CASE("figures: a listed-files loop gets its trajectory figure with start, e
 
 TEST_CASE("figures: a box plot whose values spread over more than a decade has a log axis, else a linear one") {
   // Values 0.01-1.2 m (a decade and more): log; 0.5-1.2 m: linear.
-  const auto wide = make_figures(one_dataset(3, "trajectory", "ate_2d_m", [](std::size_t a) { return std::pow(10.0, double(a) - 2.0); }));
+  const auto wide = make_figures(
+      one_dataset(3, "trajectory", "ate_2d_m", [](std::size_t a) { return std::pow(10.0, double(a) - 2.0); }));
   const auto& log_box = named(wide, "box_d_ate_2d_m.svg");
   CHECK_THAT(log_box.svg, Catch::Contains("ate_2d_m (log scale)"));
   CHECK_THAT(log_box.caption, Catch::Contains("log axis"));
   for (const auto* tick : {">0.01<", ">0.1<", ">1<"}) CHECK_THAT(log_box.svg, Catch::Contains(tick));
-  const auto narrow = make_figures(one_dataset(3, "trajectory", "ate_2d_m", [](std::size_t a) { return 0.5 + 0.25 * double(a); }));
+  const auto narrow =
+      make_figures(one_dataset(3, "trajectory", "ate_2d_m", [](std::size_t a) { return 0.5 + 0.25 * double(a); }));
   CHECK_THAT(named(narrow, "box_d_ate_2d_m.svg").svg, !Catch::Contains("log scale"));
   // A zero cannot sit on a log axis: linear, whatever the spread.
   const auto zero = make_figures(one_dataset(3, "trajectory", "ate_2d_m", [](std::size_t a) { return double(a); }));

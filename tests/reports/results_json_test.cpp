@@ -50,7 +50,7 @@ TEST_CASE("results.json: walks, options and provenance read back exactly") {
   CHECK(back.provenance.seeds == r.provenance.seeds);
   CHECK(back.provenance.settings_not_applied == r.provenance.settings_not_applied);
   CHECK(back.grid_best_by == r.grid_best_by);  // merge and check rebuild the best-value table by it
-  CHECK(back.walks[0].trajectory.empty());  // paths are not in results.json
+  CHECK(back.walks[0].trajectory.empty());     // paths are not in results.json
   // the same records serialise to the same bytes (what merge relies on)
   CHECK(nlohmann::json::parse(results_to_json(back))["walks"].dump() == nlohmann::json::parse(text)["walks"].dump());
 }

@@ -57,7 +57,8 @@ TEST_CASE("tables: per-cell statistics and markdown escaping") {
   CHECK_THAT(md, Catch::Contains("Table III") && Catch::Contains("Table IV") && Catch::Contains("| 10/10 |"));
   TextTable t{"t", {"a|b"}, {{"x"}}, {}};
   CHECK_THAT(to_markdown(t), Catch::Contains("a\\|b"));
-  CHECK_THAT(to_html(TextTable{"<t>", {"h"}, {{"x&y"}}, {}}), Catch::Contains("&lt;t&gt;") && Catch::Contains("x&amp;y"));
+  CHECK_THAT(to_html(TextTable{"<t>", {"h"}, {{"x&y"}}, {}}),
+             Catch::Contains("&lt;t&gt;") && Catch::Contains("x&amp;y"));
 }
 
 TEST_CASE("tables: the config's named pairs are listed with their verdict") {
@@ -75,7 +76,9 @@ TEST_CASE("tables: the config's named pairs are listed with their verdict") {
   t.welch->p = 0.001;
   t.p_holm = 0.002;
   r.comparisons.push_back(t);
-  CHECK_THAT(pairs_paragraph(r), Catch::Contains("- 9IEZ@C00 vs 9IEZ@C33, EP: 0.03000 vs 0.01000, Welch p = 0.0010, Holm 0.0020: different"));
+  CHECK_THAT(
+      pairs_paragraph(r),
+      Catch::Contains("- 9IEZ@C00 vs 9IEZ@C33, EP: 0.03000 vs 0.01000, Welch p = 0.0010, Holm 0.0020: different"));
   r.comparisons[0].p_holm = 0.2;
   CHECK_THAT(pairs_paragraph(r), Catch::Contains("not significantly different"));
 }
@@ -85,7 +88,8 @@ TEST_CASE("tables: a catalog dataset gets its own table, the owners' per-file fi
   r.algorithms = {{"A", "9IEZ", {}}, {"B", "9IEZ+MAD", {}}};
   r.configurations = {"d"};
   FieldDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "footsteps", {}};
-  d.published.push_back({"footstep_error_mean_m", std::nullopt, {{"a.csv", 1.0}, {"b.csv", 3.0}, {"z.csv", 9.0}}, "theirs", "log"});
+  d.published.push_back(
+      {"footstep_error_mean_m", std::nullopt, {{"a.csv", 1.0}, {"b.csv", 3.0}, {"z.csv", 9.0}}, "theirs", "log"});
   r.field_datasets = {d};
   const std::vector<std::pair<std::string, double>> values{{"a.csv", 0.5}, {"b.csv", 1.5}, {"c.csv", 10.0}};
   for (const auto& alg : {"A", "B"})
@@ -95,7 +99,9 @@ TEST_CASE("tables: a catalog dataset gets its own table, the owners' per-file fi
       w.config = "d";
       w.dataset = "d";
       w.walk = file;
-      w.truth = {{"footstep_error_mean_m", std::string(alg) == "A" ? v : 2 * v}, {"strides_found", 3}, {"strides_expected", 3}};
+      w.truth = {{"footstep_error_mean_m", std::string(alg) == "A" ? v : 2 * v},
+                 {"strides_found", 3},
+                 {"strides_expected", 3}};
       r.walks.push_back(w);
     }
   CHECK(paper_columns(r).empty());
@@ -151,7 +157,8 @@ SweepResults summary_fixture() {
 }
 }  // namespace
 
-TEST_CASE("tables: the summary puts each dataset's headline figure per algorithm, the best in bold, the owners' beside") {
+TEST_CASE(
+    "tables: the summary puts each dataset's headline figure per algorithm, the best in bold, the owners' beside") {
   const auto r = summary_fixture();
   CHECK(headline_metric(r, "C00") == "EP");
   CHECK(headline_metric(r, "d") == "ate_2d_m");  // the owners' published figure
@@ -204,7 +211,8 @@ TEST_CASE("tables: the Welch tables follow the means and are left out past kWelc
   r.statistics.welch_tables = true;
   CHECK_THAT(with_tests(kWelchTableRows + 1), Catch::Contains("Welch's t-tests on EP"));
   r.statistics.welch_tables = false;
-  CHECK_THAT(with_tests(1), !Catch::Contains("Welch's t-tests on EP") && Catch::Contains("statistics.welch_tables: false"));
+  CHECK_THAT(with_tests(1),
+             !Catch::Contains("Welch's t-tests on EP") && Catch::Contains("statistics.welch_tables: false"));
 }
 
 TEST_CASE("tables: the settings no algorithm applied are listed before the tables") {
@@ -218,17 +226,17 @@ TEST_CASE("tables: the settings no algorithm applied are listed before the table
 }
 
 TEST_CASE("tables: setting notes grouped by key and by the algorithms that lack it") {
-  const std::vector<std::string> notes{
-      "format fgo: alignment.seconds = 1 not applied: PYSHOE has no such parameter",
-      "format fgo: alignment.seconds = 1 not applied: XIO has no such parameter",
-      "format xio: alignment.seconds = 2 not applied: PYSHOE has no such parameter",
-      "format xio: alignment.seconds = 2 not applied: XIO has no such parameter",
-      "format xio: stance.window_s = 0.1 not applied: XIO has no such parameter",
-      "parameter file p.yaml:3: gravity = 9.8 not applied: XIO has no such parameter",
-      "something else"};
+  const std::vector<std::string> notes{"format fgo: alignment.seconds = 1 not applied: PYSHOE has no such parameter",
+                                       "format fgo: alignment.seconds = 1 not applied: XIO has no such parameter",
+                                       "format xio: alignment.seconds = 2 not applied: PYSHOE has no such parameter",
+                                       "format xio: alignment.seconds = 2 not applied: XIO has no such parameter",
+                                       "format xio: stance.window_s = 0.1 not applied: XIO has no such parameter",
+                                       "parameter file p.yaml:3: gravity = 9.8 not applied: XIO has no such parameter",
+                                       "something else"};
   CHECK(grouped_setting_notes(notes) ==
-        std::vector<std::string>{"something else",
-                                 "alignment.seconds: not applied to PYSHOE, XIO (format fgo 1; format xio 2): no such parameter",
-                                 "gravity: not applied to XIO (parameter file p.yaml:3 9.8): no such parameter",
-                                 "stance.window_s: not applied to XIO (format xio 0.1): no such parameter"});
+        std::vector<std::string>{
+            "something else",
+            "alignment.seconds: not applied to PYSHOE, XIO (format fgo 1; format xio 2): no such parameter",
+            "gravity: not applied to XIO (parameter file p.yaml:3 9.8): no such parameter",
+            "stance.window_s: not applied to XIO (format xio 0.1): no such parameter"});
 }

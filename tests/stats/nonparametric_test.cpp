@@ -39,18 +39,22 @@ TEST_CASE("Mann-Whitney U agrees with R on the wilcox.test example (ties in b) a
 TEST_CASE("Mann-Whitney U agrees with R with ties and with U at its centre", "[mannwhitney]") {
   const std::vector<double> a{1, 2, 2, 3, 3, 3, 4, 5}, b{3, 3, 4, 4, 5, 6, 6, 7, 8};
   check_against_r(a, b, 10.5, 0.014427449381404623);
-  check_against_r(b, a, 61.5, 0.014427449381404623);  // U_b = n_a n_b - U_a, same p
+  check_against_r(b, a, 61.5, 0.014427449381404623);       // U_b = n_a n_b - U_a, same p
   check_against_r({1.0, 3.0}, {2.0, 4.0, 0.0}, 3.0, 1.0);  // U = n_a n_b / 2: no correction, p = 1
-  check_against_r({1.0}, {2.0}, 0.0, 1.0);               // |z| below the continuity correction
+  check_against_r({1.0}, {2.0}, 0.0, 1.0);                 // |z| below the continuity correction
 }
 
 TEST_CASE("Mann-Whitney U rejects empty, identical and non-finite samples", "[mannwhitney]") {
-  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{}, std::vector<double>{1.0}), Catch::Contains("first sample is empty"));
-  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{1.0}, std::vector<double>{}), Catch::Contains("second sample is empty"));
+  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{}, std::vector<double>{1.0}),
+                    Catch::Contains("first sample is empty"));
+  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{1.0}, std::vector<double>{}),
+                    Catch::Contains("second sample is empty"));
   // All values tied: the variance of U is zero (R returns p = NaN).
-  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{2.0, 2.0}, std::vector<double>{2.0}), Catch::Contains("identical"));
+  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{2.0, 2.0}, std::vector<double>{2.0}),
+                    Catch::Contains("identical"));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{1.0, nan}, std::vector<double>{1.0}), Catch::Contains("not finite"));
+  CHECK_THROWS_WITH(mann_whitney_u(std::vector<double>{1.0, nan}, std::vector<double>{1.0}),
+                    Catch::Contains("not finite"));
 }
 
 // Signed-rank test, R's wilcox.test(a, b, paired = TRUE) (defaults: exact for n < 50 without ties
@@ -112,9 +116,12 @@ TEST_CASE("Wilcoxon signed-rank: normal approximation as R with ties, zeros or n
 }
 
 TEST_CASE("Wilcoxon signed-rank rejects unequal lengths, all-zero differences and non-finite values", "[wilcoxon]") {
-  CHECK_THROWS_WITH(wilcoxon_signed_rank(std::vector<double>{1.0, 2.0}, std::vector<double>{1.0}), Catch::Contains("length"));
+  CHECK_THROWS_WITH(wilcoxon_signed_rank(std::vector<double>{1.0, 2.0}, std::vector<double>{1.0}),
+                    Catch::Contains("length"));
   // R: V = 0, p-value = NA ("cannot compute exact p-value with zeroes").
-  CHECK_THROWS_WITH(wilcoxon_signed_rank(std::vector<double>{1.0, 2.0}, std::vector<double>{1.0, 2.0}), Catch::Contains("zero"));
+  CHECK_THROWS_WITH(wilcoxon_signed_rank(std::vector<double>{1.0, 2.0}, std::vector<double>{1.0, 2.0}),
+                    Catch::Contains("zero"));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(wilcoxon_signed_rank(std::vector<double>{1.0, nan}, std::vector<double>{1.0, 2.0}), Catch::Contains("not finite"));
+  CHECK_THROWS_WITH(wilcoxon_signed_rank(std::vector<double>{1.0, nan}, std::vector<double>{1.0, 2.0}),
+                    Catch::Contains("not finite"));
 }

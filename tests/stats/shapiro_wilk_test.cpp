@@ -72,7 +72,7 @@ TEST_CASE("Shapiro-Wilk agrees with R at n = 5000 (large-sample branch)", "[shap
   check_against_r(z, 0.99957051775892425, 0.3453983373775521);
   std::vector<double> skewed(z.size()), tied(z.size());
   for (std::size_t i = 0; i < z.size(); ++i) {
-    skewed[i] = std::exp(z[i]);                  // lognormal: p far in the tail
+    skewed[i] = std::exp(z[i]);                    // lognormal: p far in the tail
     tied[i] = std::floor(z[i] * 2.0 + 0.5) / 2.0;  // 16 distinct values
   }
   check_against_r(skewed, 0.58382521652210895, 3.1246447347799909e-76);
@@ -81,7 +81,7 @@ TEST_CASE("Shapiro-Wilk agrees with R at n = 5000 (large-sample branch)", "[shap
 
 TEST_CASE("Shapiro-Wilk agrees with R around the small-sample branches", "[shapiro]") {
   check_against_r({1.0, 1.0, 2.0}, 0.75, 0.0);  // n = 3 exact p, clamped at 0 for the minimum W
-  check_against_r({0.1, 0.4, 0.5, 2.0}, 0.80591539328110484, 0.11325860940824167);     // n = 4: one polynomial coefficient
+  check_against_r({0.1, 0.4, 0.5, 2.0}, 0.80591539328110484, 0.11325860940824167);  // n = 4: one polynomial coefficient
   check_against_r({1.0, 1.0, 2.0, 2.0, 2.0, 3.0}, 0.86626154784207465, 0.21170547883629492);  // n = 6, ties
   const std::vector<double> x11{3.1, 2.4, 5.6, 1.0, 2.2, 2.9, 3.3, 8.7, 2.5, 2.6, 3.0};
   check_against_r(x11, 0.76906285051240186, 0.0036900944247893414);  // n = 11: last small-n p
@@ -89,5 +89,6 @@ TEST_CASE("Shapiro-Wilk agrees with R around the small-sample branches", "[shapi
   x12.push_back(4.4);
   check_against_r(x12, 0.81542635019351228, 0.01410664569365396);  // n = 12: first large-n p
   // A range below 1e-10 is rescaled as R does, not rejected.
-  check_against_r({1.0, 1.0 + 1.0 * 1e-12, 1.0 + 3.0 * 1e-12, 1.0 + 7.0 * 1e-12}, 0.9202176029842114, 0.53816753079255697);
+  check_against_r({1.0, 1.0 + 1.0 * 1e-12, 1.0 + 3.0 * 1e-12, 1.0 + 7.0 * 1e-12}, 0.9202176029842114,
+                  0.53816753079255697);
 }

@@ -38,8 +38,8 @@ const std::vector<double> kB{0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 
 
 TEST_CASE("Welch t-test one-sided p and other confidence levels agree with R", "[welch]") {
   const auto r = welch_t_test(kA, kB, 0.90);
-  CHECK(p_agrees(r.p_less, 0.87705858073341458));    // alternative = "less"
-  CHECK(p_agrees(r.p_greater, 0.1229414192665854));  // alternative = "greater"
+  CHECK(p_agrees(r.p_less, 0.87705858073341458));           // alternative = "less"
+  CHECK(p_agrees(r.p_greater, 0.1229414192665854));         // alternative = "greater"
   CHECK(std::abs(r.ci_low - -0.1942688967947078) <= 1e-8);  // conf.level = 0.9
   CHECK(std::abs(r.ci_high - 1.0580466745724852) <= 1e-8);
   CHECK(r.conf_level == 0.90);

@@ -31,7 +31,8 @@ inline void write_mat(const std::string& path, const std::vector<MatVar>& vars, 
       m = Mat_VarCreate(v.name.c_str(), MAT_C_INT32, MAT_T_INT32, 2, dims, const_cast<std::int32_t*>(i32->data()), 0);
     else if (auto* s = std::get_if<std::string>(&v.values))
       m = Mat_VarCreate(v.name.c_str(), MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s->data()), 0);
-    if (!m || Mat_VarWrite(mat, m, compressed ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE) != 0) throw std::runtime_error("cannot write " + v.name);
+    if (!m || Mat_VarWrite(mat, m, compressed ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE) != 0)
+      throw std::runtime_error("cannot write " + v.name);
     Mat_VarFree(m);
   }
   Mat_Close(mat);
@@ -46,18 +47,24 @@ inline std::vector<MatVar> pyshoe_trial(std::size_t n) {
     gt[2 * n + k] = 0.12;
   }
   std::vector<std::int64_t> zv(n, 1);
-  return {{"imu", n, 6, imu}, {"ts", 1, n, ts}, {"gt", n, 3, gt}, {"zv_shoe_opt", 1, n, zv},
+  return {{"imu", n, 6, imu},
+          {"ts", 1, n, ts},
+          {"gt", n, 3, gt},
+          {"zv_shoe_opt", 1, n, zv},
           {"G_shoe_opt", 1, 1, std::vector<double>{2.75e6}},
           {"trial_error", 1, 5, std::vector<double>{0.032, 0.031, 0.031, 0.036, 0.443}},
-          {"best_error", 1, 1, std::vector<double>{0.031}}, {"best_detector", 1, 4, std::string("ared")}};
+          {"best_error", 1, 1, std::vector<double>{0.031}},
+          {"best_detector", 1, 4, std::string("ared")}};
 }
 
 /// `vars` with the variable `name` replaced (or removed when `with` is nullptr).
 inline std::vector<MatVar> replaced(std::vector<MatVar> vars, const std::string& name, const MatVar* with) {
   for (auto it = vars.begin(); it != vars.end(); ++it)
     if (it->name == name) {
-      if (with) *it = *with;
-      else vars.erase(it);
+      if (with)
+        *it = *with;
+      else
+        vars.erase(it);
       return vars;
     }
   if (with) vars.push_back(*with);

@@ -80,8 +80,7 @@ inline pid_t spawn_pdrbench(const TempDir& dir, const std::vector<std::string>& 
 
 inline ExeRun wait_pdrbench(const TempDir& dir, pid_t pid) {
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-  }
+  while (::waitpid(pid, &status, 0) < 0) {}
   ExeRun r;
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);

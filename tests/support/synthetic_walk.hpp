@@ -37,13 +37,13 @@ class TestNoise {
 
 struct WalkSpec {
   double rate_hz = 100.0;
-  double rest_s = 3.0;       ///< standing before the first stride
+  double rest_s = 3.0;  ///< standing before the first stride
   int strides = 8;
   double stride_m = 1.2;
   double stance_s = 0.5;
   double swing_s = 0.8;
-  double swing_pitch = 0.6;  ///< peak foot pitch in the swing [rad]
-  double swing_height = 0.1; ///< peak foot lift [m]
+  double swing_pitch = 0.6;   ///< peak foot pitch in the swing [rad]
+  double swing_height = 0.1;  ///< peak foot lift [m]
   double end_rest_s = 1.5;
   Vec3 b_gyro_bias = Vec3::Zero();
   Vec3 b_accel_bias = Vec3::Zero();

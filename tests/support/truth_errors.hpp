@@ -25,7 +25,8 @@ struct TruthErrors {
   double horizontal = 0.0, swing = 0.0;
 };
 inline std::array<TruthErrors, 2> errors_to_truth(const std::vector<Vec3>& filtered, const std::vector<Vec3>& smoothed,
-                                                  const std::vector<Vec3>& truth, const std::vector<std::uint8_t>& stance) {
+                                                  const std::vector<Vec3>& truth,
+                                                  const std::vector<std::uint8_t>& stance) {
   double sxx = 0.0, sxy = 0.0;  // angle maximising sum truth . R p
   for (std::size_t k = 0; k < truth.size(); ++k) {
     const Vec3 t = truth[k] - truth[0];

@@ -41,7 +41,8 @@ struct Scratch {
 };
 }  // namespace
 
-TEST_CASE("gdin layout A: g scaled by the owners' 9.8029, z down turned up, footsteps beside", "[datasets][field][shared]") {
+TEST_CASE("gdin layout A: g scaled by the owners' 9.8029, z down turned up, footsteps beside",
+          "[datasets][field][shared]") {
   const auto l = load("datasets/gdin/SensorConnectData_31.csv", FileFormat::kGdin);
   const auto& r = l.recording;
   CHECK(l.format.name == "gdin (layout A)");
@@ -147,7 +148,8 @@ TEST_CASE("Field bad input: truth shorter than the IMU series, a header of neith
   s.write("positionGt.csv", gt);
   LoadOptions o;
   o.format = FileFormat::kFgo;
-  CHECK_THROWS_WITH(load_with_format(path, o), Catch::Contains("positionGt.csv") && Catch::Contains("8 rows, fewer than the 10"));
+  CHECK_THROWS_WITH(load_with_format(path, o),
+                    Catch::Contains("positionGt.csv") && Catch::Contains("8 rows, fewer than the 10"));
   const auto unnamed = s.write("imu.csv", imu);
   CHECK_THROWS_WITH(load_with_format(unnamed, o), Catch::Contains("imu.csv: an fgo IMU file names its foot"));
   TrajectoryTruth t;
@@ -156,17 +158,21 @@ TEST_CASE("Field bad input: truth shorter than the IMU series, a header of neith
   CHECK_NOTHROW(check_truth_covers(t, 0.04, "m.csv"));  // within two truth periods
   CHECK_THROWS_WITH(check_truth_covers(t, 0.05, "m.csv"), Catch::Contains("ends at 0.020 s"));
   CHECK_THROWS_WITH(gdin_format("Time,a,b\n0,1,2\n", "x.csv"), Catch::Contains("x.csv:1: not a gdin header"));
-  const auto nogcp = s.write("SensorConnectData_99.csv", "Time,d:scaledAccelX,d:scaledAccelY,d:scaledAccelZ,d:scaledGyroX,d:scaledGyroY,d:scaledGyroZ\n0,0,0,-1,0,0,0\n");
+  const auto nogcp = s.write(
+      "SensorConnectData_99.csv",
+      "Time,d:scaledAccelX,d:scaledAccelY,d:scaledAccelZ,d:scaledGyroX,d:scaledGyroY,d:scaledGyroZ\n0,0,0,-1,0,0,0\n");
   o.format = FileFormat::kGdin;
   CHECK_THROWS_WITH(load_with_format(nogcp, o), Catch::Contains("SensorConnectData_99.gcp.csv does not exist"));
 }
 
 TEST_CASE("Field bad input: a gaitmap file without the foot's columns names the header line", "[datasets][field]") {
   Scratch s("gaitmap");
-  const auto path = s.write("imu_sample.csv", "sensor,right_sensor,right_sensor,right_sensor,right_sensor,right_sensor,right_sensor\n"
-                                              "axis,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n0,0,0,9.8,0,0,0\n");
+  const auto path = s.write("imu_sample.csv",
+                            "sensor,right_sensor,right_sensor,right_sensor,right_sensor,right_sensor,right_sensor\n"
+                            "axis,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n0,0,0,9.8,0,0,0\n");
   s.write("mocap_sample.csv", ",L_TOE,L_TOE,L_TOE\n,x,y,z\n0,1,2,3\n");
   LoadOptions o;
   o.format = FileFormat::kGaitmap;
-  CHECK_THROWS_WITH(load_with_format(path, o), Catch::Contains("imu_sample.csv:2") && Catch::Contains("left_sensor/acc_x"));
+  CHECK_THROWS_WITH(load_with_format(path, o),
+                    Catch::Contains("imu_sample.csv:2") && Catch::Contains("left_sensor/acc_x"));
 }

@@ -27,7 +27,8 @@ std::size_t error_line(std::string_view text, const CsvFormat& f, std::string* m
 }  // namespace
 
 TEST_CASE("iez format converts counts exactly as the engine and counts clipping", "[datasets][csv_format]") {
-  const std::string text = "1000,16384,-16384,32767,131,-131,-32768,1,2,3,4,5,6\r\n\r\n1010,0,0,2048,0,0,0,7,8,9,10,11,12\r\n";
+  const std::string text =
+      "1000,16384,-16384,32767,131,-131,-32768,1,2,3,4,5,6\r\n\r\n1010,0,0,2048,0,0,0,7,8,9,10,11,12\r\n";
   const engine::RangeConfig c{0, 0};
   const auto r1 = read_csv(text, "conf-0000-x.csv", iez_format(1), c);
   REQUIRE(r1.samples.size() == 2);
@@ -130,19 +131,22 @@ TEST_CASE("bad rows fail with file and line", "[datasets][csv_format]") {
   const auto xio = xio_format();
   CHECK(error_line("Time (s),Gyroscope X (deg/s)\n0,1\n", xio, &msg) == 1);
   CHECK_THAT(msg, Catch::Contains("header lacks column 'Accelerometer X (g)'"));
-  const std::string head = "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),"
-                           "Accelerometer Y (g),Accelerometer Z (g)\n";
+  const std::string head =
+      "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),"
+      "Accelerometer Y (g),Accelerometer Z (g)\n";
   CHECK(error_line(head + "0,1,2,3,4,5,6\n0.1,1,2,nan,4,5,6\n", xio, &msg) == 3);
   CHECK_THAT(msg, Catch::Contains("not finite"));
   CHECK(error_line(head, xio, &msg) == 0);
   CHECK_THAT(msg, Catch::Contains("header only"));
   CHECK(error_line("", xio, &msg) == 0);
   CHECK_THAT(msg, Catch::Contains("empty file"));
-  CHECK_THROWS_AS(read_csv("1,2,3,4,5,6,7,8,9,10,11,12,13\n", "f.csv", iez), InputError);  // counts need a configuration
+  CHECK_THROWS_AS(read_csv("1,2,3,4,5,6,7,8,9,10,11,12,13\n", "f.csv", iez),
+                  InputError);  // counts need a configuration
 }
 
-TEST_CASE("stance label columns: 0/1 per row into Recording::labels, any other value or a missing field names file:line",
-          "[datasets][csv_format]") {
+TEST_CASE(
+    "stance label columns: 0/1 per row into Recording::labels, any other value or a missing field names file:line",
+    "[datasets][csv_format]") {
   auto f = si_format();
   f.labels = {{"zv_foot", column_named("zv")}, {"by_number", Column{"", 1, 1.0}}};
   const std::string head = "zv,t,ax,ay,az,gx,gy,gz\n";
@@ -153,7 +157,8 @@ TEST_CASE("stance label columns: 0/1 per row into Recording::labels, any other v
   std::string msg;
   CHECK(error_line(head + "1,0,0,0,9.8,0,0,0\n2,0.01,0,0,9.8,0,0,0\n", f, &msg) == 3);
   CHECK_THAT(msg, Catch::Contains("f.csv:3") &&
-                      Catch::Contains("stance labels 'zv_foot' (column 'zv') must be 0 or 1") && Catch::Contains("got 2"));
+                      Catch::Contains("stance labels 'zv_foot' (column 'zv') must be 0 or 1") &&
+                      Catch::Contains("got 2"));
   CHECK(error_line(head + "-1,0,0,0,9.8,0,0,0\n", f, &msg) == 2);
   CHECK_THAT(msg, Catch::Contains("got -1"));
   CHECK(error_line(head + "0.5,0,0,0,9.8,0,0,0\n", f, &msg) == 2);
@@ -208,7 +213,8 @@ TEST_CASE("A format's step, timestamps and alignment become the recording's fact
   CsvFormat bad = si_format();
   bad.name = "mine";
   bad.algorithm_settings = {{"time.use_timestamps", "yes"}};
-  CHECK_THROWS_WITH(recording_facts(bad), Catch::Contains("format mine: time.use_timestamps needs true or false, got 'yes'"));
+  CHECK_THROWS_WITH(recording_facts(bad),
+                    Catch::Contains("format mine: time.use_timestamps needs true or false, got 'yes'"));
   bad.algorithm_settings = {{"dt", "0"}};
   CHECK_THROWS_WITH(recording_facts(bad), Catch::Contains("dt needs a step > 0 s"));
 }

@@ -76,5 +76,6 @@ TEST_CASE("mat_file refuses a missing file and a file that is not MAT", "[datase
   pdr::test::TempDir dir;
   CHECK_THROWS_WITH(MatFile((dir.path() / "none.mat").string()), Contains("none.mat: cannot open"));
   const auto text = dir.write("text.mat", "t,ax,ay,az\n0,1,2,3\n");
-  CHECK_THROWS_WITH(MatFile(text), Contains("text.mat: not a MAT v5 file: 19 bytes, shorter than the 128-byte MAT v5 header"));
+  CHECK_THROWS_WITH(MatFile(text),
+                    Contains("text.mat: not a MAT v5 file: 19 bytes, shorter than the 128-byte MAT v5 header"));
 }

@@ -65,23 +65,28 @@ TEST_CASE("mat_layout lists the intact trial's variables in file order", "[datas
   CHECK_FALSE(vars[5].compressed);
 }
 
-TEST_CASE("mat_layout: a truncated trial names the byte and the variable it cuts", "[datasets][mat][bad_input][shared]") {
+TEST_CASE("mat_layout: a truncated trial names the byte and the variable it cuts",
+          "[datasets][mat][bad_input][shared]") {
   const Bytes b = trial_bytes();
   REQUIRE(b.size() == 780120);
   // 60 % of the bytes: inside imu, which ends at byte 571648.
   CHECK_THAT(layout_error(cut(b, b.size() * 6 / 10)),
              Equals("truncated at byte 468072 inside variable 'imu' (it ends at byte 571648)"));
   // Inside a late variable: the ones after it would vanish under libmatio.
-  CHECK_THAT(layout_error(cut(b, 700000)), Equals("truncated at byte 700000 inside variable 'zv_ared_opt' (it ends at byte 727856)"));
+  CHECK_THAT(layout_error(cut(b, 700000)),
+             Equals("truncated at byte 700000 inside variable 'zv_ared_opt' (it ends at byte 727856)"));
   // 8 bytes short: the last scalar's value.
   CHECK_THAT(layout_error(cut(b, b.size() - 8)),
              Equals("truncated at byte 780112 inside variable 'G_mbgtd_opt' (it ends at byte 780120)"));
   // Inside a tag, and inside the name of a variable.
-  CHECK_THAT(layout_error(cut(b, 260072 + 4)), Contains("truncated at byte 260076: the element at byte 260072 has no complete tag"));
-  CHECK_THAT(layout_error(cut(b, 260072 + 20)), Equals("truncated at byte 260092 inside the variable at byte 260072 (it ends at byte 571648)"));
+  CHECK_THAT(layout_error(cut(b, 260072 + 4)),
+             Contains("truncated at byte 260076: the element at byte 260072 has no complete tag"));
+  CHECK_THAT(layout_error(cut(b, 260072 + 20)),
+             Equals("truncated at byte 260092 inside the variable at byte 260072 (it ends at byte 571648)"));
 }
 
-TEST_CASE("mat_layout: a header claiming one more row than its data holds is refused", "[datasets][mat][bad_input][shared]") {
+TEST_CASE("mat_layout: a header claiming one more row than its data holds is refused",
+          "[datasets][mat][bad_input][shared]") {
   Bytes b = trial_bytes();
   // miMATRIX: tag (8), array flags (8 + 8), dimensions tag (8), then rows and columns as int32.
   const std::size_t rows_at = 260072 + 32;
@@ -90,15 +95,17 @@ TEST_CASE("mat_layout: a header claiming one more row than its data holds is ref
   REQUIRE(rows == 6490);
   rows = 6491;
   std::memcpy(b.data() + rows_at, &rows, 4);
-  CHECK_THAT(layout_error(b), Equals("variable 'imu' is damaged: it is 6491 x 6 (38946 values of 8 bytes = 311568 bytes) "
-                                     "but its data hold 311520 bytes"));
+  CHECK_THAT(layout_error(b),
+             Equals("variable 'imu' is damaged: it is 6491 x 6 (38946 values of 8 bytes = 311568 bytes) "
+                    "but its data hold 311520 bytes"));
 }
 
 TEST_CASE("mat_layout: empty, HDF5 and foreign files say what they are", "[datasets][mat][bad_input][shared]") {
   CHECK_THAT(layout_error({}), Equals("empty file (0 bytes), not a MAT file"));
   // MAT v7.3: a 512-byte text header, then an HDF5 file (here garbage after the signature).
   Bytes h5(4096, 0x5a);
-  const std::string text = "MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Tue Apr  9 10:35:36 2019 HDF5 schema 1.00 .";
+  const std::string text =
+      "MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Tue Apr  9 10:35:36 2019 HDF5 schema 1.00 .";
   std::memcpy(h5.data(), text.data(), text.size());
   const std::uint8_t sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
   std::memcpy(h5.data() + 512, sig, 8);
@@ -111,9 +118,11 @@ TEST_CASE("mat_layout: empty, HDF5 and foreign files say what they are", "[datas
   for (int i = 0; i < 200000; ++i) noise.push_back(static_cast<std::uint8_t>(rng()));
   CHECK_THAT(layout_error(noise), Contains("the element at byte 128 has type"));
   // Short of a header, and a CSV.
-  CHECK_THAT(layout_error(Bytes(100, 'M')), Equals("not a MAT v5 file: 100 bytes, shorter than the 128-byte MAT v5 header"));
+  CHECK_THAT(layout_error(Bytes(100, 'M')),
+             Equals("not a MAT v5 file: 100 bytes, shorter than the 128-byte MAT v5 header"));
   const std::string csv(300, '1');
-  CHECK_THAT(layout_error(Bytes(csv.begin(), csv.end())), Equals("not a MAT v5 file: no 'IM' or 'MI' endian mark at byte 126"));
+  CHECK_THAT(layout_error(Bytes(csv.begin(), csv.end())),
+             Equals("not a MAT v5 file: no 'IM' or 'MI' endian mark at byte 126"));
 }
 
 TEST_CASE("mat_layout checks compressed variables after inflating them", "[datasets][mat][bad_input]") {
@@ -137,7 +146,8 @@ TEST_CASE("mat_layout checks compressed variables after inflating them", "[datas
   CHECK_THAT(layout_error(flipped), Contains("(compressed, at byte 128) is damaged:"));
 }
 
-TEST_CASE("MatFile and the PyShoe loader refuse a truncated trial naming the file", "[datasets][mat][bad_input][shared]") {
+TEST_CASE("MatFile and the PyShoe loader refuse a truncated trial naming the file",
+          "[datasets][mat][bad_input][shared]") {
   pdr::test::TempDir dir;
   const Bytes b = cut(trial_bytes(), 780120 * 6 / 10);
   const std::string path = dir.write("cut.mat", std::string(b.begin(), b.end()));

@@ -15,7 +15,8 @@ using pdr::datasets::read_number_list;
 
 namespace {
 std::string temp_file(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("pdr_number_list_" + std::to_string(::getpid()) + "_" + name);
+  const auto p =
+      std::filesystem::temp_directory_path() / ("pdr_number_list_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p, std::ios::binary) << text;
   return p.string();
 }

@@ -42,7 +42,8 @@ TEST_CASE("plausibility: a walk in SI units gives its figures and no finding", "
   CHECK(p.error.empty());
 }
 
-TEST_CASE("plausibility: unit mistakes are warnings naming the figure and the likely cause", "[datasets][plausibility][bad_input]") {
+TEST_CASE("plausibility: unit mistakes are warnings naming the figure and the likely cause",
+          "[datasets][plausibility][bad_input]") {
   // deg/s read as rad/s: 6 rad/s = 344 deg/s.
   auto p = assess_plausibility(walk(1.0, 180.0 / M_PI));
   REQUIRE(p.warnings.size() == 1);
@@ -68,7 +69,8 @@ TEST_CASE("plausibility: unit mistakes are warnings naming the figure and the li
   CHECK(assess_plausibility(walk(1.16)).warnings.size() == 1);
 }
 
-TEST_CASE("plausibility: an all-zero accelerometer is an error, a still foot is not", "[datasets][plausibility][bad_input]") {
+TEST_CASE("plausibility: an all-zero accelerometer is an error, a still foot is not",
+          "[datasets][plausibility][bad_input]") {
   ImuSeries zero(400);
   for (std::size_t k = 0; k < zero.size(); ++k) zero[k].t_s = 0.01 * static_cast<double>(k);
   const auto p = assess_plausibility(zero);

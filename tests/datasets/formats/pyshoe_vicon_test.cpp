@@ -124,7 +124,8 @@ TEST_CASE("pyshoe-vicon refuses each bad variable naming the file and the variab
   }
 }
 
-TEST_CASE("a damaged trial that overflows a smoother is a failed run, never non-finite positions", "[datasets][pyshoe]") {
+TEST_CASE("a damaged trial that overflows a smoother is a failed run, never non-finite positions",
+          "[datasets][pyshoe]") {
   // A fuzz finding (experiments/fuzz/corpus/mat_file/found_16.mat): the MAT layout is sound, the
   // numbers absurd. With the fuzz target's settings 15IEZ+ZARU+RTS's forward pass stayed finite
   // and its backward pass did not, and the run said it succeeded.

@@ -65,7 +65,8 @@ TEST_CASE("Truth file: footsteps by stride number, z left out as 0", "[datasets]
   CHECK(f.stride == std::vector<int>{0, 1, 2});
   CHECK(f.pos_m[1] == pdr::engine::Vec3(0.7, 0.1, 0.0));
   const auto gap = scratch("pdr_truth_gap.csv", "n,x,y\n0,0,0\n2,1.4,0.0\n");
-  CHECK_THROWS_WITH(read_truth_file(gap, s, 0), Catch::Contains("pdr_truth_gap.csv:3") && Catch::Contains("consecutive"));
+  CHECK_THROWS_WITH(read_truth_file(gap, s, 0),
+                    Catch::Contains("pdr_truth_gap.csv:3") && Catch::Contains("consecutive"));
   fs::remove(path);
   fs::remove(gap);
 }

@@ -21,8 +21,14 @@ TEST_CASE("ideal signals integrated at 1 kHz reproduce the true trajectory withi
   // RK4 on (q, v, p) with the ideal body rate and specific force: dq/dt = q (x) [0, w] / 2,
   // dv/dt = C(q) f - g, dp/dt = v. Only the signals enter, never the pose.
   using Quat = Eigen::Quaterniond;
-  struct State { Quat q; Vec3 v, p; };
-  struct Deriv { Eigen::Vector4d dq; Vec3 dv, dp; };
+  struct State {
+    Quat q;
+    Vec3 v, p;
+  };
+  struct Deriv {
+    Eigen::Vector4d dq;
+    Vec3 dv, dp;
+  };
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const FootPath path = seeded_path(seed);
     const Vec3 g(0.0, 0.0, path.gravity);
@@ -46,8 +52,8 @@ TEST_CASE("ideal signals integrated at 1 kHz reproduce the true trajectory withi
     const auto n = static_cast<long>(path.duration / dt);
     for (long k = 0; k < n; ++k) {
       const double t = static_cast<double>(k) * dt;
-      const Deriv d1 = deriv(x, t), d2 = deriv(add(x, d1, dt / 2), t + dt / 2), d3 = deriv(add(x, d2, dt / 2), t + dt / 2),
-                  d4 = deriv(add(x, d3, dt), t + dt);
+      const Deriv d1 = deriv(x, t), d2 = deriv(add(x, d1, dt / 2), t + dt / 2),
+                  d3 = deriv(add(x, d2, dt / 2), t + dt / 2), d4 = deriv(add(x, d3, dt), t + dt);
       x.q.coeffs() += dt / 6 * (d1.dq + 2 * d2.dq + 2 * d3.dq + d4.dq);
       x.q.normalize();
       x.v += dt / 6 * (d1.dv + 2 * d2.dv + 2 * d3.dv + d4.dv);

@@ -120,10 +120,10 @@ TEST_CASE("counts: the configuration's LSB, rounded, int16 clipping last", "[sim
   s.b_omega = Vec3(100.0 * kDeg, -300.0 * kDeg, 0.0);
   const auto c00 = to_counts(s, {0, 0});
   CHECK(c00[0] == 16384);
-  CHECK(c00[1] == -32768);   // -3 g clips at +-2 g
-  CHECK(c00[2] == 1);        // 0.6 LSB rounds to 1
+  CHECK(c00[1] == -32768);  // -3 g clips at +-2 g
+  CHECK(c00[2] == 1);       // 0.6 LSB rounds to 1
   CHECK(c00[3] == 13100);
-  CHECK(c00[4] == -32768);   // -300 deg/s clips at +-250
+  CHECK(c00[4] == -32768);  // -300 deg/s clips at +-250
   const auto c33 = to_counts(s, {3, 3});
   CHECK(c33[1] == -6144);
   CHECK(c33[4] == -4920);
@@ -165,8 +165,8 @@ TEST_CASE("heel-strike ring: no net velocity or angle, but a 100 Hz poll aliases
     dangle += w * h * shock_rate(shocks, i * h).y();
     peak = std::max(peak, std::abs(shock_force(shocks, i * h).x()));
   }
-  CHECK(std::abs(dv) < 1e-6);      // m/s, against 0.14 m/s below
-  CHECK(std::abs(dangle) < 1e-7);  // rad
+  CHECK(std::abs(dv) < 1e-6);                // m/s, against 0.14 m/s below
+  CHECK(std::abs(dangle) < 1e-7);            // rad
   CHECK(peak == Approx(10.0).epsilon(0.1));  // the amplitude is the acceleration's
   // Point samples 10 ms apart on the ring's own period see -A g(t) sin(phase) at every sample:
   // the rectangle sum is -A sigma sqrt(pi) (Poisson summation: the aliases are e^-(0.8 pi)^2

@@ -52,7 +52,8 @@ double max_row_error(const RunResult& r, const nlohmann::json& rows, const nlohm
   double worst = 0.0;
   for (std::size_t j = 0; j < rows.size(); ++j) {
     const auto& p = positions[j];
-    worst = std::max(worst, (position_row(r, rows[j].get<std::size_t>()) - Vec3(p[0], p[1], p[2])).cwiseAbs().maxCoeff());
+    worst =
+        std::max(worst, (position_row(r, rows[j].get<std::size_t>()) - Vec3(p[0], p[1], p[2])).cwiseAbs().maxCoeff());
   }
   return worst;
 }
@@ -65,7 +66,8 @@ std::size_t regions(const std::vector<std::uint8_t>& zupt) {
 
 }  // namespace
 
-TEST_CASE("GAITMAP lands on the exact solution of gaitmap's equations on its example walk", "[engine][gaitmap][shared]") {
+TEST_CASE("GAITMAP lands on the exact solution of gaitmap's equations on its example walk",
+          "[engine][gaitmap][shared]") {
   const auto ref = reference();
   const auto imu = example_foot(1);
   REQUIRE(imu.size() == ref["N"].get<std::size_t>());
@@ -89,8 +91,8 @@ TEST_CASE("GAITMAP lands on the exact solution of gaitmap's equations on its exa
 TEST_CASE("GAITMAP's ZUPTs are gaitmap's: counts, regions and the unused tail", "[engine][gaitmap][shared]") {
   const auto ref = reference();
   const auto r = run_gaitmap(example_foot(1), kBestThreshold);
-  CHECK(r.diag.stance_samples == ref["n_zupt_samples"].get<std::size_t>());  // 2433
-  CHECK(r.diag.updates == r.diag.stance_samples);  // one 4-row update per ZUPT sample
+  CHECK(r.diag.stance_samples == ref["n_zupt_samples"].get<std::size_t>());   // 2433
+  CHECK(r.diag.updates == r.diag.stance_samples);                             // one 4-row update per ZUPT sample
   CHECK(regions(r.diag.stance) == ref["n_zupt_regions"].get<std::size_t>());  // 33
   // The first region covers samples 0 .. 180 (end exclusive 181).
   const std::size_t first_end = ref["first_zupt_region"][1].get<std::size_t>();
@@ -101,7 +103,8 @@ TEST_CASE("GAITMAP's ZUPTs are gaitmap's: counts, regions and the unused tail", 
   for (std::size_t i = 7921; i < r.diag.stance.size(); ++i) CHECK(r.diag.stance[i] == 0);
 }
 
-TEST_CASE("GAITMAP's ZUPT counts at the detector's default and the grid's highest threshold, both feet", "[engine][gaitmap][shared]") {
+TEST_CASE("GAITMAP's ZUPT counts at the detector's default and the grid's highest threshold, both feet",
+          "[engine][gaitmap][shared]") {
   // gaitmap's counts on its example (docs/methods/gaitmap-rts.md "The example's score").
   CHECK(run_gaitmap(example_foot(1), 0.0).diag.stance_samples == 2358);  // default 2310129700
   CHECK(run_gaitmap(example_foot(2), 0.0).diag.stance_samples == 2476);

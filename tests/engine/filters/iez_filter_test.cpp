@@ -32,8 +32,9 @@ std::vector<Reference> reference_recordings() {
   for (const auto& [name, r] : ref["recordings"].items()) {
     pdr::datasets::LoadOptions o;
     o.imu = r["imu"].get<int>();
-    out.push_back({name, r,
-                   pdr::datasets::load_recording(pdr::test::shared_file("datasets/iez/" + r["file"].get<std::string>()), o)});
+    out.push_back(
+        {name, r,
+         pdr::datasets::load_recording(pdr::test::shared_file("datasets/iez/" + r["file"].get<std::string>()), o)});
   }
   REQUIRE(out.size() == 3);
   return out;
@@ -55,8 +56,7 @@ double worst_against_reference(const RunResult& out, const nlohmann::json& r) {
 constexpr double kReferenceTolerance = 1e-9;  // m
 }  // namespace
 
-TEST_CASE("9IEZ reproduces the authors' implementation on the three reference recordings",
-          "[engine][iez][shared]") {
+TEST_CASE("9IEZ reproduces the authors' implementation on the three reference recordings", "[engine][iez][shared]") {
   for (const auto& [name, r, rec] : reference_recordings()) {
     INFO(name);
     REQUIRE(rec.samples.size() == r["n"].get<std::size_t>());
@@ -177,8 +177,9 @@ TEST_CASE("RTS smoothing on simulated walks: closer to the truth than the filter
   }
 }
 
-TEST_CASE("RTS smoothing over a dropped sample: a repeated timestamp leaves the smoothed walk of the recording without it",
-          "[engine][iez][rts]") {
+TEST_CASE(
+    "RTS smoothing over a dropped sample: a repeated timestamp leaves the smoothed walk of the recording without it",
+    "[engine][iez][rts]") {
   // A dropped sample is a step with F = I, no noise and no update (time_step.hpp): the filter
   // carries its state over and the smoother's adjoint passes through it unchanged, so the
   // smoothed positions are those without the copy, bit for bit, the copy repeating its original.
@@ -186,7 +187,7 @@ TEST_CASE("RTS smoothing over a dropped sample: a repeated timestamp leaves the 
   spec.noise_accel = 0.02;
   spec.noise_gyro = 0.0017;
   const auto imu = pdr::test::make_straight_walk(spec);  // 100 Hz
-  constexpr std::size_t kCopied = 780;  // t = 7.8 s, the middle of the fourth swing
+  constexpr std::size_t kCopied = 780;                   // t = 7.8 s, the middle of the fourth swing
   auto with_copy = imu;
   with_copy.insert(with_copy.begin() + static_cast<std::ptrdiff_t>(kCopied) + 1, imu[kCopied]);
   IezSettings s = kDefaultIez;
@@ -246,8 +247,8 @@ TEST_CASE("level floor on simulated flat-floor walks: the final height error shr
           worst_stance_height = std::max(worst_stance_height, std::abs(c.n_pos[k].z() - first));
         }
     }
-    INFO("mean final height error " << height_plain << " -> " << height_floor << " m; horizontal "
-                                    << horizontal_plain << " -> " << horizontal_floor << " m");
+    INFO("mean final height error " << height_plain << " -> " << height_floor << " m; horizontal " << horizontal_plain
+                                    << " -> " << horizontal_floor << " m");
     CHECK(height_floor < 0.005);  // m, half floor.sigma; measured 0.4 and 0.9 mm (from 231 and 312 mm)
     CHECK(height_floor < 0.05 * height_plain);
     CHECK(horizontal_floor < 1.05 * horizontal_plain);  // measured 94.2 vs 94.8 mm, 97.9 vs 98.7 mm
@@ -257,8 +258,10 @@ TEST_CASE("level floor on simulated flat-floor walks: the final height error shr
   }
 }
 
-TEST_CASE("injected faults: a velocity bias drifts the position by b t, a step error equals a longer dt, "
-          "an alignment shortfall a shorter window", "[engine][iez][fault]") {
+TEST_CASE(
+    "injected faults: a velocity bias drifts the position by b t, a step error equals a longer dt, "
+    "an alignment shortfall a shorter window",
+    "[engine][iez][fault]") {
   pdr::test::WalkSpec spec;
   spec.noise_accel = 0.02;
   spec.noise_gyro = 0.0017;

@@ -31,7 +31,9 @@ TEST_CASE("level floor: H picks the height error, the update pulls the height to
       CHECK(dx(L::kPos) == 0.0);                                    // horizontal untouched
       CHECK(ekf.P(L::kPos + 2, L::kPos + 2) == Approx(4e-4 * 1e-4 / 5e-4).epsilon(1e-12));
     };
-    if (layout == 9) check(ErrorState9{});
-    else check(ErrorState15{});
+    if (layout == 9)
+      check(ErrorState9{});
+    else
+      check(ErrorState15{});
   }
 }

@@ -18,7 +18,7 @@ using ToyVec = VecN<kToyN>;
 struct Toy {
   double dt = 0.1, r = 0.04;
   ToyMat A = (ToyMat() << 1.0, 0.1, 0.0, 1.0).finished();
-  ToyVec q = ToyVec(1e-4, 4e-3);                // process noise variances
+  ToyVec q = ToyVec(1e-4, 4e-3);  // process noise variances
   Eigen::Matrix<double, 1, kToyN> H = (Eigen::Matrix<double, 1, kToyN>() << 1.0, 0.0).finished();
   ToyVec m0 = ToyVec(0.3, -0.2);
   ToyMat P0 = (ToyMat() << 0.5, 0.1, 0.1, 0.3).finished();
@@ -141,8 +141,8 @@ TEST_CASE("RTS on a linear-Gaussian model equals batch least squares, for any ch
       worst = std::max(worst, (sm[k] - ls[k]).cwiseAbs().maxCoeff());
       moved = std::max(moved, (sm[k] - filtered[k]).cwiseAbs().maxCoeff());
     }
-    CHECK(worst < 1e-9);   // m; rounding of the filter and of the normal equations
-    CHECK(moved > 1e-2);   // the smoother did change the filtered states
+    CHECK(worst < 1e-9);                  // m; rounding of the filter and of the normal equations
+    CHECK(moved > 1e-2);                  // the smoother did change the filtered states
     CHECK(sm.back() == filtered.back());  // the last smoothed state is the filtered one
   }
 }

@@ -66,8 +66,8 @@ TEST_CASE("XIO on the short walk equals x-io's reference outputs", "[engine][xio
   // s13: the uncorrected start-up velocity and the position after the echo run.
   const Vec3 v24(-0.22670278349912665, 0.11211189600862095, -0.05667876483810269);
   const Vec3 p64(-0.008420483795064177, 0.004101601213430617, -0.0022809450500231986);
-  CHECK(tr.n_vel[24] == v24);  // m/s, bit for bit (the spec validates every velocity sample so)
-  CHECK((tr.n_pos[64] - p64).norm() < 1e-9);    // m, the spec's bound
+  CHECK(tr.n_vel[24] == v24);                 // m/s, bit for bit (the spec validates every velocity sample so)
+  CHECK((tr.n_pos[64] - p64).norm() < 1e-9);  // m, the spec's bound
 
   const auto& idx = ref["sample_index"];
   const auto& pos = ref["position_m"];

@@ -26,7 +26,7 @@ TEST_CASE("gyro offset: coefficient bits, quiet-sample counter, output before th
   const Vec3f quiet{1.0f, -3.0f, 0.5f};  // |u| = 3 is quiet: the test is strict (> 3)
   for (int i = 0; i < 2000; ++i) REQUIRE(off.update(quiet) == quiet);
   CHECK(off.b == Vec3f{0.0f, 0.0f, 0.0f});  // b moves only on the 2001st quiet sample
-  CHECK(off.update(quiet) == quiet);         // that sample's output uses the old offset
+  CHECK(off.update(quiet) == quiet);        // that sample's output uses the old offset
   CHECK(off.b == Vec3f{1.0f * off.k, -3.0f * off.k, 0.5f * off.k});
   const Vec3f b = off.b;
   CHECK(off.update({0.0f, 3.5f, 0.0f})[1] == 3.5f - b[1]);  // loud: the counter restarts
@@ -35,7 +35,8 @@ TEST_CASE("gyro offset: coefficient bits, quiet-sample counter, output before th
   CHECK(off.b == b);
 }
 
-TEST_CASE("AHRS on the short walk: q and Earth acceleration at samples 0, 1, 1192 (s13)", "[engine][fusion_ahrs][shared]") {
+TEST_CASE("AHRS on the short walk: q and Earth acceleration at samples 0, 1, 1192 (s13)",
+          "[engine][fusion_ahrs][shared]") {
   const auto in = pdr::test::read_xio_input("short");
   const auto dt = pdr::test::xio_steps(in);
   std::vector<float> dtf(dt.size());
@@ -48,10 +49,10 @@ TEST_CASE("AHRS on the short walk: q and Earth acceleration at samples 0, 1, 119
   };
   const Row rows[] = {
       {0, 1.0001187324523926, 0, 0, 0, -4.846296310424805, 2.375572443008423, -1.65185546875},
-      {1, 0.9999149441719055, 0.00897231325507164, 0.01850968413054943, -0.00016612799663562328,
-       -4.52017879486084, 2.1854753494262695, -1.4193198680877686},
-      {1192, 0.9585651755332947, 0.1351851522922516, 0.2487771362066269, -0.0350835882127285,
-       -0.015943311154842377, 0.05951530113816261, -0.009913370013237},
+      {1, 0.9999149441719055, 0.00897231325507164, 0.01850968413054943, -0.00016612799663562328, -4.52017879486084,
+       2.1854753494262695, -1.4193198680877686},
+      {1192, 0.9585651755332947, 0.1351851522922516, 0.2487771362066269, -0.0350835882127285, -0.015943311154842377,
+       0.05951530113816261, -0.009913370013237},
   };
   for (const auto& r : rows) {
     INFO("sample " << r.i);

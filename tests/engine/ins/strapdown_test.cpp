@@ -10,8 +10,7 @@ using namespace pdr::engine;
 
 TEST_CASE("rotation update keeps C orthonormal over many steps", "[engine][strapdown]") {
   Mat3 C = euler_to_C_nb(0.3, -0.5, 1.0);
-  for (int k = 0; k < 10000; ++k)
-    C = rotation_update(C, Vec3(3.0 * std::sin(0.01 * k), 5.0, -2.0), 0.01);
+  for (int k = 0; k < 10000; ++k) C = rotation_update(C, Vec3(3.0 * std::sin(0.01 * k), 5.0, -2.0), 0.01);
   CHECK((C * C.transpose() - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-12);
   CHECK(C.determinant() == Approx(1.0).margin(1e-12));
 }

@@ -87,7 +87,7 @@ TEST_CASE("the filter with timestamps: same as the fixed step on even samples, d
   REQUIRE(a.ok());
   REQUIRE(b.ok());
   CHECK((a.n_pos.back() - b.n_pos.back()).norm() < 1e-9);  // t = k * 0.01 s: the same steps up to rounding
-  auto dup = walk;  // a duplicated row, as x-io exports have
+  auto dup = walk;                                         // a duplicated row, as x-io exports have
   dup.insert(dup.begin() + 500, walk[499]);
   const auto c = timed->run(dup);
   REQUIRE(c.ok());
@@ -105,13 +105,13 @@ TEST_CASE("a 400 Hz walk with missing samples is reconstructed from its timestam
     if (k % 5 != 3) uneven.push_back(full[k]);
   const double length = spec.strides * spec.stride_m;  // 9.6 m along +x
   auto timed = make_algorithm("15IEZ+ZARU");
-  for (const auto& [key, v] : {std::pair{"dt", 0.0025}, {"time.use_timestamps", 1.0}, {"alignment.seconds", 2.0},
-                               {"stance.window_s", 0.1}})
+  for (const auto& [key, v] :
+       {std::pair{"dt", 0.0025}, {"time.use_timestamps", 1.0}, {"alignment.seconds", 2.0}, {"stance.window_s", 0.1}})
     REQUIRE(timed->set_parameter(key, v));
   const auto r = timed->run(uneven);
   REQUIRE(r.ok());
   CHECK(std::abs(r.n_pos.back().x() - length) < 0.005);  // measured 1.7 mm
-  auto fixed = timed->clone();  // the same settings integrating a fixed 2.5 ms step
+  auto fixed = timed->clone();                           // the same settings integrating a fixed 2.5 ms step
   REQUIRE(fixed->set_parameter("time.use_timestamps", 0.0));
   const auto f = fixed->run(uneven);
   REQUIRE(f.ok());

@@ -28,7 +28,8 @@ TEST_CASE("ATE is 0 for the estimate rotated about z and shifted", "[engine][tra
   CHECK(a.ate_3d_m == Approx(0.0).margin(1e-12));
 }
 
-TEST_CASE("ATE by hand: a segment shorter than its truth, and a vertical offset that is removed", "[engine][trajectory_metrics]") {
+TEST_CASE("ATE by hand: a segment shorter than its truth, and a vertical offset that is removed",
+          "[engine][trajectory_metrics]") {
   // est (-1,0), (1,0); truth (-1,0.5), (1,-0.5): the best rotation points the segment along the
   // truth, leaving each end |t| - |e| = sqrt(1.25) - 1 short; no scale is fitted.
   const std::vector<Vec3> est{{-1, 0, 0}, {1, 0, 0}}, truth{{-1, 0.5, 0}, {1, -0.5, 0}};
@@ -63,12 +64,14 @@ TEST_CASE("Truth positions are interpolated linearly and held beyond their span"
   CHECK(p[3].isApprox(Vec3(2, 4, 8)));
 }
 
-TEST_CASE("gaitmap's score: the difference of the largest horizontal distances from the start", "[engine][trajectory_metrics]") {
+TEST_CASE("gaitmap's score: the difference of the largest horizontal distances from the start",
+          "[engine][trajectory_metrics]") {
   const std::vector<Vec3> est{{0, 0, 0}, {3, 4, 9}, {1, 0, 0}}, truth{{10, 10, 0}, {16, 10, 0}, {10, 10, 0}};
   CHECK(max_distance_from_start_error(est, truth) == Approx(1.0));  // |5 - 6|, z ignored
 }
 
-TEST_CASE("Footstep error by hand: phases counted from the start, heading aligned on stride 3", "[engine][trajectory_metrics]") {
+TEST_CASE("Footstep error by hand: phases counted from the start, heading aligned on stride 3",
+          "[engine][trajectory_metrics]") {
   // 100 Hz; stance 0-9 at the origin, then stances at x = 1, 2, 3 m; a 1-sample flicker in the
   // first swing, 0.26 s from either stance (kept apart, then dropped: shorter than 0.05 s) and
   // a 0.06 s break inside stance 1 (merged: shorter than the 0.2 s a swing needs).

@@ -19,11 +19,11 @@ std::string str(const std::vector<std::uint8_t>& v) {
 
 TEST_CASE("round4 rounds half to even like numpy.around", "[engine][stance]") {
   // Expected values are numpy.around(x, 4) (numpy 1.24): x * 1e4 lands exactly on .5 for these.
-  CHECK(round4(0.59995) == 0.6);      // 5999.5 -> 6000
-  CHECK(round4(0.00005) == 0.0);      // 0.5 -> 0
-  CHECK(round4(0.00125) == 0.0012);   // 12.5 -> 12
-  CHECK(round4(-0.00025) == -0.0002); // -2.5 -> -2
-  CHECK(round4(0.00015) == 0.0001);   // 1.4999999999999998 -> 1
+  CHECK(round4(0.59995) == 0.6);       // 5999.5 -> 6000
+  CHECK(round4(0.00005) == 0.0);       // 0.5 -> 0
+  CHECK(round4(0.00125) == 0.0012);    // 12.5 -> 12
+  CHECK(round4(-0.00025) == -0.0002);  // -2.5 -> -2
+  CHECK(round4(0.00015) == 0.0001);    // 1.4999999999999998 -> 1
 }
 
 TEST_CASE("window pass 1 fills gaps shorter than W between stance samples", "[engine][stance]") {

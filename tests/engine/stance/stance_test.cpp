@@ -29,7 +29,8 @@ ImuSeries turning(std::size_t n, double w) {
 }
 }  // namespace
 
-TEST_CASE("adaptive detector: a foot at rest is stance throughout, with or without noise", "[engine][stance][adaptive]") {
+TEST_CASE("adaptive detector: a foot at rest is stance throughout, with or without noise",
+          "[engine][stance][adaptive]") {
   for (const double noise : {0.0, 0.02}) {  // m/s^2 (gyro: a tenth, rad/s)
     INFO("accelerometer noise " << noise << " m/s^2");
     const auto imu = pdr::test::make_rest(10.0, 0.2, noise, noise / 10.0);
@@ -58,7 +59,8 @@ TEST_CASE("adaptive detector: a simulated walk's true stance phases are recovere
   CHECK(swings == spec.strides);
 }
 
-TEST_CASE("adaptive detector: the decision does not depend on the statistic's unit scale", "[engine][stance][adaptive]") {
+TEST_CASE("adaptive detector: the decision does not depend on the statistic's unit scale",
+          "[engine][stance][adaptive]") {
   pdr::test::WalkSpec spec;
   spec.noise_accel = 0.02;
   spec.noise_gyro = 0.002;
@@ -78,7 +80,8 @@ TEST_CASE("adaptive detector: a threshold it would not apply is an error, not ig
   const auto imu = pdr::test::make_rest(2.0, 0.0, 0.0, 0.0);
   auto s = adaptive();
   s.threshold = 3e7;
-  CHECK_THAT(detect(s, RunInput(imu), 0.01).failure, Catch::Matchers::Contains("does not apply to stance.detector=adaptive"));
+  CHECK_THAT(detect(s, RunInput(imu), 0.01).failure,
+             Catch::Matchers::Contains("does not apply to stance.detector=adaptive"));
 }
 
 TEST_CASE("detect gives the detector's statistic and the threshold it applied", "[engine][stance]") {

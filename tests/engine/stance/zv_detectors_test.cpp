@@ -20,7 +20,8 @@ TEST_CASE("adaptive split: Otsu's split of log10 T, worked by hand", "[engine][z
 
 TEST_CASE("adaptive split: the offset shifts the split in decades, T = 0 (SHOE's tail) stays out of the split",
           "[engine][zv][adaptive]") {
-  CHECK(adaptive_split({1.0, 1.0, 10.0, 10.0, 1000.0, 1000.0}, -0.5).threshold == Approx(std::pow(10.0, 1.5)).epsilon(1e-12));
+  CHECK(adaptive_split({1.0, 1.0, 10.0, 10.0, 1000.0, 1000.0}, -0.5).threshold ==
+        Approx(std::pow(10.0, 1.5)).epsilon(1e-12));
   // {0, 1, 1000}: only log10 = {0, 3} split, at 1.5; the zero is below any split (stance).
   const auto s = adaptive_split({0.0, 1.0, 1000.0}, 0.0);
   CHECK(s.threshold == Approx(std::pow(10.0, 1.5)).epsilon(1e-12));
