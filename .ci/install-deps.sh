@@ -6,7 +6,8 @@ packages=(cmake g++ ninja-build libeigen3-dev libboost-dev nlohmann-json3-dev li
           catch2 libcli11-dev libtbb-dev libbenchmark-dev libmatio-dev libssl-dev pkg-config
           python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
           python3-matplotlib python3-sklearn
-          parallel jq)  # the sweep scripts' tests: GNU parallel, and jq to compare results.json
+          parallel jq   # the sweep scripts' tests: GNU parallel, and jq to compare results.json
+          clang-format)  # the format test (.clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -86,3 +86,19 @@ add_test(NAME "cli: experiments/scripts/results.sh replaces only the marked bloc
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/experiments/scripts/results_test.sh" "$<TARGET_FILE:pdrbench>")
 set_tests_properties("cli: experiments/scripts/results.sh replaces only the marked blocks of a page, a failed run none"
                      PROPERTIES LABELS "cli;scripts")
+
+# Every C++ file in the project's format (.clang-format), judged by Debian 12's clang-format 14.
+find_program(PDR_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(PDR_CLANG_FORMAT)
+  set(format_srcs "")
+  foreach(folder engine stats datasets reports experiments tests)
+    file(GLOB_RECURSE folder_srcs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${folder}/*.cpp" "${PROJECT_SOURCE_DIR}/${folder}/*.hpp")
+    list(APPEND format_srcs ${folder_srcs})
+  endforeach()
+  list(APPEND format_srcs "${PROJECT_SOURCE_DIR}/docs/adding-an-algorithm/my_filter.cpp")
+  add_test(NAME "format: every C++ file is as .clang-format writes it"
+           COMMAND ${PDR_CLANG_FORMAT} --dry-run --Werror ${format_srcs})
+  set_tests_properties("format: every C++ file is as .clang-format writes it" PROPERTIES LABELS "docs")
+else()
+  message(STATUS "clang-format not found: the format test is not run (apt-get install clang-format)")
+endif()
