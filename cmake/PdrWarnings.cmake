@@ -10,8 +10,11 @@ endif()
 # pdr_library(NAME folder DEPS ...): one library target per top-level folder, sources globbed
 # so that adding a unit is adding a file.
 function(pdr_library name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;EXCLUDE" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  foreach(sub ${ARG_EXCLUDE})  # a subfolder that is a target of its own
+    list(FILTER srcs EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${sub}/")
+  endforeach()
   if(srcs)
     add_library(pdr_${name} STATIC ${srcs})
     target_include_directories(pdr_${name} PUBLIC "${PROJECT_SOURCE_DIR}")

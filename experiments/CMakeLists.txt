@@ -9,7 +9,7 @@ add_library(pdr_experiments STATIC ${runner_srcs})
 add_library(pdr::experiments ALIAS pdr_experiments)
 target_include_directories(pdr_experiments PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(pdr_experiments
-  PUBLIC pdr::engine pdr::datasets pdr::stats pdr::reports
+  PUBLIC pdr::engine pdr::datasets pdr::catalog pdr::stats pdr::reports
          nlohmann_json::nlohmann_json yaml-cpp TBB::tbb Threads::Threads
   PRIVATE pdr::options)
 target_compile_definitions(pdr_experiments PRIVATE PDR_VERSION="${PROJECT_VERSION}")
@@ -34,7 +34,3 @@ if(PDR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The dataset descriptions (configs/datasets/*.yaml) are read at run time; the source tree's folder
-# is the last place searched (experiments/dataset_catalog.hpp), after an installed copy.
-set_property(SOURCE dataset_catalog.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  PDR_SOURCE_CATALOG="${PROJECT_SOURCE_DIR}/configs/datasets")

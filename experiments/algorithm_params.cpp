@@ -8,7 +8,7 @@
 #include "datasets/input_error.hpp"
 #include "engine/registry.hpp"
 #include "experiments/algorithm_config.hpp"
-#include "experiments/yaml_reader.hpp"
+#include "datasets/catalog/yaml_reader.hpp"
 
 namespace pdr::experiments {
 

@@ -10,11 +10,11 @@
 
 #include "datasets/formats/csv_text.hpp"
 #include "datasets/input_error.hpp"
-#include "experiments/yaml_reader.hpp"
+#include "datasets/catalog/yaml_reader.hpp"
 #include "datasets/formats/loader.hpp"
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/format_file.hpp"
 #include "experiments/algorithm_config.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "reports/armse_tables.hpp"
 #include "reports/atomic_file.hpp"
 

@@ -15,7 +15,7 @@
 #include "engine/algorithm.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "engine/ins/mpu6050.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "reports/sweep.hpp"
 
 namespace pdr::experiments {

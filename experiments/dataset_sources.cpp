@@ -10,8 +10,8 @@
 #include "datasets/formats/loader.hpp"
 #include "datasets/sim/range_emulation.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
-#include "experiments/dataset_catalog.hpp"
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
+#include "datasets/catalog/format_file.hpp"
 
 namespace pdr::experiments {
 

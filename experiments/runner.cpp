@@ -18,7 +18,7 @@
 #include "datasets/formats/loader.hpp"
 #include "datasets/formats/plausibility.hpp"
 #include "engine/metrics/walk_metrics.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "experiments/dataset_sources.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/score.hpp"

@@ -8,11 +8,11 @@
 
 #include "datasets/formats/plausibility.hpp"
 #include "engine/metrics/walk_metrics.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "engine/ins/time_step.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/algorithm_params.hpp"
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/format_file.hpp"
 #include "experiments/pyshoe_truth.hpp"
 #include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"

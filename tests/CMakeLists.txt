@@ -6,7 +6,7 @@ target_link_libraries(pdr_test_main PUBLIC Catch2::Catch2)
 # real recordings), so one folder's tests build while another folder is under work.
 set(deps_engine pdr::engine pdr::datasets nlohmann_json::nlohmann_json)
 set(deps_stats pdr::stats pdr::datasets nlohmann_json::nlohmann_json)
-set(deps_datasets pdr::datasets nlohmann_json::nlohmann_json PkgConfig::MATIO)  # matio writes bad-input fixtures
+set(deps_datasets pdr::datasets pdr::catalog nlohmann_json::nlohmann_json PkgConfig::MATIO)  # matio writes bad-input fixtures
 set(deps_reports pdr::reports nlohmann_json::nlohmann_json)
 set(deps_experiments pdr::experiments PkgConfig::MATIO)
 set(deps_cli pdr::experiments PkgConfig::MATIO)

@@ -1,7 +1,7 @@
 #pragma once
 // A CSV layout described as data: which column holds the time and each sensor axis, in which
 // unit and with which sign. The prototype's, x-io's and the SI formats are instances; users
-// describe their own in a few lines of YAML (experiments/format_file.hpp).
+// describe their own in a few lines of YAML (datasets/catalog/format_file.hpp).
 #include <array>
 #include <cstddef>
 #include <optional>

@@ -9,7 +9,7 @@
 #include "datasets/formats/plausibility.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/format_file.hpp"
 
 namespace pdr::cli {
 

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "experiments/cli/commands.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 
 namespace pdr::cli {
 

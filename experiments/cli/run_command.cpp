@@ -6,7 +6,7 @@
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/config.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "experiments/interrupt.hpp"
 #include "experiments/sweep_statistics.hpp"
 #include "experiments/runner.hpp"

@@ -9,8 +9,8 @@
 #include "experiments/signature.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/dataset_catalog.hpp"
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
+#include "datasets/catalog/format_file.hpp"
 #include "reports/atomic_file.hpp"
 
 namespace pdr::cli {

@@ -5,7 +5,7 @@
 #include "engine/ins/madgwick.hpp"
 #include "experiments/algorithm_config.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "experiments/walk.hpp"
 #include "reports/atomic_file.hpp"
 

@@ -4,7 +4,7 @@
 set(pkg_dir "${PROJECT_BINARY_DIR}/python/pdrbench")
 # The static libraries end up inside a shared object: position-independent code (only these, so
 # the executables keep their flags).
-foreach(lib pdr_engine pdr_stats pdr_datasets pdr_reports pdr_experiments)
+foreach(lib pdr_engine pdr_stats pdr_datasets pdr_catalog pdr_reports pdr_experiments)
   get_target_property(type ${lib} TYPE)
   if(type STREQUAL "STATIC_LIBRARY")
     set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)

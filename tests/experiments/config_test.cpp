@@ -5,7 +5,7 @@
 
 #include "datasets/input_error.hpp"
 #include "engine/registry.hpp"
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 #include "reports/armse_tables.hpp"
 #include "support/shared_data.hpp"
 

@@ -20,7 +20,7 @@ def without_source(metrics):
 
 
 def write_format(path, rate_hz, dt, use_timestamps):
-    """A format description (experiments/format_file.hpp) of write_si_csv's layout with a step."""
+    """A format description (datasets/catalog/format_file.hpp) of write_si_csv's layout with a step."""
     path.write_text("header: true\ntime: {column: t, unit: s}\n"
                     "accel: {columns: [ax, ay, az], unit: m/s^2}\ngyro: {columns: [gx, gy, gz], unit: rad/s}\n"
                     f"nominal_rate: {rate_hz!r}\nalgorithm:\n  dt: {dt!r}\n"

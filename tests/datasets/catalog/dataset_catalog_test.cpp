@@ -1,4 +1,4 @@
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 
 #include <catch2/catch.hpp>
 

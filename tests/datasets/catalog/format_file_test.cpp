@@ -1,4 +1,4 @@
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/format_file.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "experiments/dataset_catalog.hpp"
+#include "datasets/catalog/dataset_catalog.hpp"
 
 #include <fnmatch.h>
 
@@ -19,8 +19,8 @@
 #include "datasets/file_digest.hpp"
 #include "datasets/input_error.hpp"
 #include "datasets/formats/loader.hpp"
-#include "experiments/format_file.hpp"
-#include "experiments/yaml_reader.hpp"
+#include "datasets/catalog/format_file.hpp"
+#include "datasets/catalog/yaml_reader.hpp"
 
 #ifndef PDR_SOURCE_CATALOG
 #define PDR_SOURCE_CATALOG ""

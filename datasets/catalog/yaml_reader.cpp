@@ -1,4 +1,4 @@
-#include "experiments/yaml_reader.hpp"
+#include "datasets/catalog/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "experiments/format_file.hpp"
+#include "datasets/catalog/format_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,7 +12,7 @@
 
 #include "datasets/formats/csv_text.hpp"
 #include "datasets/input_error.hpp"
-#include "experiments/yaml_reader.hpp"
+#include "datasets/catalog/yaml_reader.hpp"
 
 namespace pdr::experiments {
 
