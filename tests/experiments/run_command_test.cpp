@@ -113,6 +113,9 @@ TEST_CASE(
     CHECK(std::stod(f[col("final_displacement_2d_m")]) < 1.0);
   }
   CHECK(rows == 4);  // 2 walks x 2 algorithms; notes_lf.txt is not a walk
+  // figures/ draws the dataset: its walks' final displacement by algorithm
+  CHECK(std::filesystem::exists(d.file("out/figures/box_my-walks_final_displacement_3d_m.svg")));
+  CHECK(std::filesystem::exists(d.file("out/figures/trajectory_my-walks.svg")));  // start and end of each loop
 }
 
 TEST_CASE("run: a tab-separated file read with the default delimiter names the delimiter it tried") {
