@@ -104,11 +104,7 @@ datasets::TruthFileSpec read_truth_file_spec(const YamlReader& r, const YAML::No
     else
       r.fail(u, "truth.file.position_unit: unknown unit '" + unit + "' (m, cm, mm)");
   }
-  if (const auto& d = n["delimiter"]) {
-    const auto text = r.as<std::string>(d, "truth.file.delimiter");
-    if (text.size() != 1) r.fail(d, "truth.file.delimiter must be one character, got '" + text + "'");
-    s.delimiter = text[0];
-  }
+  if (const auto& d = n["delimiter"]) s.delimiter = read_delimiter(r, d, "truth.file.delimiter");
   if (n["skip_lines"]) s.skip_lines = r.count(n["skip_lines"], "truth.file.skip_lines");
   if (n["header"]) s.header = r.as<bool>(n["header"], "truth.file.header (true or false)");
   if (!s.header)

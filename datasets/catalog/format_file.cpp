@@ -30,6 +30,12 @@ datasets::Column read_column(const YamlReader& r, const YAML::Node& n, const std
   return c;
 }
 
+char read_delimiter(const YamlReader& r, const YAML::Node& n, const std::string& what) {
+  const auto s = r.as<std::string>(n, what);
+  if (s.size() != 1) r.fail(n, what + " must be one character, got '" + s + "'");
+  return s[0];
+}
+
 namespace {
 
 using datasets::SensorUnit;
@@ -92,11 +98,7 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
           "imu", "nominal_rate", "algorithm"});
   datasets::CsvFormat f;
   f.name = root["name"] ? r.as<std::string>(root["name"], "name") : std::filesystem::path(file).stem().string();
-  if (const auto& d = root["delimiter"]) {
-    const auto s = r.as<std::string>(d, "delimiter");
-    if (s.size() != 1) r.fail(d, "delimiter must be one character, got '" + s + "'");
-    f.delimiter = s[0];
-  }
+  if (const auto& d = root["delimiter"]) f.delimiter = read_delimiter(r, d, "delimiter");
   if (root["skip_lines"]) f.skip_lines = r.count(root["skip_lines"], "skip_lines");
   if (root["header"]) f.header = r.as<bool>(root["header"], "header");
   if (root["header_rows"]) f.header_rows = r.count(root["header_rows"], "header_rows");

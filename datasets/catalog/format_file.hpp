@@ -36,6 +36,8 @@ class YamlReader;
 
 /// A column in YAML: a 1-based number or a header name (a format's and a truth file's).
 datasets::Column read_column(const YamlReader& r, const YAML::Node& n, const std::string& what);
+/// A delimiter in YAML: one character ("\t" for tabs); `what` names the key in errors.
+char read_delimiter(const YamlReader& r, const YAML::Node& n, const std::string& what);
 
 datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string& file);
 datasets::CsvFormat read_format_file(const std::string& path);

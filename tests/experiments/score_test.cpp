@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "experiments/pyshoe_truth.hpp"
+#include "support/truth_figures.hpp"
 
 using namespace pdr;
+using pdr::test::figure;
 
 namespace {
 datasets::Recording recording(std::size_t n) {
@@ -17,12 +19,6 @@ datasets::Recording recording(std::size_t n) {
     r.samples.push_back(s);
   }
   return r;
-}
-double figure(const experiments::TruthFigures& f, const std::string& key) {
-  for (const auto& [k, v] : f)
-    if (k == key) return v;
-  FAIL("no figure " << key);
-  return 0.0;
 }
 }  // namespace
 

@@ -2,9 +2,11 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include "support/truth_figures.hpp"
 
 using namespace pdr;
 using engine::Vec3;
+using pdr::test::figure;
 
 namespace {
 datasets::Recording recording(std::size_t n, double rate_hz) {
@@ -12,12 +14,6 @@ datasets::Recording recording(std::size_t n, double rate_hz) {
   r.samples.resize(n);
   for (std::size_t k = 0; k < n; ++k) r.samples[k].t_s = static_cast<double>(k) / rate_hz;
   return r;
-}
-double figure(const experiments::TruthFigures& f, const std::string& key) {
-  for (const auto& [k, v] : f)
-    if (k == key) return v;
-  FAIL("no figure " << key);
-  return 0.0;
 }
 }  // namespace
 
