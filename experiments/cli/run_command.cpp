@@ -7,9 +7,8 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/config.hpp"
 #include "datasets/catalog/dataset_catalog.hpp"
-#include "experiments/interrupt.hpp"
-#include "experiments/sweep_statistics.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/sweep_run.hpp"
 #include "experiments/shipped_configs.hpp"
 #include "reports/atomic_file.hpp"
 #include "reports/outputs.hpp"
@@ -52,20 +51,9 @@ int run(const RunCli& o) {
         return c;
       }() +
       (o.strict_time ? " --strict-time" : "");
-  auto results = experiments::run_sweep(config, ro);
-  if (ro.shard.active()) {  // walks and provenance only: the statistics are merge's, over all shards
-    experiments::DeferInterrupts hold;
-    reports::write_shard_outputs(out, results);
-  } else {
-    const auto t1 = std::chrono::steady_clock::now();
-    experiments::compute_statistics(results);
-    results.provenance.seconds_stats = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    {
-      experiments::DeferInterrupts hold;  // Ctrl-C now waits until every output file is complete
-      reports::write_outputs(out, results, {config.outputs.figures});
-    }
+  const auto results = experiments::run_and_write(config, ro, {out, true});
+  if (!ro.shard.active())
     std::cout << reports::main_tables_markdown(results) << reports::field_tables_markdown(results);
-  }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "pdrbench: " << results.walks.size() << " walk runs"
             << (ro.shard.active()

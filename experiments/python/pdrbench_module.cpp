@@ -29,6 +29,7 @@
 #include "experiments/sweep_statistics.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/sweep_run.hpp"
 #include "experiments/walk.hpp"
 #include "reports/atomic_file.hpp"
 #include "reports/outputs.hpp"
@@ -593,9 +594,8 @@ py::object sweep(const std::filesystem::path& config_path, const std::optional<s
     experiments::RunOptions ro;
     ro.threads = threads;
     ro.command_line = "pdrbench.sweep(" + config_path.string() + ")";
-    auto results = experiments::run_sweep(config, ro);
-    experiments::compute_statistics(results);
-    if (out) reports::write_outputs(out->string(), results, {config.outputs.figures});
+    // The same path as `pdrbench run` (sweep_run.hpp); Python keeps its own Ctrl-C (KeyboardInterrupt).
+    const auto results = experiments::run_and_write(config, ro, {out ? out->string() : "", false});
     json = reports::results_to_json(results);
   }
   return py::module_::import("json").attr("loads")(json);
