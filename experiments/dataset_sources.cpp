@@ -203,14 +203,14 @@ class DescribedSource final : public DatasetSource {
                                     (e->origin.empty() ? "described in " + e->file : e->origin) + ")");
     if (std::find(r.configurations.begin(), r.configurations.end(), d.catalog) == r.configurations.end())
       r.configurations.push_back(d.catalog);
-    reports::FieldDataset fd{e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind,
-                             {}};
+    reports::CatalogDataset fd{
+        e->name, e->title, e->citation, e->origin, e->truth.kind.empty() ? "none" : e->truth.kind, {}};
     for (const auto& f : e->published) {
       reports::PublishedFigure pf{f.metric, f.value, {}, f.method, f.source};
       for (const auto& [file, v] : f.per_file) pf.per_file.emplace_back(file, v);
       fd.published.push_back(std::move(pf));
     }
-    r.field_datasets.push_back(std::move(fd));
+    r.catalog_datasets.push_back(std::move(fd));
   }
   std::string name(const DatasetSpec& d) const override { return own_column_ ? d.catalog : "files"; }
   bool described() const override { return own_column_; }

@@ -263,7 +263,7 @@ Figure box_figure(const std::string& file, const std::string& title, const std::
 /// One walk of a dataset (its first), the truth in black and each algorithm's estimate in the
 /// truth's frame (footsteps: the measured footsteps turned onto the estimate), each start (o) and
 /// end (x); on a closed loop the final displacement, end to start, dashed.
-Figure field_trajectory_figure(const SweepResults& r, const FieldDataset& d) {
+Figure catalog_trajectory_figure(const SweepResults& r, const CatalogDataset& d) {
   const WalkRecord* first = nullptr;
   for (const auto& w : r.walks)
     if (w.config == d.name && w.ok() && !w.trajectory.empty()) {
@@ -368,7 +368,7 @@ const char* series_color(std::size_t i) { return color(i); }
 std::vector<Figure> make_figures(const SweepResults& r) {
   std::vector<Figure> out;
   for (const auto& d : report_datasets(r)) {
-    out.push_back(field_trajectory_figure(r, d));
+    out.push_back(catalog_trajectory_figure(r, d));
     // The box plot shows the dataset's headline figure (the owners' published one, else by its truth).
     const std::string key = headline_metric(r, d.name);
     if (key.empty()) continue;

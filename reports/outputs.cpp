@@ -32,7 +32,7 @@ std::string index_html(const SweepResults& r, const std::vector<Figure>& figures
   s += to_html(summary_table(r));
   if (!paper_columns(r).empty()) s += to_html(main_table(r, Metric::kEP)) + to_html(main_table(r, Metric::kAbsED));
   for (const auto& d : report_datasets(r))
-    for (const auto& t : field_tables(r, d)) s += to_html(t);
+    for (const auto& t : catalog_tables(r, d)) s += to_html(t);
   if (!figures.empty()) {
     s += "<h2>Figures</h2>\n";
     for (const auto& f : figures)

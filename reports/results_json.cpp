@@ -175,8 +175,8 @@ std::string results_to_json(const SweepResults& r) {
     j["welch_all_pairs"] = std::move(all);
     j["comparisons"] = std::move(named);
   }
-  json field_ds = json::array();
-  for (const auto& d : r.field_datasets) {
+  json catalog_ds = json::array();
+  for (const auto& d : r.catalog_datasets) {
     json pub = json::array();
     for (const auto& f : d.published) {
       json per_file = json::object();
@@ -187,14 +187,14 @@ std::string results_to_json(const SweepResults& r) {
                      {"method", f.method},
                      {"source", f.source}});
     }
-    field_ds.push_back({{"name", d.name},
-                        {"title", d.title},
-                        {"citation", d.citation},
-                        {"origin", d.origin},
-                        {"truth_kind", d.truth_kind},
-                        {"published", pub}});
+    catalog_ds.push_back({{"name", d.name},
+                          {"title", d.title},
+                          {"citation", d.citation},
+                          {"origin", d.origin},
+                          {"truth_kind", d.truth_kind},
+                          {"published", pub}});
   }
-  j["field_datasets"] = std::move(field_ds);
+  j["field_datasets"] = std::move(catalog_ds);  // the schema's key (kept: older results read alike)
   return j.dump(1) + "\n";
 }
 
@@ -285,9 +285,9 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
   }
   if (j.contains("field_datasets"))
     for (const auto& d : j.at("field_datasets")) {
-      FieldDataset fd{get<std::string>(d, "name", name),       get<std::string>(d, "title", name),
-                      get<std::string>(d, "citation", name),   get<std::string>(d, "origin", name),
-                      get<std::string>(d, "truth_kind", name), {}};
+      CatalogDataset fd{get<std::string>(d, "name", name),       get<std::string>(d, "title", name),
+                        get<std::string>(d, "citation", name),   get<std::string>(d, "origin", name),
+                        get<std::string>(d, "truth_kind", name), {}};
       for (const auto& f : field(d, "published", name)) {
         PublishedFigure pf;
         pf.metric = get<std::string>(f, "metric", name);
@@ -298,7 +298,7 @@ SweepResults results_from_json(const std::string& text, const std::string& name)
         pf.source = get<std::string>(f, "source", name);
         fd.published.push_back(std::move(pf));
       }
-      r.field_datasets.push_back(std::move(fd));
+      r.catalog_datasets.push_back(std::move(fd));
     }
   return r;
 }

@@ -151,7 +151,7 @@ struct PublishedFigure {
 };
 
 /// A catalog dataset of the sweep: its column in the results is its name.
-struct FieldDataset {
+struct CatalogDataset {
   std::string name, title, citation, origin, truth_kind;
   std::vector<PublishedFigure> published;
 };
@@ -161,11 +161,11 @@ struct SweepResults {
   std::vector<AlgorithmEntry> algorithms;
   std::vector<std::string> configurations;
   StatisticsOptions statistics;
-  std::vector<WalkRecord> walks;             ///< ascending job
-  std::vector<Cell> cells;                   ///< algorithm-major, in config order
-  std::vector<PairTest> all_pairs;           ///< every pair of cells, per metric
-  std::vector<PairTest> comparisons;         ///< the named comparisons, per metric
-  std::vector<FieldDataset> field_datasets;  ///< catalog datasets run (one column each)
+  std::vector<WalkRecord> walks;                 ///< ascending job
+  std::vector<Cell> cells;                       ///< algorithm-major, in config order
+  std::vector<PairTest> all_pairs;               ///< every pair of cells, per metric
+  std::vector<PairTest> comparisons;             ///< the named comparisons, per metric
+  std::vector<CatalogDataset> catalog_datasets;  ///< catalog datasets run (one column each)
   /// Per grid entry (its label before the grid value): the metric its best-value table minimises
   /// (`best_by`, reports/armse_tables.hpp); an entry not listed uses kDefaultGridMetric.
   std::map<std::string, std::string> grid_best_by;

@@ -78,8 +78,8 @@ std::vector<std::string> paper_columns(const SweepResults& r) {
   std::vector<std::string> out;
   for (const auto& c : r.configurations) {
     // Not a catalog dataset's column, nor one of listed files only (e.g. the x-io walks).
-    const bool field = std::any_of(r.field_datasets.begin(), r.field_datasets.end(),
-                                   [&](const FieldDataset& d) { return d.name == c; });
+    const bool field = std::any_of(r.catalog_datasets.begin(), r.catalog_datasets.end(),
+                                   [&](const CatalogDataset& d) { return d.name == c; });
     const bool files_only = std::all_of(r.walks.begin(), r.walks.end(),
                                         [&](const WalkRecord& w) { return w.config != c || w.dataset == "files"; });
     if (!field && !files_only) out.push_back(c);
@@ -114,13 +114,13 @@ std::string column_truth_kind(const SweepResults& r, const std::string& column) 
 }
 
 bool is_catalog(const SweepResults& r, const std::string& column) {
-  return std::any_of(r.field_datasets.begin(), r.field_datasets.end(),
-                     [&](const FieldDataset& d) { return d.name == column; });
+  return std::any_of(r.catalog_datasets.begin(), r.catalog_datasets.end(),
+                     [&](const CatalogDataset& d) { return d.name == column; });
 }
 
 /// An owners' figure over the files of the run (per file: their mean over the files present),
 /// and those files (empty: the figure is for the whole dataset).
-std::pair<double, std::vector<std::string>> owners_figure(const SweepResults& r, const FieldDataset& d,
+std::pair<double, std::vector<std::string>> owners_figure(const SweepResults& r, const CatalogDataset& d,
                                                           const PublishedFigure& f) {
   if (f.value) return {*f.value, {}};
   std::vector<std::string> files;
@@ -164,14 +164,14 @@ std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::stri
   return {n > 0 ? sum / static_cast<double>(n) : std::nan(""), n};
 }
 
-std::vector<FieldDataset> report_datasets(const SweepResults& r) {
-  std::vector<FieldDataset> out = r.field_datasets;
+std::vector<CatalogDataset> report_datasets(const SweepResults& r) {
+  std::vector<CatalogDataset> out = r.catalog_datasets;
   const auto paper = paper_columns(r);
   for (const auto& c : r.configurations) {
     if (is_catalog(r, c) || std::find(paper.begin(), paper.end(), c) != paper.end()) continue;
     const auto kind = column_truth_kind(r, c);
     if (kind == "none") continue;
-    FieldDataset d;
+    CatalogDataset d;
     d.name = c;
     d.title = "listed files";
     d.truth_kind = kind;
@@ -181,7 +181,7 @@ std::vector<FieldDataset> report_datasets(const SweepResults& r) {
 }
 
 std::string headline_metric(const SweepResults& r, const std::string& column) {
-  for (const auto& d : r.field_datasets)
+  for (const auto& d : r.catalog_datasets)
     if (d.name == column && !d.published.empty()) return d.published.front().metric;
   const auto kind = column_truth_kind(r, column);
   if (kind == "trajectory") return "ate_2d_m";
@@ -197,7 +197,7 @@ TextTable summary_table(const SweepResults& r) {
   t.header = {"algorithm"};
   struct Column {
     std::string name, metric;
-    const FieldDataset* catalog = nullptr;
+    const CatalogDataset* catalog = nullptr;
     const PublishedFigure* owners = nullptr;
     std::vector<std::string> files;  ///< the owners' files (empty: all walks)
     double owners_value = std::nan("");
@@ -211,7 +211,7 @@ TextTable summary_table(const SweepResults& r) {
       t.notes.push_back(c + ": no ground truth and no true length, so no figure.");
       continue;
     }
-    for (const auto& d : r.field_datasets)
+    for (const auto& d : r.catalog_datasets)
       if (d.name == c) {
         col.catalog = &d;
         for (const auto& f : d.published)
@@ -278,7 +278,7 @@ TextTable summary_table(const SweepResults& r) {
   return t;
 }
 
-std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d) {
+std::vector<TextTable> catalog_tables(const SweepResults& r, const CatalogDataset& d) {
   std::vector<std::string> metrics;
   for (const auto& m : field_metrics(d.truth_kind)) {  // only the figures some walk has
     const bool any = std::any_of(r.walks.begin(), r.walks.end(),
@@ -344,10 +344,10 @@ std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d
   return out;
 }
 
-std::string field_tables_markdown(const SweepResults& r) {
+std::string catalog_tables_markdown(const SweepResults& r) {
   std::string s;
   for (const auto& d : report_datasets(r))
-    for (const auto& t : field_tables(r, d)) s += to_markdown(t);
+    for (const auto& t : catalog_tables(r, d)) s += to_markdown(t);
   return s;
 }
 
@@ -601,7 +601,7 @@ std::string tables_markdown(const SweepResults& r) {
   }
   s += to_markdown(summary_table(r));
   s += main_tables_markdown(r);
-  s += field_tables_markdown(r);
+  s += catalog_tables_markdown(r);
   s += armse_table_markdown(r) + grid_best_markdown(r);  // also alone in armse.md
   for (Metric m : kMetrics) s += to_markdown(cell_statistics_table(r, m));
   s += pairs_paragraph(r);

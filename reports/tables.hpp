@@ -42,7 +42,7 @@ std::vector<std::string> paper_columns(const SweepResults& r);
 std::optional<double> walk_figure(const WalkRecord& w, const std::string& metric);
 /// The datasets the report shows one by one: the catalog datasets, then every column of listed
 /// files whose walks have a truth (named as the column, title "listed files").
-std::vector<FieldDataset> report_datasets(const SweepResults& r);
+std::vector<CatalogDataset> report_datasets(const SweepResults& r);
 /// The figure a column is summed up by: the owners' first published one, else by its truth
 /// (trajectory: ate_2d_m, footsteps: footstep_error_mean_m, closed loop: final_displacement_3d_m,
 /// a length: EP); empty when the column has no truth.
@@ -58,8 +58,8 @@ std::string welch_tables_note(const SweepResults& r);
 
 /// Per dataset (report_datasets): our mean of each of its ground-truth figures per algorithm, and the
 /// owners' published figures beside ours on the same files.
-std::vector<TextTable> field_tables(const SweepResults& r, const FieldDataset& d);
-/// The ground-truth figures shown for a kind of truth (the column order of field_tables).
+std::vector<TextTable> catalog_tables(const SweepResults& r, const CatalogDataset& d);
+/// The ground-truth figures shown for a kind of truth (the column order of catalog_tables).
 std::vector<std::string> field_metrics(const std::string& truth_kind);
 /// Our mean of `metric` (walk_figure) for `algorithm` in a column (a dataset), over its walks whose
 /// file is in `files` (all walks when empty), and how many walks that is.
@@ -67,7 +67,7 @@ std::pair<double, std::size_t> field_mean(const SweepResults& r, const std::stri
                                           const std::string& algorithm, const std::string& metric,
                                           const std::vector<std::string>& files = {});
 /// Every dataset's field tables (empty when the run has no catalog dataset).
-std::string field_tables_markdown(const SweepResults& r);
+std::string catalog_tables_markdown(const SweepResults& r);
 
 /// Tables III and IV only (what `pdrbench run` prints on stdout); empty when the run holds no
 /// walk of the paper's kind.

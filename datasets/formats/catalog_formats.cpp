@@ -13,7 +13,7 @@ namespace {
 /// Defaults every field dataset shares: a fixed step of the nominal rate (gdin walk 40's Time
 /// column is irregular and the owners integrate with a fixed step; gaitmap and fgo have no
 /// time column), the alignment over the standing start and a 0.1 s detector window.
-void field_timing(CsvFormat& f, double rate_hz, double align_s) {
+void catalog_timing(CsvFormat& f, double rate_hz, double align_s) {
   f.nominal_rate_hz = rate_hz;
   char dt[32];
   std::snprintf(dt, sizeof dt, "%.10g", 1.0 / rate_hz);
@@ -77,13 +77,13 @@ CsvFormat gdin_format(std::string_view text, const std::string& file) {
     gyr = *p + ":scaledGyro";
     f.accel.unit = SensorUnit::kG;
     f.g_mps2 = 9.8029;  // the owners' factor (own_data.py), gdin README
-    field_timing(f, 200.0, 1.0);
+    catalog_timing(f, 200.0, 1.0);
   } else if (const auto q = prefix_of(":estCompensatedAccelX")) {  // layout B, walks 41-46
     f.name = "gdin (layout B)";
     acc = *q + ":estCompensatedAccel";
     gyr = *q + ":estAngularRate";
     f.accel.unit = SensorUnit::kMps2;
-    field_timing(f, 250.0, 1.0);
+    catalog_timing(f, 250.0, 1.0);
   } else {
     throw InputError(file, 1,
                      "not a gdin header: no column ending in :scaledAccelX (layout A) or "
@@ -115,7 +115,7 @@ CsvFormat gaitmap_format(int imu) {
   f.accel.unit = SensorUnit::kMps2;
   f.gyro.unit = SensorUnit::kDegps;
   f.imu = imu;
-  field_timing(f, 204.8, 0.6);  // both feet stand still for the first 0.83-0.87 s only
+  catalog_timing(f, 204.8, 0.6);  // both feet stand still for the first 0.83-0.87 s only
   return f;
 }
 
@@ -132,7 +132,7 @@ CsvFormat fgo_format() {
   }
   f.accel.unit = SensorUnit::kMps2;
   f.gyro.unit = SensorUnit::kRadps;
-  field_timing(f, 60.0, 1.0);  // still for the first 1.2 s (left) and 2.1 s (right)
+  catalog_timing(f, 60.0, 1.0);  // still for the first 1.2 s (left) and 2.1 s (right)
   return f;
 }
 

@@ -69,7 +69,7 @@ int merge(const MergeCli& o) {
     if (!existed) fs::remove_all(o.out, ec);  // no half-written result
     throw;
   }
-  std::cout << reports::main_tables_markdown(merged) << reports::field_tables_markdown(merged);
+  std::cout << reports::main_tables_markdown(merged) << reports::catalog_tables_markdown(merged);
   std::cerr << "pdrbench: merged " << o.dirs.size() << " shards, " << merged.walks.size() << " walk runs, "
             << merged.failed() << " failed (excluded from statistics)"
             << (merged.figures ? "" : "; no figures (outputs.figures: false)") << "; wrote " << o.out << "\n";

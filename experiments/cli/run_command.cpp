@@ -53,7 +53,7 @@ int run(const RunCli& o) {
       (o.strict_time ? " --strict-time" : "");
   const auto results = experiments::run_and_write(config, ro, {out, true});
   if (!ro.shard.active())
-    std::cout << reports::main_tables_markdown(results) << reports::field_tables_markdown(results);
+    std::cout << reports::main_tables_markdown(results) << reports::catalog_tables_markdown(results);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "pdrbench: " << results.walks.size() << " walk runs"
             << (ro.shard.active()

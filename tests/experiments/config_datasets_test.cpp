@@ -13,7 +13,6 @@ using pdr::datasets::InputError;
 using pdr::experiments::DatasetKind;
 using pdr::experiments::parse_sweep_config;
 
-
 TEST_CASE("config: --data replaces the folder of real walks", "[shared]") {
   const auto c = parse_sweep_config(
       "datasets: [{kind: real, path: /nonexistent}]\nalgorithms: [{id: 9IEZ}]\nconfigurations: [C33]\n", "t.yaml",

@@ -179,8 +179,8 @@ TEST_CASE(
   CHECK_THAT(right.failure,
              Catch::Contains("cannot load") && Catch::Contains("imuMeasRight.csv:5") && Catch::Contains("9.8x"));
   CHECK(right.walk_id == "fgo/imuMeasRight.csv");
-  REQUIRE(r.field_datasets.size() == 1);
-  CHECK(r.field_datasets[0].published.size() == 2);
+  REQUIRE(r.catalog_datasets.size() == 1);
+  CHECK(r.catalog_datasets[0].published.size() == 2);
   std::filesystem::remove_all(root);
 }
 

@@ -87,10 +87,10 @@ TEST_CASE("tables: a catalog dataset gets its own table, the owners' per-file fi
   SweepResults r;
   r.algorithms = {{"A", "9IEZ", {}}, {"B", "9IEZ+MAD", {}}};
   r.configurations = {"d"};
-  FieldDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "footsteps", {}};
+  CatalogDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "footsteps", {}};
   d.published.push_back(
       {"footstep_error_mean_m", std::nullopt, {{"a.csv", 1.0}, {"b.csv", 3.0}, {"z.csv", 9.0}}, "theirs", "log"});
-  r.field_datasets = {d};
+  r.catalog_datasets = {d};
   const std::vector<std::pair<std::string, double>> values{{"a.csv", 0.5}, {"b.csv", 1.5}, {"c.csv", 10.0}};
   for (const auto& alg : {"A", "B"})
     for (const auto& [file, v] : values) {
@@ -106,7 +106,7 @@ TEST_CASE("tables: a catalog dataset gets its own table, the owners' per-file fi
     }
   CHECK(paper_columns(r).empty());
   CHECK(main_tables_markdown(r).empty());  // no Tables III and IV for other labs' walks
-  const auto t = field_tables(r, d);
+  const auto t = catalog_tables(r, d);
   REQUIRE(t.size() == 2);
   CHECK(t[0].rows[0][2] == "4.0000");  // A over all three walks
   CHECK(t[0].rows[0].back() == "3/3");
@@ -135,9 +135,9 @@ SweepResults summary_fixture() {
   SweepResults r;
   r.algorithms = {{"A", "9IEZ", {}}, {"B", "9IEZ+MAD", {}}};
   r.configurations = {"C00", "d", "C33"};
-  FieldDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "trajectory", {}};
+  CatalogDataset d{"d", "a dataset", "X. Y., \"Title\"", "GitHub x/y", "trajectory", {}};
   d.published.push_back({"ate_2d_m", 0.5, {}, "theirs", "their paper, Table 2"});
-  r.field_datasets = {d};
+  r.catalog_datasets = {d};
   const auto add = [&](const std::string& alg, const std::string& config, const std::string& dataset, double value) {
     WalkRecord w;
     w.algorithm = alg;
