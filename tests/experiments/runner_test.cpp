@@ -204,8 +204,8 @@ TEST_CASE("runner: a user's truth file beside each walk scores as the same truth
   std::string imu = "ms;ax;ay;az;gx;gy;gz\n", gt = "time;X;Y;Z\n";
   for (const auto& s : rec.samples) {
     imu += exact(s.t_s * 1e3);
-    for (int i = 0; i < 3; ++i) imu += ";" + exact(s.b_f[i] / 9.81);
-    for (int i = 0; i < 3; ++i) imu += ";" + exact(s.b_omega[i] * 180.0 / 3.14159265358979323846);
+    for (int i = 0; i < 3; ++i) (imu += ';') += exact(s.b_f[i] / 9.81);
+    for (int i = 0; i < 3; ++i) (imu += ';') += exact(s.b_omega[i] * 180.0 / 3.14159265358979323846);
     imu += "\n";
   }
   for (std::size_t k = 0; k < walk.truth.t_s.size(); ++k)
