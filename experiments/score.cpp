@@ -12,7 +12,7 @@ Score score(const datasets::Recording& rec, const engine::RunResult& run, const 
                           ? 0.0
                           : static_cast<double>(run.diag.stance_samples) / static_cast<double>(rec.samples.size());
   s.pyshoe = pyshoe_truth_score(rec, run);
-  s.truth = truth_figures(rec, run, footsteps, paths, s.pyshoe ? &*s.pyshoe : nullptr);
+  s.truth = truth_figures(rec, run, s.walk, s.pyshoe, footsteps, paths);
   return s;
 }
 

@@ -35,7 +35,8 @@ AteFit ate_fit(const datasets::TrajectoryTruth& truth, const datasets::Recording
 }
 
 TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const datasets::Recording& rec,
-                                const engine::RunResult& run, TruthPaths* paths, const engine::PyshoeScore* pyshoe) {
+                                const engine::RunResult& run, TruthPaths* paths,
+                                const std::optional<engine::PyshoeScore>& pyshoe) {
   const auto [p_truth, ate] = ate_fit(truth, rec, run);
   if (paths) {
     paths->estimate.clear();
@@ -50,23 +51,20 @@ TruthFigures trajectory_figures(const datasets::TrajectoryTruth& truth, const da
   // PyShoe's own alignment and ARMSE (docs/methods/pyshoe.md s6-s7) where the truth is per sample; its 2D
   // figure divides the horizontal error by sqrt(2), so sqrt(2) ARMSE_2D is the mean horizontal
   // error after aligning the start and the heading at 0.8 m only.
-  std::optional<engine::PyshoeScore> own;
-  if (!pyshoe) own = pyshoe_truth_score(rec, run);
-  if (const auto* s = pyshoe ? pyshoe : own ? &*own : nullptr) {
-    f.emplace_back("armse_2d_m", s->armse_2d_m);
-    f.emplace_back("armse_3d_m", s->armse_3d_m);
-    f.emplace_back("h_err_start_aligned_m", std::sqrt(2.0) * s->armse_2d_m);
+  if (pyshoe) {
+    f.emplace_back("armse_2d_m", pyshoe->armse_2d_m);
+    f.emplace_back("armse_3d_m", pyshoe->armse_3d_m);
+    f.emplace_back("h_err_start_aligned_m", std::sqrt(2.0) * pyshoe->armse_2d_m);
   }
   return f;
 }
 
 }  // namespace
 
-TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
-                           const engine::FootstepSettings& footsteps, TruthPaths* paths,
-                           const engine::PyshoeScore* pyshoe) {
+TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run, const engine::WalkMetrics& m,
+                           const std::optional<engine::PyshoeScore>& pyshoe, const engine::FootstepSettings& footsteps,
+                           TruthPaths* paths) {
   if (run.n_pos.empty()) return {};
-  const auto m = engine::compute_metrics(run.n_pos, rec.true_length_m);
   if (const auto* t = std::get_if<datasets::TrajectoryTruth>(&rec.truth))
     return trajectory_figures(*t, rec, run, paths, pyshoe);
   if (const auto* f = std::get_if<datasets::FootstepTruth>(&rec.truth)) {

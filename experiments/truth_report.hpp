@@ -22,6 +22,7 @@
 #include "datasets/recording.hpp"
 #include "engine/algorithm.hpp"
 #include "engine/metrics/pyshoe_metrics.hpp"
+#include "engine/metrics/walk_metrics.hpp"
 #include "engine/metrics/trajectory_metrics.hpp"
 
 namespace pdr::experiments {
@@ -35,13 +36,13 @@ struct TruthPaths {
   std::vector<engine::Vec3> estimate;
 };
 
-/// The figures of `run` on `rec` for its kind of truth (empty for none). `footsteps` sets the
-/// stance-phase rules and the alignment stride of footstep truth; `paths`, when given, receives
-/// what a figure draws.
-/// `pyshoe`: PyShoe's score of this run when the caller has it (score.hpp), else computed here.
+/// The figures of `run` on `rec` for its kind of truth (empty for none), from the run's walk
+/// metrics and PyShoe's score as score() (score.hpp, the one caller) computed them. `footsteps`
+/// sets the stance-phase rules and the alignment stride of footstep truth; `paths`, when given,
+/// receives what a figure draws.
 TruthFigures truth_figures(const datasets::Recording& rec, const engine::RunResult& run,
-                           const engine::FootstepSettings& footsteps = engine::kDefaultFootstep,
-                           TruthPaths* paths = nullptr, const engine::PyshoeScore* pyshoe = nullptr);
+                           const engine::WalkMetrics& walk, const std::optional<engine::PyshoeScore>& pyshoe,
+                           const engine::FootstepSettings& footsteps, TruthPaths* paths);
 
 /// The one figure the CI gate (`pdrbench check`) compares for a kind of truth, lower is better:
 /// trajectory ate_2d_m (every trajectory truth has it, per sample or interpolated; RMS after the

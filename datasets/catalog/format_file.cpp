@@ -6,8 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
 
 #include "datasets/formats/csv_text.hpp"
@@ -154,11 +152,8 @@ datasets::CsvFormat parse_format_yaml(const std::string& text, const std::string
                        [&](const auto& kv) { return kv.first == key; });
   };
   if (!states("time.use_timestamps")) f.algorithm_settings.emplace_back("time.use_timestamps", "true");
-  if (!states("dt") && f.nominal_rate_hz > 0.0) {
-    std::ostringstream step;  // 17 digits: reads back as the same double
-    step << std::setprecision(17) << 1.0 / f.nominal_rate_hz;
-    f.algorithm_settings.emplace_back("dt", step.str());
-  }
+  if (!states("dt") && f.nominal_rate_hz > 0.0)
+    f.algorithm_settings.emplace_back("dt", datasets::exact_decimal(1.0 / f.nominal_rate_hz));
   if (const auto p = datasets::format_problem(f); !p.empty()) throw datasets::InputError(file, 1, p);
   return f;
 }

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -87,6 +88,12 @@ double parse_double(std::string_view field, const std::string& file, std::size_t
     throw InputError(file, line, "not a number for " + std::string(what) + ": " + quoted(field));
   if (!std::isfinite(v)) throw InputError(file, line, std::string(what) + " is not finite: " + quoted(field));
   return v;
+}
+
+std::string exact_decimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 }  // namespace pdr::datasets

@@ -18,6 +18,9 @@ void for_each_line(std::string_view text, const std::function<void(std::size_t, 
 /// Splits at `delimiter`, trimming spaces and tabs around each field.
 std::vector<std::string_view> split_fields(std::string_view line, char delimiter);
 
+/// 17 significant digits: text that reads back as the same double (a setting written as text).
+std::string exact_decimal(double v);
+
 /// Strict parses: the whole field must be a number; InputError otherwise. NaN and inf are
 /// rejected with their own message.
 std::int64_t parse_int(std::string_view field, const std::string& file, std::size_t line, std::string_view what);

@@ -83,11 +83,4 @@ std::optional<py::object> frame_columns(const py::object& frame, std::initialize
                         "] is not finite: " + std::string(py::str(py::float_(v))));
 }
 
-/// The shortest decimal text that reads back as the same double (a setting's exact value).
-std::string exact_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 }  // namespace pdr::python

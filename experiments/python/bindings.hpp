@@ -122,7 +122,6 @@ py::array as_float64(const py::object& obj, const char* name, std::size_t cols, 
                      const char* ref);
 std::optional<py::object> frame_columns(const py::object& frame, std::initializer_list<const char*> names);
 [[noreturn]] void not_finite(const char* name, py::ssize_t row, int col, double v);
-std::string exact_text(double v);
 std::string type_name(const py::handle& v);
 [[noreturn]] void wrong_type(const char* name, const char* takes, const py::handle& got);
 std::string text_argument(const py::object& v, const char* name, const char* takes);

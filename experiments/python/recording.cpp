@@ -1,6 +1,8 @@
 // pdrbench.Recording: from arrays, load() and simulate().
 #include "experiments/python/bindings.hpp"
 
+#include "datasets/formats/csv_text.hpp"
+
 namespace pdr::python {
 
 std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, std::optional<ArrayLike> accel_in,
@@ -75,7 +77,7 @@ std::shared_ptr<Recording> recording_from_arrays(std::optional<ArrayLike> t_in, 
   if (!(step_s > 0.0)) throw py::value_error("one sample has no time step: give rate_hz");
   datasets::CsvFormat f;
   f.nominal_rate_hz = 1.0 / step_s;
-  f.algorithm_settings = {{"dt", exact_text(step_s)}};
+  f.algorithm_settings = {{"dt", datasets::exact_decimal(step_s)}};
   if (ta) f.algorithm_settings.emplace_back("time.use_timestamps", "true");
   out->rec.facts = datasets::recording_facts(f);
   out->format = std::move(f);

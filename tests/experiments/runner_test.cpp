@@ -8,6 +8,7 @@
 
 #include "datasets/formats/loader.hpp"
 #include "datasets/sim/simulated_dataset.hpp"
+#include "experiments/score.hpp"
 #include "experiments/truth_report.hpp"
 #include "experiments/walk.hpp"
 #include "support/pdrbench_exe.hpp"
@@ -246,7 +247,7 @@ TEST_CASE("runner: a user's truth file beside each walk scores as the same truth
   configure_walk_algorithm(*a, &loaded.format, "", {});
   const auto run = a->run(pdr::datasets::run_input(loaded.recording));
   double in_memory = -2.0;
-  for (const auto& [k, v] : truth_figures(loaded.recording, run))
+  for (const auto& [k, v] : score(loaded.recording, run).truth)
     if (k == "ate_2d_m") in_memory = v;
   CHECK(from_file == Approx(in_memory).margin(1e-9));  // 17-digit text: the same truth to rounding
   CHECK(from_file > 0.0);

@@ -58,5 +58,4 @@ TEST_CASE("score: PyShoe's ARMSE is computed once and is the truth figures' own"
   CHECK(s.pyshoe->armse_2d_m == alone->armse_2d_m);
   CHECK(s.pyshoe->armse_2d_m > 0.0);
   CHECK(figure(s.truth, "armse_2d_m") == s.pyshoe->armse_2d_m);
-  CHECK(figure(s.truth, "ate_2d_m") == figure(experiments::truth_figures(rec, run), "ate_2d_m"));
 }

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+
+#include "experiments/score.hpp"
 #include "support/truth_figures.hpp"
 
 using namespace pdr;
@@ -33,11 +35,11 @@ TEST_CASE("Trajectory truth: a mirrored (left-handed) truth is compared after ne
   t.per_imu_sample = true;
   t.left_handed = true;
   rec.truth = t;
-  const auto f = experiments::truth_figures(rec, run);
+  const auto f = experiments::score(rec, run).truth;
   CHECK(figure(f, "ate_2d_m") == Approx(0.0).margin(1e-12));
   CHECK(figure(f, "ate_3d_m") == Approx(0.0).margin(1e-12));
   std::get<datasets::TrajectoryTruth>(rec.truth).left_handed = false;  // unmirrored: no rotation fits
-  CHECK(figure(experiments::truth_figures(rec, run), "ate_2d_m") > 0.05);
+  CHECK(figure(experiments::score(rec, run).truth, "ate_2d_m") > 0.05);
 }
 
 TEST_CASE("The estimate in the truth's frame: the metrics' own alignment, the mirror applied",
@@ -92,7 +94,7 @@ TEST_CASE("Truth at its own rate is interpolated to the estimate's times", "[exp
     t.pos_m.emplace_back(5.0 + 0.02 * k, 0.0, 0.0);
   }
   rec.truth = t;
-  const auto f = experiments::truth_figures(rec, run);
+  const auto f = experiments::score(rec, run).truth;
   CHECK(figure(f, "ate_3d_m") == Approx(0.0).margin(1e-12));
   CHECK(figure(f, "max_dist_error_m") == Approx(0.0).margin(1e-12));
 }
@@ -102,18 +104,18 @@ TEST_CASE("Closed loop, length and no truth", "[experiments][truth_report]") {
   engine::RunResult run;
   run.n_pos = {{0, 0, 0}, {3, 0, 0}, {3, 4, 12}};
   rec.truth = datasets::ClosedLoopTruth{};
-  auto f = experiments::truth_figures(rec, run);
+  auto f = experiments::score(rec, run).truth;
   CHECK(figure(f, "final_displacement_2d_m") == Approx(5.0));
   CHECK(figure(f, "final_displacement_3d_m") == Approx(13.0));
   rec.true_length_m = 10.0;
   rec.truth = datasets::LengthTruth{10.0, true};
-  f = experiments::truth_figures(rec, run);
+  f = experiments::score(rec, run).truth;
   CHECK(figure(f, "EP") == Approx(0.5));
   CHECK(figure(f, "abs_ED") == Approx(0.3));  // walked 7 m of 10
-  const auto j = experiments::truth_report(rec, experiments::truth_figures(rec, run));
+  const auto j = experiments::truth_report(rec, experiments::score(rec, run).truth);
   CHECK(j.at("kind") == "length");
   CHECK(j.at("true_length_m") == 10.0);
   rec.truth = std::monostate{};
-  CHECK(experiments::truth_figures(rec, run).empty());
-  CHECK(experiments::truth_report(rec, experiments::truth_figures(rec, run)).at("kind") == "none");
+  CHECK(experiments::score(rec, run).truth.empty());
+  CHECK(experiments::truth_report(rec, experiments::score(rec, run).truth).at("kind") == "none");
 }
