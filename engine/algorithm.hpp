@@ -24,16 +24,17 @@ struct RunDiagnostics {
   std::vector<Vec3> b_accel;    ///< accelerometer-bias estimate per sample [m/s^2]
   std::vector<double> P_trace;  ///< trace of the error covariance per sample
   /// Attitude per sample, body to navigation frame (n_v = C_nb[k] b_v), in the frame of n_pos; a
-  /// smoother's is the smoothed one, XIO's its AHRS's; the last equals RunResult::C_nb_final.
+  /// smoother's is the smoothed one, XIO's its AHRS's.
   std::vector<Mat3> C_nb;
   std::string failure;  ///< empty when the run succeeded
 };
 
 struct RunResult {
   std::vector<Vec3> n_pos;  ///< position per sample, navigation frame [m], p_0 = 0
-  Mat3 C_nb_final = Mat3::Identity();
   RunDiagnostics diag;
   bool ok() const { return diag.failure.empty(); }
+  /// The attitude at the last sample (identity for a run without attitudes).
+  Mat3 C_nb_final() const { return diag.C_nb.empty() ? Mat3::Identity() : diag.C_nb.back(); }
 };
 
 /// The run contract: a successful run has a finite position (and velocity) per sample. A

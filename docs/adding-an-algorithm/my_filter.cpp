@@ -96,7 +96,6 @@ class MyFilter : public AlgorithmWith<MyFilter, MySettings> {
       out.diag.C_nb[k] = nav.C_nb;
     }
     if (out.diag.updates == 0) out.diag.failure = "the detector never found the foot at rest";
-    out.C_nb_final = nav.C_nb;
     return out;
   }
 };

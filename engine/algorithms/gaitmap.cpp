@@ -333,7 +333,6 @@ class GaitmapRts : public AlgorithmWith<GaitmapRts, GaitmapRtsSettings> {
     }
     out.diag.stance = std::move(detected.stance);
     for (auto st : out.diag.stance) out.diag.stance_samples += st;
-    out.C_nb_final = out.diag.C_nb.back();
     return out;
   }
 };

@@ -80,7 +80,6 @@ class XioGaitTracking : public AlgorithmWith<XioGaitTracking, XioSettings> {
         out.diag.failure = "diverged: non-finite state at sample " + std::to_string(i);
     }
     out.diag.updates = tr.periods.size();  // one velocity correction per moving period
-    if (n > 0) out.C_nb_final = out.diag.C_nb.back();
     return out;
   }
 };

@@ -74,7 +74,6 @@ class ZeroVelocityReset : public AlgorithmWith<ZeroVelocityReset, ZvrSettings> {
       out.diag.C_nb[k] = nav.C_nb;
     }
     if (out.diag.updates == 0) out.diag.failure = "no zero-velocity update: the detector never found the foot at rest";
-    out.C_nb_final = nav.C_nb;
     return out;
   }
 };

@@ -262,7 +262,6 @@ RunResult run_layout(const RunInput& in, const IezSettings& s, Orientation orien
     }
   }
   if (diag.updates == 0) diag.failure = "no zero-velocity update: the detector never found the foot at rest";
-  out.C_nb_final = x.nav.C_nb;  // the last smoothed state is the filtered one
   if (s.smoother_rts && diag.failure.empty()) {
     rts_smooth<L>(out, checkpoints, rts, c);
     fail_if_not_finite(out, "the smoothed state");

@@ -293,7 +293,6 @@ RunResult run_pyshoe_ins(const ImuSeries& imu, const std::vector<std::uint8_t>& 
     if (s.smoother_rts) rts.store(k, P);
   }
   if (out.diag.updates == 0) out.diag.failure = "no zero-velocity update: the detector never found the foot at rest";
-  out.C_nb_final = to_n * pyshoe_quat_to_matrix(q);  // the last smoothed state is the filtered one
   if (s.smoother_rts && out.ok()) {
     pyshoe_rts_smooth(out, log, zv, rts, s, q_accel, q_gyro, R_zupt);
     fail_if_not_finite(out, "the smoothed state");

@@ -188,10 +188,11 @@ void bind_result(py::module_& m) {
       .def_property_readonly(
           "C_nb_final",
           [](const Result& r) {
+            const engine::Mat3 C = r.run.C_nb_final();
             py::array_t<double> a({3, 3});
             auto v = a.mutable_unchecked<2>();
             for (py::ssize_t i = 0; i < 3; ++i)
-              for (py::ssize_t j = 0; j < 3; ++j) v(i, j) = r.run.C_nb_final(i, j);
+              for (py::ssize_t j = 0; j < 3; ++j) v(i, j) = C(i, j);
             return a;
           },
           "final attitude, body to navigation frame")

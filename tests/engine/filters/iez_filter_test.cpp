@@ -71,7 +71,7 @@ TEST_CASE("9IEZ reproduces the authors' implementation on the three reference re
     for (int c = 0; c < 3; ++c)
       CHECK(std::abs(m.final_position[c] - r["final_pos"][static_cast<std::size_t>(c)].get<double>()) <
             kReferenceTolerance);
-    CHECK(std::atan2(out.C_nb_final(1, 0), out.C_nb_final(0, 0)) ==
+    CHECK(std::atan2(out.C_nb_final()(1, 0), out.C_nb_final()(0, 0)) ==
           Approx(r["heading_final"].get<double>()).margin(1e-12));  // rad
   }
 }
@@ -132,8 +132,8 @@ TEST_CASE("15IEZ+ZARU estimates an injected gyro and accelerometer bias, its hea
   CHECK(std::abs(bg.z() - spec.b_gyro_bias.z()) < 0.2 * spec.b_gyro_bias.z());
   CHECK(std::abs(ba.z() - spec.b_accel_bias.z()) < 0.5 * spec.b_accel_bias.z());
   // The true heading stays 0 for the whole walk.
-  CHECK(std::abs(yaw(r15.C_nb_final)) < 0.5 * std::abs(yaw(r9.C_nb_final)));
-  CHECK(std::abs(yaw(r9.C_nb_final)) > 0.1);  // ~0.5 deg/s over ~22 s: 9IEZ cannot see it
+  CHECK(std::abs(yaw(r15.C_nb_final())) < 0.5 * std::abs(yaw(r9.C_nb_final())));
+  CHECK(std::abs(yaw(r9.C_nb_final())) > 0.1);  // ~0.5 deg/s over ~22 s: 9IEZ cannot see it
 }
 
 TEST_CASE("too few samples and a foot never at rest are reported as failures", "[engine][iez]") {
